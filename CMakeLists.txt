@@ -1,0 +1,59 @@
+# gbdvib: grain-based discretized virtual internal bond (GB-DVIB) simulator of rock fracture.
+cmake_minimum_required(VERSION 3.20)
+project(gbdvib VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GBDVIB_TESTS "Build the tests" ON)
+option(GBDVIB_BENCH "Build the benchmarks" ON)
+
+find_package(Kokkos 3.4 REQUIRED)
+# A Serial-only Kokkos (Debian's own) would build a silently slow program: refuse it.
+kokkos_check(DEVICES OpenMP RETURN_VALUE gbdvib_kokkos_has_openmp)
+if(NOT gbdvib_kokkos_has_openmp)
+  message(FATAL_ERROR "The Kokkos found at ${Kokkos_DIR} has no OpenMP backend. "
+    "Run scripts/setup to build Kokkos with Serial + OpenMP, or point Kokkos_ROOT at one.")
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+add_library(gbdvib_core
+  host/case_file.cpp
+  host/mesh.cpp
+  host/mesh_order.cpp
+  host/model_build.cpp
+  host/stable_dt.cpp
+  host/protocol.cpp
+  host/modulus.cpp
+  host/state_file.cpp
+  host/run.cpp
+  host/run_output.cpp
+  kernels/solver.cpp
+)
+target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
+  ${HDF5_INCLUDE_DIRS})
+target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus
+  ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
+target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(gbdvib host/main.cpp)
+target_link_libraries(gbdvib PRIVATE gbdvib_core CLI11::CLI11)
+
+if(GBDVIB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GBDVIB_BENCH)
+  add_subdirectory(bench)
+endif()

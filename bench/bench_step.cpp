@@ -1,0 +1,2 @@
+// placeholder-free minimal build target, replaced below
+int main() { return 0; }

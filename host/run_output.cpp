@@ -1,0 +1,80 @@
+#include "run_output.hpp"
+
+#include <stdexcept>
+
+namespace gbdvib {
+
+SeriesWriter::SeriesWriter(const std::string& path) {
+  if (path.empty()) return;
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw std::runtime_error(path + ": cannot write the time series");
+  std::fprintf(f_,
+               "time_s,axial_strain,axial_stress_MPa,broken_bonds,broken_angles,"
+               "strain_energy_J_per_m,kinetic_energy_J_per_m,external_work_J_per_m,"
+               "damping_dissipation_J_per_m,rupture_energy_J_per_m,balance_residual_J_per_m\n");
+}
+
+SeriesWriter::~SeriesWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void SeriesWriter::row(const SeriesRow& r) {
+  if (!f_) return;
+  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", r.time, r.strain,
+               r.stress * 1e-6, r.broken_bonds, r.broken_angles, r.U, r.K, r.W, r.D, r.R,
+               r.W - (r.U + r.K + r.D + r.R));
+}
+
+void SeriesWriter::flush() {
+  if (f_) std::fflush(f_);
+}
+
+namespace {
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
+    o += c;
+  }
+  return o + "\"";
+}
+}  // namespace
+
+void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r,
+                   long long broken_bonds, long long broken_angles, std::size_t num_tri,
+                   std::size_t num_quad, int threads) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot write the summary");
+  const SeriesRow last = r.series.empty() ? SeriesRow{} : r.series.back();
+  std::fprintf(f, "{\n");
+  std::fprintf(f, "  \"status\": %s,\n", json_string(r.blew_up ? "blow-up" : "completed").c_str());
+  std::fprintf(f, "  \"stop_reason\": %s,\n", json_string(r.stop_reason).c_str());
+  if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", json_string(r.diagnosis).c_str());
+  std::fprintf(f, "  \"peak_stress_MPa\": %.9g,\n", r.peak_stress * 1e-6);
+  std::fprintf(f, "  \"strain_at_peak\": %.9g,\n", r.strain_at_peak);
+  std::fprintf(f, "  \"youngs_modulus_GPa\": %.9g,\n", r.youngs_modulus * 1e-9);
+  std::fprintf(f, "  \"youngs_modulus_method\": %s,\n", json_string(r.modulus_method).c_str());
+  std::fprintf(f, "  \"broken_bonds\": %lld,\n", broken_bonds);
+  std::fprintf(f, "  \"broken_angles\": %lld,\n", broken_angles);
+  std::fprintf(f, "  \"cells\": %zu,\n  \"triangles\": %zu,\n  \"quads\": %zu,\n", r.cells, num_tri, num_quad);
+  std::fprintf(f, "  \"nodes\": %zu,\n", r.nodes);
+  std::fprintf(f, "  \"steps\": %lld,\n", r.steps);
+  std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", last.time);
+  std::fprintf(f, "  \"dt_s\": %.9g,\n  \"dt_bound_s\": %.9g,\n", r.dt, r.dt_bound);
+  std::fprintf(f, "  \"angle_kernel\": %s,\n", r.angle_kernel ? "true" : "false");
+  std::fprintf(f, "  \"energy_J_per_m\": {\"external_work\": %.9g, \"strain\": %.9g, \"kinetic\": %.9g, "
+                  "\"damping\": %.9g, \"rupture\": %.9g},\n", last.W, last.U, last.K, last.D, last.R);
+  std::fprintf(f, "  \"energy_balance_relative_error\": %.6g,\n", r.balance_error);
+  std::fprintf(f, "  \"wall_time_s\": %.6g,\n  \"time_loop_wall_s\": %.6g,\n", r.wall_s, r.loop_wall_s);
+  std::fprintf(f, "  \"cell_steps_per_s\": %.6g,\n",
+               r.loop_wall_s > 0 ? double(r.cells) * double(r.steps) / r.loop_wall_s : 0.0);
+  std::fprintf(f, "  \"threads\": %d,\n", threads);
+  std::fprintf(f, "  \"state_digest\": %s,\n", json_string(r.state_digest).c_str());
+  std::fprintf(f, "  \"resolved_case\": %s\n}\n", cs.resolved_json.empty() ? "{}" : cs.resolved_json.c_str());
+  std::fclose(f);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot move the summary into place");
+}
+
+}  // namespace gbdvib

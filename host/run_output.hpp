@@ -1,0 +1,28 @@
+// The files of a run: timeseries.csv (one row per sample, flushed as it goes) and summary.json.
+#pragma once
+#include <cstdio>
+#include <string>
+
+#include "case_spec.hpp"
+#include "run.hpp"
+
+namespace gbdvib {
+
+class SeriesWriter {
+ public:
+  explicit SeriesWriter(const std::string& path);  // empty path: writes nothing
+  ~SeriesWriter();
+  SeriesWriter(const SeriesWriter&) = delete;
+  SeriesWriter& operator=(const SeriesWriter&) = delete;
+  void row(const SeriesRow& r);
+  void flush();
+
+ private:
+  std::FILE* f_ = nullptr;
+};
+
+void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r,
+                   long long broken_bonds, long long broken_angles, std::size_t num_tri,
+                   std::size_t num_quad, int threads);
+
+}  // namespace gbdvib

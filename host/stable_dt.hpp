@@ -1,0 +1,15 @@
+// The stable time step of the explicit scheme: dt = s · 2/ω_max, with ω_max bounded from above
+// by Gershgorin's theorem on M⁻¹K (the assembled small-strain stiffness over the lumped mass).
+#pragma once
+#include "model.hpp"
+
+namespace gbdvib {
+
+// Gershgorin bound: ω_max² ≤ max_rows Σ_cols |K_rc| / m_r (rad²/s²).
+double omega_max_gershgorin(const HostModel& m);
+// ω_max by power iteration on M⁻¹K (for tests and benchmarks: how tight the bound is).
+double omega_max_power(const HostModel& m, int iterations);
+// dt = safety · 2/ω_max (s).
+double stable_dt(const HostModel& m, double safety);
+
+}  // namespace gbdvib

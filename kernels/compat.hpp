@@ -1,0 +1,30 @@
+// Kokkos 3.4 / 4.x compatibility: math functions moved from Kokkos::Experimental:: to Kokkos::
+// in 3.7. Device code calls only these wrappers, so one header absorbs the difference.
+#pragma once
+#include <Kokkos_Core.hpp>
+
+#if KOKKOS_VERSION >= 30700
+#define GBDVIB_KMATH Kokkos
+#else
+#define GBDVIB_KMATH Kokkos::Experimental
+#endif
+
+namespace gbdvib::km {
+
+template <class T>
+KOKKOS_INLINE_FUNCTION T sqrt(T a) { return GBDVIB_KMATH::sqrt(a); }
+template <class T>
+KOKKOS_INLINE_FUNCTION T atan2(T y, T x) { return GBDVIB_KMATH::atan2(y, x); }
+template <class T>
+KOKKOS_INLINE_FUNCTION bool isfinite(T a) { return GBDVIB_KMATH::isfinite(a); }
+// Own abs/min/max: their Kokkos spellings differ between 3.4 and 4.x.
+template <class T>
+KOKKOS_INLINE_FUNCTION T abs(T a) { return a < T(0) ? -a : a; }
+template <class T>
+KOKKOS_INLINE_FUNCTION T min(T a, T b) { return b < a ? b : a; }
+template <class T>
+KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
+template <class T>
+KOKKOS_INLINE_FUNCTION T sign(T a) { return a > T(0) ? T(1) : (a < T(0) ? T(-1) : T(0)); }
+
+}  // namespace gbdvib::km

@@ -1,0 +1,55 @@
+// Structure-of-arrays state on the Kokkos execution space: one View per field. Node state is
+// double always (quasi-static displacement increments are far below float resolution of
+// positions); Real is the precision of the cell parameters, the force arithmetic and the slots.
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+
+namespace gbdvib {
+
+using ExecSpace = Kokkos::DefaultExecutionSpace;
+using MemSpace = ExecSpace::memory_space;
+template <class T>
+using View1 = Kokkos::View<T*, MemSpace>;
+
+// Bond cells of one shape N, with their per-bond and per-angle parameters and state.
+template <class Real>
+struct CellBlock {
+  int N = 0;
+  int ncell = 0;
+  int slot_offset = 0;
+  View1<int> nodes;               // ncell·N
+  View1<Real> l0, A;              // ncell·NB
+  View1<std::uint8_t> bond_mat;   // ncell·NB
+  View1<Real> theta0, lambda;     // ncell·NA
+  View1<std::uint8_t> angle_mat;  // ncell·NA
+  // Rupture state per cell: bit b (< NB) = bond b ruptured by ε_r; bit NB+a = angle a
+  // ruptured by ε_θ. An angle whose bond ruptured is inactive without its own bit set.
+  View1<std::uint32_t> broken;
+  View1<double> released;         // energy released by this cell's ruptures so far (J per m)
+  View1<double> energy;           // scratch: strain energy per cell at sampling steps (J per m)
+};
+
+// Rupture thresholds by material index.
+template <class Real>
+struct MaterialTable {
+  View1<Real> eps_r, eps_theta;
+};
+
+struct NodeState {
+  int nnode = 0;
+  View1<double> x, y;            // current positions (m)
+  View1<double> vx, vy;          // velocities at the half step (m/s)
+  View1<double> mass;            // lumped mass (kg per m)
+  View1<int> slot_ptr, slot_idx; // CSR node → force slots
+  // Boundary: nodes with any held component, their mask (bit 0 x, bit 1 y) and the
+  // prescribed velocity per held component (m/s, scaled by the loading ramp).
+  View1<int> free_nodes, held_nodes;
+  View1<std::uint8_t> held_mask;   // per held node
+  View1<double> held_vx, held_vy;  // per held node
+  View1<double> work_ext;          // per held node: work done on the body by its constraint
+  View1<double> damp_diss;         // per node: energy dissipated by local damping (J per m)
+  View1<double> ke, ke_half;       // scratch at sampling steps: ½ m v(n−½)·v(n+½), ½ m v(n+½)²
+};
+
+}  // namespace gbdvib

@@ -1,0 +1,71 @@
+// The time-stepping engine seen from the host: upload once, then per step compute the cell
+// forces and advance the nodes; reductions only when a sample is asked for. Precision (double
+// or float cell arithmetic) is chosen at construction (kernels/solver.cpp instantiates both).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "host/case_spec.hpp"
+#include "host/model.hpp"
+#include "host/protocol.hpp"
+
+namespace gbdvib {
+
+// Reductions at one sampling step n: the configuration x(n) whose forces were just computed,
+// and the velocities on both sides of it. The kinetic energy ½ m v(n−½)·v(n+½) is the one
+// for which the leapfrog energy balance is exact in the linear range (no oscillation with dt).
+struct Sample {
+  double strain_energy = 0;   // Σ Φ2 + Φ3 of intact bonds and angles (J per m)
+  double kinetic_energy = 0;  // ½ Σ m v(n−½)·v(n+½) (J per m)
+  double kinetic_energy_half = 0;  // ½ Σ m v(n+½)² (J per m): grows without bound in a blow-up
+  double external_work = 0;   // work of the platens on the body so far (J per m)
+  double damping_dissipation = 0;  // J per m
+  double rupture_energy = 0;  // energy held by bonds and angles when they ruptured (J per m)
+  double top_force = 0;       // Σ internal y force on the top platen nodes (N per m)
+  double bottom_force = 0;    // same on the bottom platen nodes (N per m)
+  long long broken_bonds = 0;   // ruptured by ε_r
+  long long broken_angles = 0;  // ruptured by ε_θ
+  bool finite = true;
+};
+
+// Host copy of the evolving state (positions, velocities, rupture masks).
+struct StateSnapshot {
+  long long step = 0;
+  double time = 0;
+  std::vector<double> x, y, vx, vy;
+  std::vector<std::uint32_t> broken_tri, broken_quad;
+};
+
+struct EngineOptions {
+  double dt = 0;
+  double damping = 0;
+  Precision precision = Precision::f64;
+  bool skip_angles = true;  // no angle kernel when every λ is zero (results identical)
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual void compute_forces() = 0;        // cell kernels: slots and ruptures at x(n)
+  virtual void advance(double scale) = 0;   // node kernels: x(n) → x(n+1)
+  // advance() with the reductions of step n (after compute_forces()); the external work and
+  // damping dissipation include step n.
+  virtual Sample advance_sampled(double scale) = 0;
+  // The node forces gathered from the slots of the last compute_forces() (N per m).
+  virtual void node_forces(std::vector<double>& fx, std::vector<double>& fy) const = 0;
+  // Replaces positions, velocities and rupture masks (sizes must match the model).
+  virtual void set_state(const StateSnapshot& s) = 0;
+  virtual void keep_good_state(long long step, double time) = 0;  // device-side backup
+  virtual StateSnapshot good_state() const = 0;
+  virtual StateSnapshot current_state(long long step, double time) const = 0;
+  // Where a blow-up shows: the first node with a non-finite position or velocity, else the
+  // node of largest speed; its speed (m/s).
+  virtual void locate_blowup(int& node, double& speed) const = 0;
+  virtual bool runs_angle_kernel() const = 0;
+};
+
+std::unique_ptr<Engine> make_engine(const HostModel& model, const Constraints& bc,
+                                    const EngineOptions& opt);
+
+}  // namespace gbdvib

@@ -1,0 +1,105 @@
+// Velocity Verlet in its leapfrog form, with local (non-viscous) damping and held nodes:
+// v(n+½) = v(n−½) + dt (F + F_d)/m, x(n+1) = x(n) + dt v(n+½), F_d = −α |F| sign(v) per
+// component. Forces are gathered from the cell slots in the CSR's fixed order. The energy
+// bookkeeping uses v(n) = (v(n−½) + v(n+½))/2, which makes the discrete kinetic-energy balance
+// exact: damping dissipation and the work of the constraints are accumulated per node.
+#pragma once
+#include "compat.hpp"
+#include "device_state.hpp"
+
+namespace gbdvib {
+
+template <class Real>
+KOKKOS_INLINE_FUNCTION void gather_force(const NodeState& ns, const View1<Real>& fxs,
+                                         const View1<Real>& fys, int n, double& fx, double& fy) {
+  fx = 0.0;
+  fy = 0.0;
+  for (int s = ns.slot_ptr(n); s < ns.slot_ptr(n + 1); ++s) {
+    const int k = ns.slot_idx(s);
+    fx += double(fxs(k));
+    fy += double(fys(k));
+  }
+}
+
+// One free component: damped update; returns v(n+½) and adds the damping dissipation.
+template <bool Damped>
+KOKKOS_INLINE_FUNCTION double free_component(double v0, double f, double dt_over_m, double dt,
+                                             double alpha, double& diss) {
+  if (!Damped) return v0 + dt_over_m * f;
+  const double fd = -alpha * km::abs(f) * km::sign(v0);
+  const double v1 = v0 + dt_over_m * (f + fd);
+  diss -= fd * 0.5 * (v0 + v1) * dt;
+  return v1;
+}
+
+// At sampling steps: the kinetic energies on both sides of x(n).
+KOKKOS_INLINE_FUNCTION void store_ke(const NodeState& ns, int n, double m, double vx0, double vy0,
+                                     double vx1, double vy1) {
+  ns.ke(n) = 0.5 * m * (vx0 * vx1 + vy0 * vy1);
+  ns.ke_half(n) = 0.5 * m * (vx1 * vx1 + vy1 * vy1);
+}
+
+template <class Real, bool Damped, bool Sampled>
+struct FreeNodeUpdate {
+  NodeState ns;
+  View1<Real> fxs, fys;
+  double dt, alpha;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
+    const int n = ns.free_nodes(k);
+    double fx, fy;
+    gather_force(ns, fxs, fys, n, fx, fy);
+    const double m = ns.mass(n), dt_over_m = dt / m;
+    double diss = 0.0;
+    const double vx0 = ns.vx(n), vy0 = ns.vy(n);
+    const double vx1 = free_component<Damped>(vx0, fx, dt_over_m, dt, alpha, diss);
+    const double vy1 = free_component<Damped>(vy0, fy, dt_over_m, dt, alpha, diss);
+    if (Damped) ns.damp_diss(n) += diss;
+    if (Sampled) store_ke(ns, n, m, vx0, vy0, vx1, vy1);
+    ns.vx(n) = vx1;
+    ns.vy(n) = vy1;
+    ns.x(n) += dt * vx1;
+    ns.y(n) += dt * vy1;
+  }
+};
+
+// Held nodes: a held component follows its prescribed velocity (times the loading ramp
+// `scale`); the constraint force R = m Δv/dt − F does work R · v(n) dt on the body.
+template <class Real, bool Sampled>
+struct HeldNodeUpdate {
+  NodeState ns;
+  View1<Real> fxs, fys;
+  double dt, alpha, scale;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
+    const int n = ns.held_nodes(k);
+    const std::uint8_t mask = ns.held_mask(k);
+    double fx, fy;
+    gather_force(ns, fxs, fys, n, fx, fy);
+    const double m = ns.mass(n), dt_over_m = dt / m;
+    double diss = 0.0, work = 0.0;
+    const double vx0 = ns.vx(n), vy0 = ns.vy(n);
+    double vx1, vy1;
+    if (mask & 1u) {
+      vx1 = ns.held_vx(k) * scale;
+      work += (m * (vx1 - vx0) / dt - fx) * 0.5 * (vx0 + vx1) * dt;
+    } else {
+      vx1 = free_component<true>(vx0, fx, dt_over_m, dt, alpha, diss);
+    }
+    if (mask & 2u) {
+      vy1 = ns.held_vy(k) * scale;
+      work += (m * (vy1 - vy0) / dt - fy) * 0.5 * (vy0 + vy1) * dt;
+    } else {
+      vy1 = free_component<true>(vy0, fy, dt_over_m, dt, alpha, diss);
+    }
+    ns.work_ext(k) += work;
+    ns.damp_diss(n) += diss;
+    if (Sampled) store_ke(ns, n, m, vx0, vy0, vx1, vy1);
+    ns.vx(n) = vx1;
+    ns.vy(n) = vy1;
+    ns.x(n) += dt * vx1;
+    ns.y(n) += dt * vy1;
+  }
+};
+
+}  // namespace gbdvib

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One main for all test programs: Kokkos is initialised once per process.
+add_library(gbdvib_test_main STATIC kokkos_test_main.cpp)
+target_link_libraries(gbdvib_test_main PUBLIC gbdvib_core GTest::gtest)
+
+function(gbdvib_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE gbdvib_test_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "OMP_PROC_BIND=spread;OMP_PLACES=threads")
+endfunction()
+
+gbdvib_test(test_case_file)
+gbdvib_test(test_mesh)
+gbdvib_test(test_forces)
+gbdvib_test(test_rupture)
+gbdvib_test(test_dynamics)
+gbdvib_test(test_lab_tests)
+
+# The command line end to end: exit codes and messages (tests/cli_tests.sh).
+add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
+  ${CMAKE_SOURCE_DIR})

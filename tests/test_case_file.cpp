@@ -1,0 +1,389 @@
+// The case-file reader: one test per kind of bad input (each must give exactly one error line
+// that names the file or --set, the key, the value and what is allowed), then the good paths.
+#include "host/case_file.hpp"
+
+#include <gtest/gtest.h>
+#include <toml++/toml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using gbdvib::CaseError;
+using gbdvib::CaseSpec;
+using gbdvib::parse_case;
+
+namespace {
+
+const std::string kFile = "cases/x.toml";
+
+// A fresh folder for the mesh files the tests write, made once per test program and removed
+// at its exit.
+const fs::path& temp_dir() {
+  struct Dir {
+    fs::path path;
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Dir dir{[] {
+    std::string tmpl = (fs::temp_directory_path() / "gbdvib_case_file_XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    return fs::path(tmpl);
+  }()};
+  return dir.path;
+}
+
+CaseSpec parse(const std::string& text, const std::vector<std::string>& sets = {}) {
+  return parse_case(text, kFile, sets, temp_dir().string());
+}
+
+// The error lines of a case that must fail.
+std::vector<std::string> errors_of(const std::string& text, const std::vector<std::string>& sets) {
+  try {
+    parse(text, sets);
+  } catch (const CaseError& e) {
+    return e.lines;
+  }
+  ADD_FAILURE() << "no CaseError for:\n" << text;
+  return {};
+}
+
+// The case fails with exactly one line, and that line holds every one of `parts`.
+void expect_one(const std::string& text, const std::vector<std::string>& parts,
+                const std::vector<std::string>& sets = {}) {
+  const auto lines = errors_of(text, sets);
+  ASSERT_EQ(lines.size(), 1u) << ::testing::PrintToString(lines);
+  for (const auto& p : parts)
+    EXPECT_NE(lines[0].find(p), std::string::npos) << "'" << p << "' not in: " << lines[0];
+}
+
+}  // namespace
+
+// ---- shape and type ----
+
+TEST(CaseFileBad, UnknownSection) {
+  expect_one("[geometri]\nheight_mm = 1\n",
+             {kFile + ": geometri: unknown section", "case, geometry, mesh, material"});
+}
+TEST(CaseFileBad, UnknownKey) {
+  expect_one("[mesh]\nelemnt = \"quad\"\n",
+             {kFile + ": mesh.elemnt: unknown key; allowed in [mesh]: size_mm, element, file, "
+                      "file_unit_m"});
+}
+TEST(CaseFileBad, SectionNotATable) {
+  expect_one("mesh = 3\n", {kFile + ": mesh = 3: must be a table"});
+}
+TEST(CaseFileBad, StringForNumber) {
+  expect_one("[geometry]\nheight_mm = \"abc\"\n",
+             {kFile + ": geometry.height_mm = \"abc\": must be a number (mm)"});
+}
+TEST(CaseFileBad, NumberForString) {
+  expect_one("[material]\nname = 5\n", {kFile + ": material.name = 5: must be a string"});
+}
+TEST(CaseFileBad, FloatForIntegerSteps) {
+  expect_one("[stop]\nsteps = 1.5\n", {kFile + ": stop.steps = 1.5: must be an integer >= 1"});
+}
+TEST(CaseFileBad, NonBoolProgress) {
+  expect_one("[output]\nprogress = \"yes\"\n",
+             {kFile + ": output.progress = \"yes\": must be true or false"});
+}
+TEST(CaseFileBad, NonFiniteNumber) {
+  expect_one("[geometry]\nheight_mm = inf\n", {kFile + ": geometry.height_mm = inf: must be > 0"});
+}
+TEST(CaseFileBad, BadCaseName) {
+  expect_one("[case]\nname = \"a b\"\n", {kFile + ": case.name = \"a b\": must match [A-Za-z0-9_.-]+"});
+}
+
+// ---- out of range: the value as written (1e-3 stays 1e-3) and the allowed range ----
+
+TEST(CaseFileBad, EZero) {
+  expect_one("[material]\nE_GPa = 0\n", {kFile + ": material.E_GPa = 0: must be > 0 (GPa)"});
+}
+TEST(CaseFileBad, MuHalf) {
+  expect_one("[material]\nmu = 0.5\n", {kFile + ": material.mu = 0.5: must be in (-1, 0.5)"});
+}
+TEST(CaseFileBad, MuMinusOne) {
+  expect_one("[material]\nmu = -1\n", {kFile + ": material.mu = -1: must be in (-1, 0.5)"});
+}
+TEST(CaseFileBad, MuPointSeven) {
+  expect_one("[material]\nmu = 0.7\n", {kFile + ": material.mu = 0.7: must be in (-1, 0.5)"});
+}
+TEST(CaseFileBad, DensityZero) {
+  expect_one("[material]\ndensity_kg_m3 = 0.0\n",
+             {kFile + ": material.density_kg_m3 = 0.0: must be > 0 (kg/m^3)"});
+}
+TEST(CaseFileBad, EpsRZero) {
+  expect_one("[material]\neps_r = 0\n", {kFile + ": material.eps_r = 0: must be in (0, 1)"});
+}
+TEST(CaseFileBad, EpsThetaNegative) {
+  expect_one("[material]\neps_theta = -1e-3\n",
+             {kFile + ": material.eps_theta = -1e-3: must be in (0, 1) (rad)"});
+}
+TEST(CaseFileBad, SizeZero) {
+  expect_one("[mesh]\nsize_mm = 0\n", {kFile + ": mesh.size_mm = 0: must be > 0 (mm)"});
+}
+TEST(CaseFileBad, SizeTooLarge) {
+  expect_one("[mesh]\nsize_mm = 13\n",
+             {kFile + ": mesh.size_mm = 13: must be > 0 and <= min(height_mm, thickness_mm)/4 = 12.5"});
+}
+TEST(CaseFileBad, DefaultSizeTooLargeForSmallSpecimen) {
+  expect_one("[geometry]\nheight_mm = 4\n",
+             {kFile + ": mesh.size_mm = 2.0 (the default): must be > 0 and <= ", "= 1 (mm)"});
+}
+TEST(CaseFileBad, HeightZero) {
+  expect_one("[geometry]\nheight_mm = 0\n", {kFile + ": geometry.height_mm = 0: must be > 0 (mm)"});
+}
+TEST(CaseFileBad, ThicknessNegative) {
+  expect_one("[geometry]\nthickness_mm = -50\n",
+             {kFile + ": geometry.thickness_mm = -50: must be > 0 (mm)"});
+}
+TEST(CaseFileBad, DampingOne) {
+  expect_one("[loading]\ndamping = 1\n", {kFile + ": loading.damping = 1: must be in [0, 1)"});
+}
+TEST(CaseFileBad, DampingNegative) {
+  expect_one("[loading]\ndamping = -0.1\n", {kFile + ": loading.damping = -0.1: must be in [0, 1)"});
+}
+TEST(CaseFileBad, SafetyFactorZero) {
+  expect_one("[solver]\nsafety_factor = 0\n",
+             {kFile + ": solver.safety_factor = 0: must be in (0, 2]"});
+}
+TEST(CaseFileBad, SafetyFactorAboveTwo) {
+  expect_one("[solver]\nsafety_factor = 2.5\n",
+             {kFile + ": solver.safety_factor = 2.5: must be in (0, 2]"});
+}
+TEST(CaseFileBad, DtNegative) {
+  expect_one("[solver]\ndt_s = -1e-9\n", {kFile + ": solver.dt_s = -1e-9: must be >= 0 (s"});
+}
+TEST(CaseFileBad, SampleEveryZero) {
+  expect_one("[output]\nsample_every = 0\n",
+             {kFile + ": output.sample_every = 0: must be an integer >= 1"});
+}
+TEST(CaseFileBad, PlatenVelocityZero) {
+  expect_one("[loading]\nplaten_velocity_m_s = 0\n",
+             {kFile + ": loading.platen_velocity_m_s = 0: must be in (0, 10] (m/s)"});
+}
+TEST(CaseFileBad, PostPeakFractionOne) {
+  expect_one("[stop]\npost_peak_fraction = 1\n",
+             {kFile + ": stop.post_peak_fraction = 1: must be in [0, 1)"});
+}
+TEST(CaseFileBad, StrainZero) {
+  expect_one("[stop]\nstrain = 0\n", {kFile + ": stop.strain = 0: must be in (0, 1)"});
+}
+TEST(CaseFileBad, StepsZero) {
+  expect_one("[stop]\nsteps = 0\n", {kFile + ": stop.steps = 0: must be an integer >= 1"});
+}
+
+// ---- enumerations ----
+
+TEST(CaseFileBad, TestKind) {
+  expect_one("[loading]\ntest = \"shear\"\n",
+             {kFile + ": loading.test = \"shear\": must be one of \"uniaxial_compression\", "
+                      "\"direct_tension\""});
+}
+TEST(CaseFileBad, Element) {
+  expect_one("[mesh]\nelement = \"hexagon\"\n",
+             {kFile + ": mesh.element = \"hexagon\": must be one of \"triangle\", \"quad\""});
+}
+TEST(CaseFileBad, Platens) {
+  expect_one("[loading]\nplatens = \"sticky\"\n",
+             {kFile + ": loading.platens = \"sticky\": must be one of \"rough\", \"smooth\""});
+}
+TEST(CaseFileBad, Precision) {
+  expect_one("[solver]\nprecision = \"half\"\n",
+             {kFile + ": solver.precision = \"half\": must be one of \"double\", \"float\""});
+}
+
+// ---- files ----
+
+TEST(CaseFileBad, MissingMeshFile) {
+  expect_one("[mesh]\nfile = \"nope.msh\"\n",
+             {kFile + ": mesh.file = \"nope.msh\": must be an existing gmsh .msh file",
+              "not found: " + (temp_dir() / "nope.msh").string()});
+}
+TEST(CaseFileBad, TomlSyntaxError) {
+  expect_one("[mesh]\nsize_mm = = 2\n", {kFile + ":2:", ": TOML syntax error: "});
+}
+TEST(CaseFileBad, UnreadableCaseFile) {
+  const std::string path = (temp_dir() / "no_such_case.toml").string();
+  try {
+    gbdvib::load_case(path);
+    FAIL() << "no CaseError";
+  } catch (const CaseError& e) {
+    ASSERT_EQ(e.lines.size(), 1u) << e.what();
+    EXPECT_EQ(e.lines[0], path + ": cannot read the case file: No such file or directory");
+  }
+}
+
+// ---- --set ----
+
+TEST(CaseFileBad, MalformedSetNoEquals) {
+  expect_one("", {"--set mesh.size_mm: malformed override; expected section.key=value"},
+             {"mesh.size_mm"});
+}
+TEST(CaseFileBad, MalformedSetNoSection) {
+  expect_one("", {"--set size_mm=0.25: malformed override"}, {"size_mm=0.25"});
+}
+TEST(CaseFileBad, SetUnknownKey) {
+  expect_one("", {"--set mesh.elemnt=quad: mesh.elemnt: unknown key; allowed in [mesh]: size_mm"},
+             {"mesh.elemnt=quad"});
+}
+TEST(CaseFileBad, SetUnknownSection) {
+  expect_one("", {"--set meshes.size_mm=1: meshes: unknown section; allowed sections: case"},
+             {"meshes.size_mm=1"});
+}
+TEST(CaseFileBad, SetBadValue) {
+  expect_one("[material]\nmu = 0.2\n",
+             {"--set material.mu=0.7: material.mu = 0.7: must be in (-1, 0.5)"},
+             {"material.mu=0.7"});
+}
+
+// ---- good paths ----
+
+TEST(CaseFile, SeveralProblemsGiveOneLineEach) {
+  const auto lines = errors_of(
+      "[mesh]\nelemnt = \"quad\"\n[material]\nmu = 0.7\n[stop]\nsteps = 0\n[output]\n"
+      "progress = \"yes\"\n",
+      {"solver.safety_factor=3", "oops"});
+  ASSERT_EQ(lines.size(), 6u) << ::testing::PrintToString(lines);
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  for (const char* p : {"mesh.elemnt: unknown key", "material.mu = 0.7", "stop.steps = 0",
+                        "output.progress = \"yes\"", "--set solver.safety_factor=3: solver",
+                        "--set oops: malformed"})
+    EXPECT_NE(all.find(p), std::string::npos) << p;
+}
+
+TEST(CaseFile, DefaultsAreTheCaseSpecDefaultsInSI) {
+  const CaseSpec c = parse("");
+  const CaseSpec d;
+  EXPECT_EQ(c.source_file, kFile);
+  EXPECT_EQ(c.name, "x");  // the file's stem
+  EXPECT_DOUBLE_EQ(c.height, d.height);
+  EXPECT_DOUBLE_EQ(c.thickness, d.thickness);
+  EXPECT_DOUBLE_EQ(c.mesh_size, d.mesh_size);
+  EXPECT_EQ(c.shape, d.shape);
+  EXPECT_EQ(c.mesh_file, "");
+  EXPECT_DOUBLE_EQ(c.mesh_file_unit, d.mesh_file_unit);
+  EXPECT_EQ(c.material.name, d.material.name);
+  EXPECT_DOUBLE_EQ(c.material.E, d.material.E);
+  EXPECT_DOUBLE_EQ(c.material.mu, d.material.mu);
+  EXPECT_DOUBLE_EQ(c.material.rho, d.material.rho);
+  EXPECT_DOUBLE_EQ(c.material.eps_r, d.material.eps_r);
+  EXPECT_DOUBLE_EQ(c.material.eps_theta, d.material.eps_theta);
+  EXPECT_EQ(c.test, d.test);
+  EXPECT_DOUBLE_EQ(c.platen_velocity, d.platen_velocity);
+  EXPECT_DOUBLE_EQ(c.ramp_time, d.ramp_time);
+  EXPECT_EQ(c.platens, d.platens);
+  EXPECT_DOUBLE_EQ(c.damping, d.damping);
+  EXPECT_DOUBLE_EQ(c.stop_post_peak_fraction, d.stop_post_peak_fraction);
+  EXPECT_DOUBLE_EQ(c.stop_strain, d.stop_strain);
+  EXPECT_DOUBLE_EQ(c.stop_time, d.stop_time);
+  EXPECT_EQ(c.stop_steps, d.stop_steps);
+  EXPECT_DOUBLE_EQ(c.safety_factor, d.safety_factor);
+  EXPECT_DOUBLE_EQ(c.dt, d.dt);
+  EXPECT_EQ(c.precision, d.precision);
+  EXPECT_EQ(c.sample_every, d.sample_every);
+  EXPECT_EQ(c.progress, d.progress);
+}
+
+TEST(CaseFile, ResolvedHasEveryKey) {
+  const CaseSpec c = parse("");
+  const toml::table t = toml::parse(c.resolved_toml);
+  std::size_t n = 0;
+  for (auto&& [section, keys] : t) n += keys.as_table()->size();
+  EXPECT_EQ(n, 27u) << c.resolved_toml;
+  EXPECT_EQ(t["mesh"]["size_mm"].value<double>(), 2.0);
+  EXPECT_EQ(t["stop"]["steps"].value<long long>(), 100000000);
+  EXPECT_NE(c.resolved_json.find("\"E_GPa\": 8.45"), std::string::npos) << c.resolved_json;
+  EXPECT_NE(c.resolved_json.find("\"progress\": true"), std::string::npos) << c.resolved_json;
+}
+
+TEST(CaseFile, UnitConversion) {
+  const CaseSpec c = parse("[mesh]\nsize_mm = 0.25\n[material]\nE_GPa = 8.45\n[geometry]\n"
+                           "height_mm = 100\nthickness_mm = 50\n");  // integers where floats go
+  EXPECT_DOUBLE_EQ(c.mesh_size, 2.5e-4);
+  EXPECT_DOUBLE_EQ(c.material.E, 8.45e9);
+  EXPECT_DOUBLE_EQ(c.height, 0.1);
+  EXPECT_DOUBLE_EQ(c.thickness, 0.05);
+}
+
+TEST(CaseFile, OverridesWinOverTheFile) {
+  const CaseSpec c = parse("[mesh]\nsize_mm = 2.0\n[loading]\ntest = \"uniaxial_compression\"\n",
+                           {"mesh.size_mm=0.25", "loading.test=direct_tension",
+                            "solver.precision = \"float\"", "output.progress=false",
+                            "case.name=run-2"});
+  EXPECT_DOUBLE_EQ(c.mesh_size, 2.5e-4);
+  EXPECT_EQ(c.test, gbdvib::TestKind::direct_tension);
+  EXPECT_EQ(c.precision, gbdvib::Precision::f32);
+  EXPECT_FALSE(c.progress);
+  EXPECT_EQ(c.name, "run-2");
+  EXPECT_NE(c.resolved_toml.find("size_mm = 0.25\n"), std::string::npos) << c.resolved_toml;
+}
+
+static void expect_same(const CaseSpec& a, const CaseSpec& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.thickness, b.thickness);
+  EXPECT_EQ(a.mesh_size, b.mesh_size);
+  EXPECT_EQ(a.shape, b.shape);
+  EXPECT_EQ(a.mesh_file, b.mesh_file);
+  EXPECT_EQ(a.mesh_file_unit, b.mesh_file_unit);
+  EXPECT_EQ(a.material.name, b.material.name);
+  EXPECT_EQ(a.material.E, b.material.E);
+  EXPECT_EQ(a.material.mu, b.material.mu);
+  EXPECT_EQ(a.material.rho, b.material.rho);
+  EXPECT_EQ(a.material.eps_r, b.material.eps_r);
+  EXPECT_EQ(a.material.eps_theta, b.material.eps_theta);
+  EXPECT_EQ(a.test, b.test);
+  EXPECT_EQ(a.platen_velocity, b.platen_velocity);
+  EXPECT_EQ(a.ramp_time, b.ramp_time);
+  EXPECT_EQ(a.platens, b.platens);
+  EXPECT_EQ(a.damping, b.damping);
+  EXPECT_EQ(a.stop_post_peak_fraction, b.stop_post_peak_fraction);
+  EXPECT_EQ(a.stop_strain, b.stop_strain);
+  EXPECT_EQ(a.stop_time, b.stop_time);
+  EXPECT_EQ(a.stop_steps, b.stop_steps);
+  EXPECT_EQ(a.safety_factor, b.safety_factor);
+  EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.precision, b.precision);
+  EXPECT_EQ(a.sample_every, b.sample_every);
+  EXPECT_EQ(a.progress, b.progress);
+  EXPECT_EQ(a.resolved_toml, b.resolved_toml);
+  EXPECT_EQ(a.resolved_json, b.resolved_json);
+}
+
+TEST(CaseFile, ResolvedTomlRoundTrips) {
+  std::ofstream(temp_dir() / "quads.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  const CaseSpec a = parse(
+      "[case]\nname = \"rt\"\n[geometry]\nheight_mm = 80\nthickness_mm = 40.5\n"
+      "[mesh]\nsize_mm = 0.3\nelement = \"quad\"\nfile = \"quads.msh\"\nfile_unit_m = 1\n"
+      "[material]\nname = \"biotite \\\"dark\\\"\"\nE_GPa = 1e-1\nmu = 0.3\neps_theta = 0.1\n"
+      "[loading]\ntest = \"direct_tension\"\nplatens = \"smooth\"\nramp_time_s = 1e-4\n"
+      "[stop]\nsteps = 12345\n[solver]\ndt_s = 3.3e-9\nprecision = \"float\"\n"
+      "[output]\nprogress = false\nsample_every = 7\n");
+  EXPECT_EQ(a.mesh_file, (temp_dir() / "quads.msh").string());
+  EXPECT_NO_THROW((void)toml::parse(a.resolved_toml)) << a.resolved_toml;
+  // Read back from another folder: the mesh path was resolved to an absolute one.
+  expect_same(a, parse_case(a.resolved_toml, kFile, {}, "/"));
+}
+
+TEST(CaseFile, ShippedCasesLoad) {
+  const std::string dir = std::string(GBDVIB_SOURCE_DIR) + "/cases/";
+  const CaseSpec u = gbdvib::load_case(dir + "ucs_homogeneous.toml");
+  EXPECT_EQ(u.name, "ucs_homogeneous");
+  EXPECT_EQ(u.test, gbdvib::TestKind::uniaxial_compression);
+  EXPECT_DOUBLE_EQ(u.stop_post_peak_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(u.stop_strain, 0.02);
+  EXPECT_DOUBLE_EQ(u.mesh_size, 2e-3);
+  const CaseSpec t = gbdvib::load_case(dir + "tension_homogeneous.toml");
+  EXPECT_EQ(t.name, "tension_homogeneous");
+  EXPECT_EQ(t.test, gbdvib::TestKind::direct_tension);
+  EXPECT_DOUBLE_EQ(t.stop_post_peak_fraction, 0.3);
+  EXPECT_DOUBLE_EQ(t.stop_strain, 0.005);
+  // The paper's resolution, as the case file's comment says.
+  EXPECT_DOUBLE_EQ(gbdvib::load_case(dir + "ucs_homogeneous.toml", {"mesh.size_mm=0.25"}).mesh_size,
+                   2.5e-4);
+}
