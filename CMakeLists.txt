@@ -11,6 +11,9 @@ endif()
 
 option(GBDVIB_TESTS "Build the tests" ON)
 option(GBDVIB_BENCH "Build the benchmarks" ON)
+# The program is built where it runs (scripts/setup): tune for this processor. The cell kernel
+# is arithmetic-bound; FMA and AVX2 give it about a quarter more throughput on the dev machines.
+option(GBDVIB_NATIVE "Compile for the building machine's processor (-march=native)" ON)
 
 find_package(Kokkos 3.4 REQUIRED)
 # A Serial-only Kokkos (Debian's own) would build a silently slow program: refuse it.
@@ -27,6 +30,9 @@ find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(GBDVIB_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 add_library(gbdvib_core
   host/case_file.cpp

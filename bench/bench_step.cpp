@@ -1,2 +1,169 @@
-// placeholder-free minimal build target, replaced below
-int main() { return 0; }
+// Throughput of the full time step (cell kernel + node kernels) on the paper's SFUT specimen,
+// 150 × 60 mm at 0.25 mm (about 333k triangles), for 1 and 2 threads and double/float, printed
+// as cell-steps/s with ratios against the 1-thread double run, beside the machine's measured
+// memory bandwidth (a triad). Kokkos fixes its thread count at start, so the parent process
+// runs one child per thread count and gathers their lines into one table.
+//
+//   bench_step [--size-mm 0.25] [--steps 400] [--threads 1,2] [--shape triangle|quad] [--mu 0.2]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Kokkos_Core.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "host/model.hpp"
+#include "host/protocol.hpp"
+#include "host/stable_dt.hpp"
+#include "kernels/engine.hpp"
+
+using namespace gbdvib;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Args {
+  double size_mm = 0.25;
+  int steps = 400;
+  std::string threads = "1,2";
+  CellShape shape = CellShape::triangle;
+  double mu = 0.2;  // 0.25 makes every λ zero: the angle kernel is skipped
+};
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// STREAM-like triad a = b + s·c on 3 × 256 MiB: the bandwidth a memory-bound kernel can reach.
+double triad_gb_s() {
+  const int n = 32 * 1024 * 1024;
+  Kokkos::View<double*> a("a", n), b("b", n), c("c", n);
+  Kokkos::deep_copy(b, 1.0);
+  Kokkos::deep_copy(c, 2.0);
+  double best = 1e30;
+  for (int r = 0; r < 5; ++r) {
+    const auto t0 = Clock::now();
+    Kokkos::parallel_for("triad", n, KOKKOS_LAMBDA(const int i) { a(i) = b(i) + 0.5 * c(i); });
+    Kokkos::fence();
+    best = std::min(best, since(t0));
+  }
+  return 3.0 * 8.0 * n / best * 1e-9;
+}
+
+int child(const Args& args) {
+  Kokkos::ScopeGuard guard;
+  const int threads = Kokkos::DefaultExecutionSpace().concurrency();
+  const Mesh mesh = mesh_rectangle(0.060, 0.150, args.size_mm * 1e-3, args.shape);
+  Material feldspar;  // the paper's feldspar: λ > 0, so the angle kernel runs
+  feldspar.mu = args.mu;
+  const HostModel model = build_model(mesh, {feldspar}, std::vector<std::uint8_t>(mesh.num_cells(), 0));
+  CaseSpec cs;
+  cs.platens = Platens::rough;
+  const Constraints bc = make_platens(mesh, cs);
+  const double bw = triad_gb_s();
+  for (Precision p : {Precision::f64, Precision::f32}) {
+    EngineOptions o;
+    o.dt = stable_dt(model, 0.9);
+    o.damping = 0.7;
+    o.precision = p;
+    auto e = make_engine(model, bc, o);
+    for (int s = 0; s < 20; ++s) {  // warm-up: first touch, caches
+      e->compute_forces();
+      e->advance(1.0);
+    }
+    Kokkos::fence();
+    double t_cell = 0, t_node = 0;
+    const auto t0 = Clock::now();
+    for (int s = 0; s < args.steps; ++s) {
+      const auto a = Clock::now();
+      e->compute_forces();
+      Kokkos::fence();
+      const auto b = Clock::now();
+      e->advance(1.0);
+      Kokkos::fence();
+      t_cell += std::chrono::duration<double>(b - a).count();
+      t_node += since(b);
+    }
+    const double wall = since(t0);
+    std::printf("RESULT %d %s %zu %zu %d %.6f %.6f %.6f %.3f\n", threads, p == Precision::f64 ? "double" : "float",
+                model.num_cells(), model.num_nodes(), args.steps, wall, t_cell, t_node, bw);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  bool is_child = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) { std::fprintf(stderr, "bench_step: %s needs a value\n", a.c_str()); std::exit(2); }
+      return argv[++i];
+    };
+    if (a == "--size-mm") args.size_mm = std::atof(next().c_str());
+    else if (a == "--steps") args.steps = std::atoi(next().c_str());
+    else if (a == "--threads") args.threads = next();
+    else if (a == "--shape") args.shape = next() == "quad" ? CellShape::quad : CellShape::triangle;
+    else if (a == "--mu") args.mu = std::atof(next().c_str());
+    else if (a == "--child") is_child = true;
+    else { std::fprintf(stderr, "bench_step: unknown option %s\n", a.c_str()); return 2; }
+  }
+  if (args.size_mm <= 0 || args.steps <= 0) { std::fprintf(stderr, "bench_step: --size-mm and --steps must be > 0\n"); return 2; }
+  if (is_child) return child(args);
+
+  std::printf("bench_step: full time step on the SFUT specimen 150 x 60 mm at %.3g mm (%s, mu %.3g%s), %d timed steps\n",
+              args.size_mm, args.shape == CellShape::quad ? "quads" : "triangles", args.mu,
+              args.mu == 0.25 ? ": no angle kernel" : "", args.steps);
+  struct Row { int threads; std::string prec; double cells, nodes, steps, wall, t_cell, t_node, bw; };
+  std::vector<Row> rows;
+  std::stringstream list(args.threads);
+  for (std::string tok; std::getline(list, tok, ',');) {
+    const int n = std::atoi(tok.c_str());
+    if (n <= 0) continue;
+    std::string cmd = "OMP_NUM_THREADS=" + std::to_string(n) +
+                      " OMP_PROC_BIND=spread OMP_PLACES=threads '" + std::string(argv[0]) + "' --child --size-mm " +
+                      std::to_string(args.size_mm) + " --steps " + std::to_string(args.steps) +
+                      (args.shape == CellShape::quad ? " --shape quad" : "") + " --mu " + std::to_string(args.mu);
+    std::FILE* p = popen(cmd.c_str(), "r");
+    if (!p) { std::perror("popen"); return 1; }
+    char line[512];
+    while (std::fgets(line, sizeof line, p)) {
+      Row r;
+      char prec[16];
+      if (std::sscanf(line, "RESULT %d %15s %lf %lf %lf %lf %lf %lf %lf", &r.threads, prec, &r.cells, &r.nodes,
+                      &r.steps, &r.wall, &r.t_cell, &r.t_node, &r.bw) == 9) {
+        r.prec = prec;
+        rows.push_back(r);
+      }
+    }
+    if (pclose(p) != 0) { std::fprintf(stderr, "bench_step: the %d-thread child failed\n", n); return 1; }
+  }
+  if (rows.empty()) return 1;
+  const double base = rows[0].cells * rows[0].steps / rows[0].wall;
+  // Bytes moved per cell-step, double, triangles (each array element counted once per step;
+  // node data shared by ~2 cells per node): the cell kernel reads 3 node ids, 3 (l0, A),
+  // 3 (θ0, λ), materials and the rupture mask, and writes 3 force slots; the node kernel reads
+  // the slots and the CSR, and reads/writes x, v and the damping account.
+  std::printf("cells %.0f, nodes %.0f; triad bandwidth %.1f GB/s (%d thread%s)\n", rows[0].cells, rows[0].nodes,
+              rows[0].bw, rows[0].threads, rows[0].threads > 1 ? "s" : "");
+  std::printf("%-8s %-7s %14s %10s %12s %12s %9s %12s\n", "threads", "real", "cell-steps/s", "vs 1t dbl",
+              "cell kern s", "node kern s", "ns/cell", "GB/s eff.");
+  for (const Row& r : rows) {
+    const double cps = r.cells * r.steps / r.wall;
+    const int nper = args.shape == CellShape::quad ? 4 : 3, nb = nper * (nper - 1) / 2, na = nb * (nper - 2);
+    const double rb = r.prec == "double" ? 8 : 4;
+    const double bytes_cell = 4 * nper + 2 * rb * nb + 2 * rb * na + nb + na + 4 + 2 * 2 * rb * nper;
+    const double bytes_node = 4 + 8 + 4 * 2 + 4 * 6 + 32 + 32 + 16;  // ids, mass, CSR, slot ids, x, v, damping
+    const double bytes = bytes_cell + bytes_node * r.nodes / r.cells;
+    std::printf("%-8d %-7s %14.4g %10.3f %12.4f %12.4f %9.2f %12.2f\n", r.threads, r.prec.c_str(), cps, cps / base,
+                r.t_cell, r.t_node, 1e9 / cps, bytes * cps * 1e-9);
+  }
+  std::printf("(GB/s eff.: estimated bytes per cell-step x cell-steps/s, to compare with the triad)\n");
+  return 0;
+}

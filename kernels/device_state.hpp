@@ -20,8 +20,9 @@ struct CellBlock {
   int slot_offset = 0;
   View1<int> nodes;               // ncell·N
   View1<Real> l0, A;              // ncell·NB
+  View1<Real> e0x, e0y;           // ncell·NB: the bond's reference direction (unit)
   View1<std::uint8_t> bond_mat;   // ncell·NB
-  View1<Real> theta0, lambda;     // ncell·NA
+  View1<Real> lambda;             // ncell·NA
   View1<std::uint8_t> angle_mat;  // ncell·NA
   // Rupture state per cell: bit b (< NB) = bond b ruptured by ε_r; bit NB+a = angle a
   // ruptured by ε_θ. An angle whose bond ruptured is inactive without its own bit set.

@@ -37,7 +37,7 @@ View1<T> clone(const View1<T>& v, const char* label) {
 }
 
 template <class Real>
-CellBlock<Real> upload_block(const CellBlockHost& h) {
+CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
   CellBlock<Real> b;
   b.N = h.N;
   b.ncell = int(h.ncell);
@@ -45,8 +45,18 @@ CellBlock<Real> upload_block(const CellBlockHost& h) {
   b.nodes = upload<int>("cell_nodes", h.nodes);
   b.l0 = upload<Real>("bond_l0", h.l0);
   b.A = upload<Real>("bond_A", h.A);
+  const int nb = h.bonds_per_cell();
+  std::vector<double> ex(h.l0.size()), ey(h.l0.size());
+  for (std::size_t k = 0; k < h.l0.size(); ++k) {
+    const int c = int(k / nb), bl = int(k % nb);
+    const int i = h.nodes[c * h.N + (h.N == 3 ? CellTopology<3>::bi(bl) : CellTopology<4>::bi(bl))];
+    const int j = h.nodes[c * h.N + (h.N == 3 ? CellTopology<3>::bj(bl) : CellTopology<4>::bj(bl))];
+    ex[k] = (m.x[j] - m.x[i]) / h.l0[k];
+    ey[k] = (m.y[j] - m.y[i]) / h.l0[k];
+  }
+  b.e0x = upload<Real>("bond_e0x", ex);
+  b.e0y = upload<Real>("bond_e0y", ey);
   b.bond_mat = upload<std::uint8_t>("bond_mat", h.bond_mat);
-  b.theta0 = upload<Real>("angle_theta0", h.theta0);
   b.lambda = upload<Real>("angle_lambda", h.lambda);
   b.angle_mat = upload<std::uint8_t>("angle_mat", h.angle_mat);
   b.broken = View1<std::uint32_t>("cell_broken", h.ncell);
@@ -62,8 +72,8 @@ class KokkosEngine final : public Engine {
       : opt_(opt), angles_(!opt.skip_angles || m.any_angle_stiffness()) {
     if (m.num_nodes() > std::size_t(1) << 30 || m.num_slots() > std::size_t(1) << 30)
       throw std::runtime_error("model too large for 32-bit indices");
-    tri_ = upload_block<Real>(m.tri);
-    quad_ = upload_block<Real>(m.quad);
+    tri_ = upload_block<Real>(m.tri, m);
+    quad_ = upload_block<Real>(m.quad, m);
     std::vector<double> er, et;
     for (const auto& mat : m.materials) {
       er.push_back(mat.eps_r);
