@@ -26,6 +26,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CGAL REQUIRED)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
@@ -36,6 +37,11 @@ endif()
 
 add_library(gbdvib_core
   host/case_file.cpp
+  host/case_include.cpp
+  host/case_keys.cpp
+  host/grains.cpp
+  host/grain_stats.cpp
+  host/grain_model.cpp
   host/mesh.cpp
   host/mesh_order.cpp
   host/model_build.cpp
@@ -49,7 +55,7 @@ add_library(gbdvib_core
 )
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus
+target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL
   ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
 target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -1,23 +1,17 @@
-// The case-file reader (see case_file.hpp). The schema is written twice, kept in step: kSchema
-// lists the keys allowed (for unknown-key errors and --set), and resolve() reads each key with
-// its type, default and range; resolve() checks that it read exactly kSchema's keys, in order.
+// The case-file reader (see case_file.hpp): text helpers, --set overrides, the typed Reader,
+// the resolved output and the API. The schema and what each key means are in case_keys.cpp,
+// includes in case_include.cpp; case_reader.hpp says how the parts fit.
 #include "case_file.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
-#include <map>
-#include <optional>
 #include <sstream>
-#include <system_error>
-#include <variant>
 
-#include <toml++/toml.h>
+#include "case_reader.hpp"
 
 namespace gbdvib {
 
@@ -29,55 +23,9 @@ CaseError::CaseError(std::vector<std::string> l)
       }()),
       lines(std::move(l)) {}
 
-namespace {
+namespace case_detail {
 
-namespace fs = std::filesystem;
-
-struct Section {
-  const char* name;
-  std::vector<const char*> keys;
-};
-const std::vector<Section> kSchema = {
-    {"case", {"name"}},
-    {"geometry", {"height_mm", "thickness_mm"}},
-    {"mesh", {"size_mm", "element", "file", "file_unit_m"}},
-    {"material", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta"}},
-    {"loading", {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping"}},
-    {"stop", {"post_peak_fraction", "strain", "time_s", "steps"}},
-    {"solver", {"safety_factor", "dt_s", "precision"}},
-    {"output", {"sample_every", "progress"}},
-};
-
-std::string join(const std::vector<const char*>& names, const char* quote = "") {
-  std::string s;
-  for (const char* n : names) s += (s.empty() ? "" : ", ") + std::string(quote) + n + quote;
-  return s;
-}
-
-std::string section_names() {
-  std::vector<const char*> names;
-  for (const auto& s : kSchema) names.push_back(s.name);
-  return join(names);
-}
-
-const Section* find_section(std::string_view name) {
-  for (const auto& s : kSchema)
-    if (name == s.name) return &s;
-  return nullptr;
-}
-
-bool has_key(const Section& s, std::string_view key) {
-  return std::find(s.keys.begin(), s.keys.end(), key) != s.keys.end();
-}
-
-std::string unknown_section(const std::string& name) {
-  return name + ": unknown section; allowed sections: " + section_names();
-}
-
-std::string unknown_key(const Section& s, const std::string& key) {
-  return std::string(s.name) + "." + key + ": unknown key; allowed in [" + s.name + "]: " +
-         join(s.keys);
-}
+// ---- text ----
 
 // The shortest text that reads back to the same double (toml++'s printer may give 17 digits).
 std::string fmt_number(double x) {
@@ -109,8 +57,6 @@ std::string quote(std::string_view s) {
   return out + "\"";
 }
 
-using Value = std::variant<double, long long, bool, std::string>;
-
 // A value as TOML text; the same text is valid JSON (floats keep a '.', so they stay floats).
 std::string value_text(const Value& v) {
   if (auto d = std::get_if<double>(&v)) {
@@ -122,35 +68,12 @@ std::string value_text(const Value& v) {
   return quote(std::get<std::string>(v));
 }
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// An interval of allowed values; non-finite values (TOML's inf, nan) are never allowed.
-struct Range {
-  double lo, hi;
-  bool lo_open, hi_open;
-  bool contains(double x) const {
-    return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
-  }
-  std::string text() const {
-    if (hi == kInf) return (lo_open ? "> " : ">= ") + fmt_number(lo);
-    return std::string("in ") + (lo_open ? "(" : "[") + fmt_number(lo) + ", " + fmt_number(hi) +
-           (hi_open ? ")" : "]");
-  }
-};
-Range above(double lo) { return {lo, kInf, true, true}; }
-Range at_least(double lo) { return {lo, kInf, false, true}; }
-
-// Who gave a value (the file, or `--set ...`) and its text as given, for error lines.
-struct Site {
-  std::string where, written;
-};
-
-struct Entry {
-  std::string section, key;
-  Value value;  // resolved, in the case file's units
-  Site site;
-  bool ok = true;
-};
+// toml++'s own rendering of a node, where no text as written is at hand.
+static std::string rendered(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&](const auto& v) { os << v; });
+  return os.str();
+}
 
 // The text of a node as written in the file. toml++ regions are 1-based lines and columns
 // counted in code points, the end exclusive.
@@ -175,9 +98,7 @@ std::string written_text(std::string_view text, const toml::node& n) {
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
     if (!s.empty()) return std::string(s);
   }
-  std::ostringstream os;  // no usable region: toml++'s own rendering
-  n.visit([&](const auto& v) { os << v; });
-  return os.str();
+  return rendered(n);
 }
 
 std::string trim(std::string_view s) {
@@ -186,13 +107,25 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1));
 }
 
-struct Override {
-  std::string text, section, key, value_text;
-  toml::table value;  // the value, as the single key "v"
-};
+bool Range::contains(double x) const {
+  return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+}
+
+std::string Range::text() const {
+  if (hi == kInf) return (lo_open ? "> " : ">= ") + fmt_number(lo);
+  return std::string("in ") + (lo_open ? "(" : "[") + fmt_number(lo) + ", " + fmt_number(hi) +
+         (hi_open ? ")" : "]");
+}
+
+std::string Key::label() const {
+  return section + (index >= 0 ? "[" + std::to_string(index + 1) + "]" : "") + "." + key;
+}
+
+// ---- overrides ----
 
 // Splits each `section.key=value`; the value is TOML if it parses as one, else a bare string
 // (so `--set loading.test=direct_tension` needs no quotes). Malformed ones go to `errors`.
+// For an array section the key is `<name>.<key>` (the entry by its name), split in apply().
 std::vector<Override> parse_overrides(const std::vector<std::string>& texts,
                                       std::vector<std::string>& errors) {
   std::vector<Override> out;
@@ -219,314 +152,279 @@ std::vector<Override> parse_overrides(const std::vector<std::string>& texts,
   return out;
 }
 
-// Reads typed keys of the (overridden) document, one Entry each, and collects error lines.
-class Reader {
- public:
-  Reader(toml::table doc, std::string file, std::string_view text)
-      : doc_(std::move(doc)), file_(std::move(file)), text_(text) {}
+// ---- the Reader ----
 
-  std::vector<std::string> errors;
-  std::vector<Entry> entries;  // every key read, in reading order
+Reader::Reader(Document d, std::string file, std::string base_dir)
+    : d_(std::move(d)), file_(std::move(file)), base_dir_(std::move(base_dir)) {}
 
-  // Problems of shape: unknown sections and keys, sections that are not tables.
-  void check_structure() {
-    for (auto&& [k, node] : doc_) {
-      const std::string name(k.str());
-      const Section* s = find_section(name);
-      if (!s) {
-        errors.push_back(file_ + ": " + unknown_section(name));
-      } else if (const toml::table* t = node.as_table()) {
-        for (auto&& [key, value] : *t)
-          if (!has_key(*s, key.str())) errors.push_back(file_ + ": " + unknown_key(*s, std::string(key.str())));
-      } else {
-        errors.push_back(file_ + ": " + name + " = " + written_text(text_, node) +
-                         ": must be a table ([" + name + "])");
-      }
-    }
-  }
-
-  void apply(Override& o) {
-    const std::string where = "--set " + o.text;
-    const Section* s = find_section(o.section);
-    if (!s) return errors.push_back(where + ": " + unknown_section(o.section));
-    if (!has_key(*s, o.key)) return errors.push_back(where + ": " + unknown_key(*s, o.key));
-    toml::node* sec = doc_.get(o.section);
-    if (!sec) sec = &doc_.insert(o.section, toml::table{}).first->second;
-    toml::table* t = sec->as_table();
-    if (!t) return;  // the file's "must be a table" error stands
-    o.value.get("v")->visit([&](auto& v) { t->insert_or_assign(o.key, std::move(v)); });
-    overridden_[o.section + "." + o.key] = Site{where, o.value_text};
-  }
-
-  double number(const char* sec, const char* key, double def, Range range, const char* unit) {
-    const toml::node* n = begin(sec, key, def);
-    const std::string u = *unit ? std::string(" (") + unit + ")" : "";
-    double x = def;
-    if (n) {
-      if (auto i = n->as_integer()) {
-        x = static_cast<double>(i->get());
-      } else if (auto f = n->as_floating_point()) {
-        x = f->get();
-      } else {
-        fail("must be a number" + u);
-        return def;
-      }
-    }
-    if (!range.contains(x)) fail("must be " + range.text() + u);
-    entries.back().value = x;
-    return x;
-  }
-
-  long long integer(const char* sec, const char* key, long long def, long long min) {
-    const toml::node* n = begin(sec, key, def);
-    long long x = def;
-    if (n) {
-      if (auto i = n->as_integer()) x = i->get();
-      else x = min - 1;  // a float or other type: reported as the same problem
-    }
-    if (x < min) {
-      fail("must be an integer >= " + std::to_string(min));
-      return def;
-    }
-    entries.back().value = x;
-    return x;
-  }
-
-  bool boolean(const char* sec, const char* key, bool def) {
-    const toml::node* n = begin(sec, key, def);
-    if (!n) return def;
-    if (auto b = n->as_boolean()) return std::get<bool>(entries.back().value = b->get());
-    fail("must be true or false");
-    return def;
-  }
-
-  std::string string(const char* sec, const char* key, const std::string& def) {
-    const toml::node* n = begin(sec, key, def);
-    if (!n) return def;
-    if (auto s = n->as_string()) return std::get<std::string>(entries.back().value = s->get());
-    fail("must be a string");
-    return def;
-  }
-
-  // The index of the option given, or of the default.
-  std::size_t choice(const char* sec, const char* key, const std::vector<const char*>& options,
-                     std::size_t def) {
-    const toml::node* n = begin(sec, key, std::string(options[def]));
-    if (!n) return def;
-    if (auto s = n->as_string()) {
-      const auto it = std::find(options.begin(), options.end(), s->get());
-      if (it != options.end()) {
-        entries.back().value = s->get();
-        return static_cast<std::size_t>(it - options.begin());
-      }
-    }
-    fail("must be one of " + join(options, "\""));
-    return def;
-  }
-
-  // Reports a problem of the key read last, or of an earlier one (checks across keys).
-  void fail(const std::string& allowed) { fail(entries.back(), allowed); }
-  void fail(const char* sec, const char* key, const std::string& allowed) { fail(entry(sec, key), allowed); }
-  bool ok(const char* sec, const char* key) { return entry(sec, key).ok; }
-  void set(const char* sec, const char* key, Value v) { entry(sec, key).value = std::move(v); }
-
- private:
-  toml::table doc_;
-  std::string file_;
-  std::string_view text_;
-  std::map<std::string, Site> overridden_;  // "section.key" → the --set that gave it
-
-  // Starts the key's Entry (at the default) and returns its node, if given.
-  const toml::node* begin(const char* sec, const char* key, Value def) {
-    const toml::node* n = doc_[sec][key].node();
-    Site site{file_, value_text(def) + " (the default)"};
-    if (n) {
-      const auto o = overridden_.find(std::string(sec) + "." + key);
-      site = o != overridden_.end() ? o->second : Site{file_, written_text(text_, *n)};
-    }
-    entries.push_back({sec, key, std::move(def), std::move(site)});
-    return n;
-  }
-
-  Entry& entry(const char* sec, const char* key) {
-    for (auto& e : entries)
-      if (e.section == sec && e.key == key) return e;
-    throw std::logic_error(std::string("case_file: key not read yet: ") + sec + "." + key);
-  }
-
-  void fail(Entry& e, const std::string& allowed) {
-    if (!e.ok) return;  // one line per key
-    e.ok = false;
-    errors.push_back(e.site.where + ": " + e.section + "." + e.key + " = " + e.site.written + ": " +
-                     allowed);
-  }
-};
-
-// Names become output folders (out/<name>/): a plain set of characters, and not "." or "..".
-bool valid_name(const std::string& s) {
-  return !s.empty() && s != "." && s != ".." &&
-         std::all_of(s.begin(), s.end(), [](char c) {
-           return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-                  c == '_' || c == '.' || c == '-';
-         });
+const std::string& Reader::origin(const std::string& section) const {
+  const auto it = d_.origins.find(section);
+  return it != d_.origins.end() ? it->second : file_;
 }
 
-// mm → m by dividing by 1000, which is correctly rounded: 100 mm gives exactly the double 0.1.
-double mm(double x) { return x / 1000.0; }
-
-CaseSpec resolve(Reader& r, const std::string& source_name, const std::string& base_dir) {
-  CaseSpec c;
-  c.source_file = source_name;
-
-  c.name = r.string("case", "name", fs::path(source_name).stem().string());
-  if (!valid_name(c.name)) r.fail("must match [A-Za-z0-9_.-]+ (and not be . or ..)");
-
-  const double H = r.number("geometry", "height_mm", 100.0, above(0), "mm");
-  const double T = r.number("geometry", "thickness_mm", 50.0, above(0), "mm");
-  c.height = mm(H);
-  c.thickness = mm(T);
-
-  const double size = r.number("mesh", "size_mm", 2.0, above(0), "mm");
-  const double size_max = std::min(H, T) / 4;
-  if (r.ok("geometry", "height_mm") && r.ok("geometry", "thickness_mm") && size > size_max)
-    r.fail("must be > 0 and <= min(height_mm, thickness_mm)/4 = " + fmt_number(size_max) + " (mm)");
-  c.mesh_size = mm(size);
-  c.shape = r.choice("mesh", "element", {"triangle", "quad"}, 0) == 0 ? CellShape::triangle
-                                                                      : CellShape::quad;
-  const std::string file = r.string("mesh", "file", "");
-  if (!file.empty()) {
-    // Absolute, so that the resolved case reads the same mesh from any folder.
-    fs::path p = fs::path(base_dir) / file;
-    std::error_code ec;
-    p = fs::absolute(p, ec).lexically_normal();
-    if (!fs::is_regular_file(p, ec))
-      r.fail("must be an existing gmsh .msh file (a relative path is taken from the case "
-             "file's folder); not found: " + p.string());
-    c.mesh_file = p.string();
-    r.set("mesh", "file", c.mesh_file);
+void Reader::apply(Override& o) {
+  const std::string where = "--set " + o.text;
+  const Section* s = find_section(o.section);
+  if (!s) return errors.push_back(where + ": " + unknown_section(o.section));
+  if (s->array) return apply_mineral(o, where);
+  if (!has_key(*s, o.key))
+    return errors.push_back(where + ": " + unknown_key(*s, o.section, o.key));
+  toml::node* sec = d_.doc.get(o.section);
+  if (!sec) {
+    sec = &d_.doc.insert(o.section, toml::table{}).first->second;
+    d_.origins[o.section] = where;
   }
-  c.mesh_file_unit = r.number("mesh", "file_unit_m", 1e-3, above(0), "m");
-
-  Material& m = c.material;
-  m.name = r.string("material", "name", "feldspar");
-  m.E = r.number("material", "E_GPa", 8.45, above(0), "GPa") * 1e9;
-  m.mu = r.number("material", "mu", 0.2, {-1, 0.5, true, true}, "");
-  m.rho = r.number("material", "density_kg_m3", 2600.0, above(0), "kg/m^3");
-  m.eps_r = r.number("material", "eps_r", 3.6e-3, {0, 1, true, true}, "");
-  m.eps_theta = r.number("material", "eps_theta", 3.06e-3, {0, 1, true, true}, "rad");
-
-  c.test = r.choice("loading", "test", {"uniaxial_compression", "direct_tension"}, 0) == 0
-               ? TestKind::uniaxial_compression
-               : TestKind::direct_tension;
-  c.platen_velocity = r.number("loading", "platen_velocity_m_s", 0.05, {0, 10, true, false}, "m/s");
-  c.ramp_time = r.number("loading", "ramp_time_s", 0.0, at_least(0), "s");
-  c.platens = r.choice("loading", "platens", {"rough", "smooth"}, 0) == 0 ? Platens::rough
-                                                                         : Platens::smooth;
-  c.damping = r.number("loading", "damping", 0.7, {0, 1, false, true}, "");
-
-  c.stop_post_peak_fraction = r.number("stop", "post_peak_fraction", 0.3, {0, 1, false, true}, "");
-  c.stop_strain = r.number("stop", "strain", 0.02, {0, 1, true, true}, "");
-  c.stop_time = r.number("stop", "time_s", 1.0, above(0), "s");
-  c.stop_steps = r.integer("stop", "steps", 100000000, 1);
-
-  c.safety_factor = r.number("solver", "safety_factor", 0.9, {0, 2, true, false}, "");
-  c.dt = r.number("solver", "dt_s", 0.0, at_least(0), "s; 0: from the stability bound");
-  c.precision = r.choice("solver", "precision", {"double", "float"}, 0) == 0 ? Precision::f64
-                                                                            : Precision::f32;
-
-  c.sample_every = r.integer("output", "sample_every", 200, 1);
-  c.progress = r.boolean("output", "progress", true);
-  return c;
+  toml::table* t = sec->as_table();
+  if (!t) return;  // the file's "must be a table" error stands
+  o.value.get("v")->visit([&](auto& v) { t->insert_or_assign(o.key, std::move(v)); });
+  d_.sites[Key(o.section, o.key).label()] = Site{where, o.value_text, base_dir_};
 }
 
-// resolve() must have read kSchema's keys, in its order: anything else is a bug in this file.
-void check_schema(const std::vector<Entry>& entries) {
-  std::size_t i = 0;
-  for (const auto& s : kSchema)
-    for (const char* k : s.keys) {
-      if (i >= entries.size() || entries[i].section != s.name || entries[i].key != k)
-        throw std::logic_error(std::string("case_file: resolve() does not read ") + s.name + "." + k);
-      ++i;
+// `--set minerals.quartz.E_GPa=21`: the entry whose name is "quartz".
+void Reader::apply_mineral(Override& o, const std::string& where) {
+  const Section& s = *find_section(o.section);
+  const auto dot = o.key.find('.');
+  if (dot == std::string::npos)
+    return errors.push_back(where + ": " + o.section + "." + o.key + ": a [[" + o.section +
+                            "]] key is set through its entry's name: " + o.section +
+                            ".<name>.<key>=value, e.g. --set minerals.quartz.E_GPa=21");
+  const std::string name = trim(o.key.substr(0, dot)), key = trim(o.key.substr(dot + 1));
+  const std::string label = o.section + "." + name;
+  if (!has_key(s, key)) return errors.push_back(where + ": " + unknown_key(s, label, key));
+  toml::array* a = d_.doc.get_as<toml::array>(o.section);
+  if (!a && d_.doc.contains(o.section)) return;  // the file's "must be an array" error stands
+  std::vector<std::string> names;
+  for (std::size_t i = 0; a && i < a->size(); ++i) {
+    toml::table* t = (*a)[i].as_table();
+    const auto n = t ? (*t)["name"].value<std::string>() : std::nullopt;
+    if (!n) continue;
+    if (*n == name) {
+      o.value.get("v")->visit([&](auto& v) { t->insert_or_assign(key, std::move(v)); });
+      d_.sites[Key(o.section, static_cast<int>(i), key).label()] =
+          Site{where, o.value_text, base_dir_};
+      return;
     }
-  if (i != entries.size()) throw std::logic_error("case_file: resolve() reads keys not in kSchema");
+    names.push_back(*n);
+  }
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  errors.push_back(where + ": " + label + ": no [[" + o.section + "]] entry is named " +
+                   quote(name) +
+                   (names.empty() ? "; this case has no [[" + o.section + "]] entries"
+                                  : "; the names are: " + list));
 }
 
+const toml::node* Reader::begin(const char* key, std::optional<Value> def,
+                                const std::string& allowed) {
+  Key k(section_, index_, key);
+  const toml::node* n = index_ < 0 ? d_.doc[section_][key].node()
+                                   : d_.doc[section_][static_cast<std::size_t>(index_)][key].node();
+  Site site;
+  if (n) {
+    const auto it = d_.sites.find(k.label());
+    site = it != d_.sites.end() ? it->second : Site{file_, rendered(*n), base_dir_};
+  } else if (def) {
+    site = Site{file_, value_text(*def) + " (the default)", base_dir_};
+  } else {
+    site = Site{origin(section_), "", base_dir_};
+    errors.push_back(site.where + ": " + k.label() + ": missing: required" +
+                     (index_ >= 0 ? " in every [[" + section_ + "]] entry" : "") + "; " + allowed);
+  }
+  const bool missing = !n && !def;
+  entries.push_back({std::move(k), def ? std::move(*def) : Value{std::string()}, std::move(site)});
+  entries.back().ok = !missing;
+  return n;
+}
+
+double Reader::number(const char* key, std::optional<double> def, Range range, const char* unit) {
+  const std::string u = *unit ? std::string(" (") + unit + ")" : "";
+  const std::string allowed = "must be " + range.text() + u;
+  const toml::node* n = begin(key, def ? std::optional<Value>(*def) : std::nullopt, allowed);
+  if (!n && !def) return std::nan("");
+  double x = def.value_or(0.0);
+  if (n) {
+    if (auto i = n->as_integer()) {
+      x = static_cast<double>(i->get());
+    } else if (auto f = n->as_floating_point()) {
+      x = f->get();
+    } else {
+      fail("must be a number" + u);
+      return x;
+    }
+  }
+  if (!range.contains(x)) fail(allowed);
+  entries.back().value = x;
+  return x;
+}
+
+long long Reader::integer(const char* key, long long def, long long min, long long max) {
+  const std::string allowed =
+      max == std::numeric_limits<long long>::max()
+          ? "must be an integer >= " + std::to_string(min)
+          : "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const toml::node* n = begin(key, def, allowed);
+  if (!n) return def;
+  const auto i = n->as_integer();
+  if (!i || i->get() < min || i->get() > max) {  // a float or other type: the same problem
+    fail(allowed);
+    return def;
+  }
+  entries.back().value = i->get();
+  return i->get();
+}
+
+bool Reader::boolean(const char* key, bool def) {
+  const toml::node* n = begin(key, def, "must be true or false");
+  if (!n) return def;
+  if (auto b = n->as_boolean()) return std::get<bool>(entries.back().value = b->get());
+  fail("must be true or false");
+  return def;
+}
+
+std::string Reader::string(const char* key, std::optional<std::string> def) {
+  const toml::node* n =
+      begin(key, def ? std::optional<Value>(*def) : std::nullopt, "must be a string");
+  if (!n) return def.value_or("");
+  if (auto s = n->as_string()) return std::get<std::string>(entries.back().value = s->get());
+  fail("must be a string");
+  return def.value_or("");
+}
+
+std::size_t Reader::choice(const char* key, const std::vector<const char*>& options,
+                           std::size_t def) {
+  const std::string allowed = "must be one of " + join(options, "\"");
+  const toml::node* n = begin(key, std::string(options[def]), allowed);
+  if (!n) return def;
+  if (auto s = n->as_string()) {
+    const auto it = std::find(options.begin(), options.end(), s->get());
+    if (it != options.end()) {
+      entries.back().value = s->get();
+      return static_cast<std::size_t>(it - options.begin());
+    }
+  }
+  fail(allowed);
+  return def;
+}
+
+double Reader::number_or_name(const char* key, const std::string& def,
+                              const std::vector<std::pair<const char*, double>>& names,
+                              Range range, const std::string& allowed) {
+  const auto named = [&](const std::string& s) -> std::optional<double> {
+    for (const auto& [name, x] : names)
+      if (s == name) return x;
+    return std::nullopt;
+  };
+  const double x_def = named(def).value();
+  const toml::node* n = begin(key, def, allowed);
+  if (!n) return x_def;
+  if (auto s = n->as_string()) {
+    if (const auto x = named(s->get())) {
+      entries.back().value = s->get();
+      return *x;
+    }
+  } else if (n->is_number()) {
+    const double x = n->is_integer() ? static_cast<double>(n->as_integer()->get())
+                                     : n->as_floating_point()->get();
+    if (range.contains(x)) {
+      entries.back().value = x;
+      return x;
+    }
+  }
+  fail(allowed);
+  return x_def;
+}
+
+Entry& Reader::entry(const Key& k) {
+  for (auto& e : entries)
+    if (e.key.section == k.section && e.key.index == k.index && e.key.key == k.key) return e;
+  throw std::logic_error("case_file: key not read yet: " + k.label());
+}
+
+void Reader::fail(Entry& e, const std::string& allowed) {
+  if (!e.ok) return;  // one line per key
+  e.ok = false;
+  errors.push_back(e.site.where + ": " + e.key.label() + " = " + e.site.written + ": " + allowed);
+}
+
+// ---- resolved output ----
+
+// Sections in reading order; the entries of an array section as [[section]] tables.
 std::string to_toml(const std::vector<Entry>& entries) {
   std::string out, section;
+  int index = -1;
   for (const auto& e : entries) {
-    if (e.section != section) {
-      out += (out.empty() ? "[" : "\n[") + e.section + "]\n";
-      section = e.section;
+    if (e.key.section != section || e.key.index != index) {
+      section = e.key.section;
+      index = e.key.index;
+      out += (out.empty() ? "" : "\n") +
+             (index >= 0 ? "[[" + section + "]]\n" : "[" + section + "]\n");
     }
-    out += e.key + " = " + value_text(e.value) + "\n";
+    out += e.key.key + " = " + value_text(e.value) + "\n";
   }
   return out;
 }
 
+// An object per section; an array section as an array of objects.
 std::string to_json(const std::vector<Entry>& entries) {
   std::string out = "{", section;
+  int index = -1;
+  const auto close = [&] {
+    if (!section.empty()) out += index >= 0 ? "\n    }\n  ]" : "\n  }";
+  };
   for (const auto& e : entries) {
-    if (e.section != section) {
-      out += (section.empty() ? "\n  " : "\n  },\n  ") + quote(e.section) + ": {";
-      section = e.section;
+    bool first = true;
+    if (e.key.section != section) {
+      close();
+      out += (section.empty() ? "\n  " : ",\n  ") + quote(e.key.section) +
+             (e.key.index >= 0 ? ": [\n    {" : ": {");
+    } else if (e.key.index != index) {
+      out += "\n    },\n    {";
     } else {
-      out += ",";
+      first = false;
     }
-    out += "\n    " + quote(e.key) + ": " + value_text(e.value);
+    section = e.key.section;
+    index = e.key.index;
+    out += std::string(first ? "" : ",") + (index >= 0 ? "\n      " : "\n    ") + quote(e.key.key) +
+           ": " + value_text(e.value);
   }
-  return out + "\n  }\n}\n";
+  close();
+  return out + "\n}\n";
 }
 
-}  // namespace
+}  // namespace case_detail
+
+using namespace case_detail;
 
 CaseSpec parse_case(const std::string& toml_text, const std::string& source_name,
                     const std::vector<std::string>& overrides, const std::string& base_dir) {
   std::vector<std::string> override_errors;
   std::vector<Override> ovs = parse_overrides(overrides, override_errors);
 
-  toml::table doc;
-  try {
-    doc = toml::parse(std::string_view(toml_text), std::string_view(source_name));
-  } catch (const toml::parse_error& e) {
-    std::string what(e.description());
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    std::vector<std::string> lines{source_name + ":" + std::to_string(e.source().begin.line) + ":" +
-                                   std::to_string(e.source().begin.column) +
-                                   ": TOML syntax error: " + what};
-    lines.insert(lines.end(), override_errors.begin(), override_errors.end());
-    throw CaseError(std::move(lines));
-  }
+  Document d;
+  std::vector<std::string> errors;  // the files' own problems come first
+  const bool readable = load_document(toml_text, source_name, base_dir, d, errors);
+  errors.insert(errors.end(), override_errors.begin(), override_errors.end());
+  if (!readable) throw CaseError(std::move(errors));
 
-  Reader r(std::move(doc), source_name, toml_text);
-  r.check_structure();  // before the overrides, whose keys are checked as they are applied
-  r.errors.insert(r.errors.end(), override_errors.begin(), override_errors.end());
-  for (auto& o : ovs) r.apply(o);
-  CaseSpec c = resolve(r, source_name, base_dir);
-  check_schema(r.entries);
+  Reader r(std::move(d), source_name, base_dir);
+  r.errors = std::move(errors);
+  for (auto& o : ovs) r.apply(o);  // after the merge: --set wins over every file
+  CaseSpec c = resolve(r, source_name);
   if (!r.errors.empty()) throw CaseError(std::move(r.errors));
+  check_schema(r.entries);
   c.resolved_toml = to_toml(r.entries);
   c.resolved_json = to_json(r.entries);
   return c;
 }
 
 CaseSpec load_case(const std::string& path, const std::vector<std::string>& overrides) {
-  std::string text;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  int err = f ? 0 : errno;
-  if (f) {
-    char buf[1 << 14];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-    if (std::ferror(f)) err = errno ? errno : EIO;  // e.g. EISDIR: a folder opens, does not read
-    std::fclose(f);
-  }
-  if (err) {
-    std::vector<std::string> lines{path + ": cannot read the case file: " +
-                                   std::generic_category().message(err)};
+  std::string text, why;
+  if (!read_text(path, text, why)) {
+    std::vector<std::string> lines{path + ": cannot read the case file: " + why};
     parse_overrides(overrides, lines);  // the malformed ones, too
     throw CaseError(std::move(lines));
   }
-  return parse_case(text, path, overrides, fs::path(path).parent_path().string());
+  return parse_case(text, path, overrides, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace gbdvib

@@ -18,6 +18,29 @@ struct Material {
   double eps_theta = 3.06e-3; // critical bond-angle strain ε_θ (rad)
 };
 
+// The grain boundary (MODEL.md, "Grains and grain boundaries"; the paper's eq. 2.3–2.4) and the
+// crack faces of ruptured bonds. SI units.
+enum class NormalContact { bond, joint };  // crack-face normal stiffness: the bond's own A, or k_n
+struct GrainBoundary {
+  double E = 7.11e9;              // E_gb (Pa)
+  double mu = -1.0;               // μ_gb; < 0: the mean of the two minerals' μ
+  double tensile_strength = 39.75e6;  // σ̄_n (Pa)
+  double cohesion = 45e6;         // c (Pa)
+  double friction_deg = 28.0;     // φ (degrees)
+  double k_n = 10e6 / 1e-3;       // joint normal stiffness (Pa per m of closure): 10 MPa/mm
+  double k_s = 1e3 / 1e-3;        // joint shear stiffness (Pa per m of sliding): 1 kPa/mm
+  NormalContact normal_contact = NormalContact::bond;
+};
+
+// The microstructure: Voronoi grains of the listed minerals (host/grains.hpp).
+struct GrainSettings {
+  double mean_size = 2.23e-3;     // D_g (m), mean equivalent-circle diameter
+  unsigned seed = 1;
+  double heterogeneity = 1.0;     // 0: jittered square grid … 1: Poisson-random seeds
+  double aspect = 1.0;            // long/short axis
+  double direction_deg = 90.0;    // long-axis direction from the x axis (90: vertical)
+};
+
 enum class TestKind { uniaxial_compression, direct_tension };
 enum class Platens { rough, smooth };  // rough: platen nodes held in x too; smooth: free to slide
 enum class Precision { f64, f32 };
@@ -36,7 +59,16 @@ struct CaseSpec {
   std::string mesh_file;    // a gmsh .msh to read instead of meshing; empty: mesh the rectangle
   double mesh_file_unit = 1e-3;  // metres per unit of the .msh coordinates
 
-  Material material;
+  Material material;               // the one material of a homogeneous case (no [[minerals]])
+
+  // A grain case: minerals with their area fractions, grains and the grain boundary. Empty
+  // `minerals` means homogeneous. The grain boundary's crack-face settings apply to every
+  // ruptured bond of either kind of case.
+  std::vector<Material> minerals;
+  std::vector<double> mineral_fractions;
+  GrainSettings grains;
+  GrainBoundary grain_boundary;
+  bool has_grains() const { return !minerals.empty(); }
 
   // loading
   TestKind test = TestKind::uniaxial_compression;

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "kernels/engine.hpp"
+#include "grain_model.hpp"
 #include "model.hpp"
 #include "modulus.hpp"
 #include "protocol.hpp"
@@ -29,13 +30,18 @@ double seconds_since(Clock::time_point t0) {
 }
 
 // Energy scale below which a balance residual is round-off: the energy to strain the whole
-// specimen to 1e-3 of its rupture strain.
-double energy_floor(const CaseSpec& cs, const HostModel& m) {
+// specimen (stiffest mineral) to 1e-3 of the smallest rupture strain.
+double energy_floor(const HostModel& m) {
   double area = 0.0;
-  for (double v : m.tri.volume) area += v;
-  for (double v : m.quad.volume) area += v;
-  const double eps = 1e-3 * cs.material.eps_r;
-  return 0.5 * cs.material.E * eps * eps * area;
+  for (const CellBlockHost* b : m.blocks())
+    for (double v : b->volume) area += v;
+  double E = 0.0, eps_r = 1.0;
+  for (const Material& mat : m.materials) {
+    E = std::max(E, mat.E);
+    eps_r = std::min(eps_r, mat.eps_r);
+  }
+  const double eps = 1e-3 * eps_r;
+  return 0.5 * E * eps * eps * area;
 }
 
 class Progress {
@@ -89,8 +95,8 @@ std::string state_digest(const StateSnapshot& st) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
   };
   for (const auto* v : {&st.x, &st.y, &st.vx, &st.vy}) eat(v->data(), v->size() * sizeof(double));
-  eat(st.broken_tri.data(), st.broken_tri.size() * 4);
-  eat(st.broken_quad.data(), st.broken_quad.size() * 4);
+  eat(st.broken.data(), st.broken.size() * sizeof(std::uint32_t));
+  eat(st.shear_force.data(), st.shear_force.size() * sizeof(double));
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
   return buf;
@@ -104,7 +110,8 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const Mesh mesh = cs.mesh_file.empty()
                         ? mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape)
                         : read_msh(cs.mesh_file, cs.mesh_file_unit);
-  const HostModel model = build_model(mesh, {cs.material}, std::vector<std::uint8_t>(mesh.num_cells(), 0));
+  const GrainModel gm = build_case_model(cs, mesh);
+  const HostModel& model = gm.model;
   const Constraints bc = make_platens(mesh, cs);
   res.cells = model.num_cells();
   res.nodes = model.num_nodes();
@@ -116,6 +123,9 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   eo.damping = cs.damping;
   eo.precision = cs.precision;
   eo.skip_angles = opt.skip_angles;
+  eo.skip_interfaces = opt.skip_interfaces;
+  eo.skip_crack_faces = opt.skip_crack_faces;
+  eo.contact = cs.grain_boundary;
   auto engine = make_engine(model, bc, eo);
   res.angle_kernel = engine->runs_angle_kernel();
 
@@ -126,7 +136,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   Progress progress(cs, opt.quiet);
 
   const double height = cs.height, width = bc.loaded_width;
-  const double floor = energy_floor(cs, model);
+  const double floor = energy_floor(model);
   double disp = 0.0, t = 0.0;  // top platen displacement (m, signed), time (s)
   long long step = 0, bb = 0, ba = 0;
   std::vector<double> strains, stresses;
@@ -144,8 +154,9 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     const Sample s = engine->advance_sampled(scale);
     const double strain = -bc.stress_sign * disp / height + 0.0;
     const double stress = bc.stress_sign * 0.5 * (s.top_force - s.bottom_force) / width;
-    const SeriesRow row{t, strain, stress, s.broken_bonds, s.broken_angles, s.strain_energy,
-                        s.kinetic_energy, s.external_work, s.damping_dissipation, s.rupture_energy};
+    const SeriesRow row{t, strain, stress, s.broken_bonds, s.broken_angles, s.strain_energy, s.kinetic_energy,
+                        s.external_work, s.damping_dissipation, s.rupture_energy, s.intra_tensile,
+                        s.intra_shear, s.inter_tensile, s.inter_shear};
     disp += bc.top_velocity * scale * res.dt;
     t += res.dt;
     // The guard reads ½ m v(n+½)², which grows without bound in an instability (the balance's

@@ -11,7 +11,8 @@ namespace gbdvib {
 struct SeriesRow {
   double time, strain, stress;  // s, 1, Pa (positive in the test's loading sense)
   long long broken_bonds, broken_angles;
-  double U, K, W, D, R;         // J per m: strain, kinetic, external work, damping, rupture
+  double U, K, W, D, R;         // J per m: strain, kinetic, external work, damping (+ friction), rupture
+  long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;  // crack classes
 };
 
 struct RunResult {
@@ -35,6 +36,8 @@ struct RunOptions {
   std::string out_dir;          // empty: no files written
   bool quiet = false;           // no progress line
   bool skip_angles = true;      // skip the angle kernel where every λ = 0
+  bool skip_interfaces = true;  // no contact criterion in grain cells
+  bool skip_crack_faces = true; // no crack-face arithmetic before the first rupture
 };
 
 // Exit-code meaning for the command line: 0 completed, 3 stopped by the blow-up guard.

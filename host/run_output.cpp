@@ -11,7 +11,8 @@ SeriesWriter::SeriesWriter(const std::string& path) {
   std::fprintf(f_,
                "time_s,axial_strain,axial_stress_MPa,broken_bonds,broken_angles,"
                "strain_energy_J_per_m,kinetic_energy_J_per_m,external_work_J_per_m,"
-               "damping_dissipation_J_per_m,rupture_energy_J_per_m,balance_residual_J_per_m\n");
+               "damping_dissipation_J_per_m,rupture_energy_J_per_m,balance_residual_J_per_m,"
+               "intra_tensile,intra_shear,inter_tensile,inter_shear\n");
 }
 
 SeriesWriter::~SeriesWriter() {
@@ -20,9 +21,9 @@ SeriesWriter::~SeriesWriter() {
 
 void SeriesWriter::row(const SeriesRow& r) {
   if (!f_) return;
-  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e\n", r.time, r.strain,
-               r.stress * 1e-6, r.broken_bonds, r.broken_angles, r.U, r.K, r.W, r.D, r.R,
-               r.W - (r.U + r.K + r.D + r.R));
+  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld\n", r.time,
+               r.strain, r.stress * 1e-6, r.broken_bonds, r.broken_angles, r.U, r.K, r.W, r.D, r.R,
+               r.W - (r.U + r.K + r.D + r.R), r.intra_tensile, r.intra_shear, r.inter_tensile, r.inter_shear);
 }
 
 void SeriesWriter::flush() {
@@ -58,6 +59,9 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::fprintf(f, "  \"youngs_modulus_method\": %s,\n", json_string(r.modulus_method).c_str());
   std::fprintf(f, "  \"broken_bonds\": %lld,\n", broken_bonds);
   std::fprintf(f, "  \"broken_angles\": %lld,\n", broken_angles);
+  std::fprintf(f, "  \"cracks\": {\"intra_granular_tensile\": %lld, \"intra_granular_shear\": %lld, "
+                  "\"inter_granular_tensile\": %lld, \"inter_granular_shear\": %lld},\n",
+               last.intra_tensile, last.intra_shear, last.inter_tensile, last.inter_shear);
   std::fprintf(f, "  \"cells\": %zu,\n  \"triangles\": %zu,\n  \"quads\": %zu,\n", r.cells, num_tri, num_quad);
   std::fprintf(f, "  \"nodes\": %zu,\n", r.nodes);
   std::fprintf(f, "  \"steps\": %lld,\n", r.steps);

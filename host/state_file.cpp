@@ -21,7 +21,11 @@ template <class T>
 void write_ds(hid_t file, const char* name, const std::vector<T>& v, const char* unit) {
   const hsize_t dims[1] = {hsize_t(v.size())};
   const hid_t space = H5Screate_simple(1, dims, nullptr);
-  const hid_t ds = H5Dcreate2(file, name, h5type<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  // No creation times in the object headers: the same state gives the same file bytes.
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_obj_track_times(dcpl, false);
+  const hid_t ds = H5Dcreate2(file, name, h5type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
   if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
   if (!v.empty()) H5Dwrite(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
   const hid_t aspace = H5Screate(H5S_SCALAR);
@@ -64,10 +68,16 @@ void write_state(const std::string& path, const HostModel& model, const StateSna
   write_ds(f, "y", s.y, "m");
   write_ds(f, "vx", s.vx, "m/s");
   write_ds(f, "vy", s.vy, "m/s");
-  write_ds(f, "tri_nodes", model.tri.nodes, "1");
-  write_ds(f, "quad_nodes", model.quad.nodes, "1");
-  write_ds(f, "tri_broken", s.broken_tri, "bit mask: bonds, then angles (kernels/cell_topology.hpp)");
-  write_ds(f, "quad_broken", s.broken_quad, "bit mask: bonds, then angles (kernels/cell_topology.hpp)");
+  std::vector<int> nodes, shape;
+  for (const CellBlockHost* b : model.blocks())
+    for (std::size_t c = 0; c < b->ncell; ++c) {
+      shape.push_back(b->N);
+      for (int a = 0; a < 4; ++a) nodes.push_back(a < b->N ? b->nodes[c * b->N + a] : -1);
+    }
+  write_ds(f, "cell_nodes", nodes, "node ids, 4 per cell (-1 pads a triangle)");
+  write_ds(f, "cell_shape", shape, "nodes per cell");
+  write_ds(f, "broken", s.broken, "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26");
+  write_ds(f, "shear_force", s.shear_force, "N/m");
   H5Fflush(f, H5F_SCOPE_GLOBAL);
   H5Fclose(f);
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
@@ -84,8 +94,8 @@ StateSnapshot read_state(const std::string& path) {
   s.y = read_ds<double>(f, "y");
   s.vx = read_ds<double>(f, "vx");
   s.vy = read_ds<double>(f, "vy");
-  s.broken_tri = read_ds<std::uint32_t>(f, "tri_broken");
-  s.broken_quad = read_ds<std::uint32_t>(f, "quad_broken");
+  s.broken = read_ds<std::uint32_t>(f, "broken");
+  s.shear_force = read_ds<double>(f, "shear_force");
   H5Fclose(f);
   return s;
 }

@@ -1,12 +1,16 @@
-// The bond-cell kernel: two-body bond forces f_n = A (r − l0), SW angle moments m = λ (θ − θ0),
-// and their rupture checks (ε_r, ε_θ; irreversible), one cell per work item. Angles are
-// evaluated through the rotation of their two bonds, so a quad's 12 angles cost 6 rotations. Each cell writes
-// the force on each of its N nodes into its own slots, so no two items write the same memory
-// and the node gather (node_update.hpp) sums them in a fixed order: bitwise deterministic.
-// EnergyOnly evaluates Φ2 + Φ3 of the intact bonds and angles instead (sampling steps).
+// The bond-cell kernel, one cell per work item: two-body bond forces f_n = A (r − l0), SW angle
+// moments m = λ (θ − θ0) and their rupture checks (ε_r, ε_θ; irreversible); in interface cells
+// the grain-boundary contact criterion of interface bonds; once anything has ruptured, the crack
+// faces of ruptured bonds. Angles are evaluated through the rotation of their two bonds, so a
+// quad's 12 angles cost 6 rotations. Each cell writes the force on each of its N nodes into its
+// own slots, so no two items write the same memory and the node gather (node_update.hpp) sums
+// them in a fixed order: bitwise deterministic. EnergyOnly evaluates the stored energy instead
+// (sampling steps). What a scene lacks is compiled out: WithAngles (λ ≠ 0), WithInterfaces
+// (interface cells), WithCrackFaces (after the first rupture).
 #pragma once
 #include "cell_topology.hpp"
 #include "compat.hpp"
+#include "contact.hpp"
 #include "device_state.hpp"
 
 namespace gbdvib {
@@ -28,7 +32,11 @@ KOKKOS_INLINE_FUNCTION Real bond_rotation(Real vx, Real vy, Real inv_r, Real e0x
   return km::atan2(S, C);
 }
 
-template <class Real, int N, bool WithAngles, bool EnergyOnly>
+// Rupture-mask bits above bonds and angles: an interface bond that failed in shear.
+constexpr int shear_bit0 = 26;
+
+template <class Real, int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces = false,
+          bool WithCrackFaces = false>
 struct CellForces {
   using Topo = CellTopology<N>;
   static constexpr int NB = Topo::NB, NA = Topo::NA;
@@ -37,48 +45,70 @@ struct CellForces {
   MaterialTable<Real> mat;
   View1<double> x, y;
   View1<Real> fx_slot, fy_slot;
+  ContactParams<Real> cp = {};
+  View1<double> vx, vy;    // crack faces: node velocities v(n−½) for the sliding increments
+  double dt = 0;
+  View1<int> ruptured_flag;  // set to 1 by any rupture (the host then enables crack faces)
 
   KOKKOS_INLINE_FUNCTION void operator()(const int c) const {
+    int nd[N];
     double px[N], py[N];
     for (int a = 0; a < N; ++a) {
-      const int n = cb.nodes(c * N + a);
-      px[a] = x(n);
-      py[a] = y(n);
+      nd[a] = cb.nodes(c * N + a);
+      px[a] = x(nd[a]);
+      py[a] = y(nd[a]);
     }
     Real fx[N], fy[N];
     for (int a = 0; a < N; ++a) fx[a] = fy[a] = Real(0);
     const std::uint32_t old_mask = cb.broken(c);
-    std::uint32_t newly_bonds = 0, newly_angles = 0;
-    double released = 0.0, energy = 0.0;
+    const std::uint32_t iface = WithInterfaces ? cb.iface(c) : 0u;
+    std::uint32_t newly_bonds = 0, newly_angles = 0, newly_shear = 0;
+    double released = 0.0, energy = 0.0, friction = 0.0;
 
-    // Pass 1, bonds: length, stretch, rupture by ε_r, the central force f_n/r, and the bond's
-    // rotation Δφ from its reference direction (for the angles).
-    Real vx[NB], vy[NB], inv_r[NB], f_over_r[NB], dphi[NB], G[NB];
+    // Pass 1, bonds: length, stretch, rupture (ε_r, or the contact criterion for an interface
+    // bond), the central force f_n/r, and the bond's rotation Δφ from its reference direction
+    // (for the angles). A ruptured bond may carry a crack-face force instead.
+    Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], dphi[NB], G[NB];
     for (int b = 0; b < NB; ++b) {
       const int i = Topo::bi(b), j = Topo::bj(b);
       // Differences of nearby positions are formed in double, then rounded once to Real.
-      vx[b] = Real(px[j] - px[i]);
-      vy[b] = Real(py[j] - py[i]);
-      const Real r2 = vx[b] * vx[b] + vy[b] * vy[b];
+      vxb[b] = Real(px[j] - px[i]);
+      vyb[b] = Real(py[j] - py[i]);
+      const Real r2 = vxb[b] * vxb[b] + vyb[b] * vyb[b];
       inv_r[b] = Real(1) / km::sqrt(r2);
       f_over_r[b] = Real(0);
+      ft[b] = Real(0);
       G[b] = Real(0);
       const int k = c * NB + b;
-      if (WithAngles) dphi[b] = bond_rotation(vx[b], vy[b], inv_r[b], cb.e0x(k), cb.e0y(k));
-      if (old_mask & (1u << b)) continue;
+      if (WithAngles) dphi[b] = bond_rotation(vxb[b], vyb[b], inv_r[b], cb.e0x(k), cb.e0y(k));
       const Real r = r2 * inv_r[b], L0 = cb.l0(k), A = cb.A(k);
       const Real stretch = r - L0;
+      if (old_mask & (1u << b)) {
+        if (WithCrackFaces) crack_face(c, k, b, r, L0, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
+        continue;
+      }
       const Real half_A_s2 = Real(0.5) * A * stretch * stretch;
       if (EnergyOnly) {
         energy += half_A_s2;
         continue;
       }
-      if (stretch > mat.eps_r(cb.bond_mat(k)) * L0) {  // r/l0 − 1 > ε_r
+      const Real fn = A * stretch;
+      bool rupture;
+      if (WithInterfaces && (iface & (1u << b))) {
+        // σ_n = (f·n)/A_c, τ = (f·s)/A_c: the bond's force in the boundary's frame, which turns
+        // with the bond (c_n = e0·n/A_c, c_s = e0·s/A_c are fixed per bond)
+        const int failure = contact_failure(fn * cb.c_n(k), fn * cb.c_s(k), cp);
+        rupture = failure != contact_intact;
+        if (failure == contact_shear) newly_shear |= 1u << (shear_bit0 + b);
+      } else {
+        rupture = stretch > mat.eps_r(cb.bond_mat(k)) * L0;  // r/l0 − 1 > ε_r
+      }
+      if (rupture) {
         newly_bonds |= 1u << b;
         released += half_A_s2;
         continue;
       }
-      f_over_r[b] = A * stretch * inv_r[b];
+      f_over_r[b] = fn * inv_r[b];
     }
 
     // Pass 2, angles: θ − θ0 = Δφ(c–k) − Δφ(c–i) (the signed angle from bond c–i to bond c–k),
@@ -121,15 +151,19 @@ struct CellForces {
       return;
     }
     if (newly_bonds | newly_angles) {
-      cb.broken(c) = old_mask | newly_bonds | newly_angles;
+      cb.broken(c) = old_mask | newly_bonds | newly_angles | newly_shear;
       cb.released(c) += released;
+      if (!WithCrackFaces) ruptured_flag(0) = 1;  // benign race: every writer writes 1
     }
-    // Pass 3: per bond, the central force along v plus the angle force G_b perp(v)/|v|²
-    // (∂φ/∂x_j = perp(v)/|v|² at the bond's end j, the opposite at its end i).
+    if (WithCrackFaces && friction != 0.0) cb.friction(c) += friction;
+    // Pass 3: per bond, the central force along v, the angle force G_b perp(v)/|v|²
+    // (∂φ/∂x_j = perp(v)/|v|² at the bond's end j, the opposite at its end i), and a crack
+    // face's tangential force ft along perp(v)/|v|.
     for (int b = 0; b < NB; ++b) {
       const int i = Topo::bi(b), j = Topo::bj(b);
-      const Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
-      const Real qx = f_over_r[b] * vx[b] - g * vy[b], qy = f_over_r[b] * vy[b] + g * vx[b];
+      Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
+      if (WithCrackFaces) g += ft[b] * inv_r[b];
+      const Real qx = f_over_r[b] * vxb[b] - g * vyb[b], qy = f_over_r[b] * vyb[b] + g * vxb[b];
       fx[i] += qx;
       fy[i] += qy;
       fx[j] -= qx;
@@ -140,6 +174,35 @@ struct CellForces {
       fx_slot(s0 + a) = fx[a];
       fy_slot(s0 + a) = fy[a];
     }
+  }
+
+  // The crack face of ruptured bond b (global index k): repulsion when closed, and the shear
+  // spring on the sliding increment (v_j − v_i)·t dt, t = perp(e), capped by friction. Sets the
+  // central force over r and the tangential force (on node i, along t); in EnergyOnly mode adds
+  // the stored energy (closure and shear spring) instead. Separated faces carry nothing.
+  KOKKOS_INLINE_FUNCTION void crack_face(int c, int k, int b, Real r, Real L0, Real A, const int* nd,
+                                         Real& f_over_r, Real& ft, double& energy, double& friction,
+                                         Real vx_b, Real vy_b, Real inv_r) const {
+    (void)c;
+    const Real Ac = cb.Ac(k);
+    const Real fn = crack_normal_force(r, L0, A, Ac, cp);
+    Real fs = cb.fs(k);
+    if (fn == Real(0)) {  // separated: the faces lose their shear history
+      if (!EnergyOnly && fs != Real(0)) cb.fs(k) = Real(0);
+      return;
+    }
+    const Real kn = cp.joint_normal ? cp.k_n * Ac : A;
+    if (EnergyOnly) {
+      energy += Real(0.5) * kn * (r - L0) * (r - L0) + Real(0.5) * fs * fs / (cp.k_s * Ac);
+      return;
+    }
+    const int i = nd[Topo::bi(b)], j = nd[Topo::bj(b)];
+    const Real tx = -vy_b * inv_r, ty = vx_b * inv_r;
+    const Real du = Real(((vx(j) - vx(i)) * double(tx) + (vy(j) - vy(i)) * double(ty)) * dt);
+    friction += crack_shear_update(fs, du, fn, Ac, cp);
+    cb.fs(k) = fs;
+    f_over_r = fn * inv_r;
+    ft = fs;
   }
 };
 

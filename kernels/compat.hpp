@@ -2,6 +2,7 @@
 // in 3.7. Device code calls only these wrappers, so one header absorbs the difference.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <cstdint>
 
 #if KOKKOS_VERSION >= 30700
 #define GBDVIB_KMATH Kokkos
@@ -26,5 +27,11 @@ template <class T>
 KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
 template <class T>
 KOKKOS_INLINE_FUNCTION T sign(T a) { return a > T(0) ? T(1) : (a < T(0) ? T(-1) : T(0)); }
+
+KOKKOS_INLINE_FUNCTION long long popcount(std::uint32_t v) {
+  long long n = 0;
+  for (; v; v &= v - 1) ++n;
+  return n;
+}
 
 }  // namespace gbdvib::km

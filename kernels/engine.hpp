@@ -24,8 +24,12 @@ struct Sample {
   double rupture_energy = 0;  // energy held by bonds and angles when they ruptured (J per m)
   double top_force = 0;       // Σ internal y force on the top platen nodes (N per m)
   double bottom_force = 0;    // same on the bottom platen nodes (N per m)
-  long long broken_bonds = 0;   // ruptured by ε_r
+  long long broken_bonds = 0;   // ruptured bonds: grain bonds by ε_r, interface bonds by contact
   long long broken_angles = 0;  // ruptured by ε_θ
+  // Crack classes (MODEL.md): intra-granular tensile (grain bond, ε_r), intra-granular shear
+  // (angle, ε_θ), inter-granular tensile / shear (interface bond by σ̄_n / by c − σ_n tan φ).
+  long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;
+  double friction_dissipation = 0;  // crack-face sliding (J per m)
   bool finite = true;
 };
 
@@ -34,14 +38,19 @@ struct StateSnapshot {
   long long step = 0;
   double time = 0;
   std::vector<double> x, y, vx, vy;
-  std::vector<std::uint32_t> broken_tri, broken_quad;
+  std::vector<std::uint32_t> broken;  // rupture mask per cell, blocks in HostModel::blocks() order
+  std::vector<double> shear_force;     // crack-face shear force per bond, same order (N per m)
 };
 
 struct EngineOptions {
   double dt = 0;
   double damping = 0;
   Precision precision = Precision::f64;
-  bool skip_angles = true;  // no angle kernel when every λ is zero (results identical)
+  GrainBoundary contact;    // the crack-face and contact parameters
+  // Skips by construction, each with results identical to running the kernel anyway:
+  bool skip_angles = true;       // no angle kernel when every λ is zero
+  bool skip_interfaces = true;   // no contact criterion in grain cells
+  bool skip_crack_faces = true;  // no crack-face arithmetic before the first rupture
 };
 
 class Engine {
@@ -63,6 +72,7 @@ class Engine {
   // node of largest speed; its speed (m/s).
   virtual void locate_blowup(int& node, double& speed) const = 0;
   virtual bool runs_angle_kernel() const = 0;
+  virtual bool crack_faces_active() const = 0;
 };
 
 std::unique_ptr<Engine> make_engine(const HostModel& model, const Constraints& bc,

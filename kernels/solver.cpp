@@ -1,5 +1,6 @@
 // The Engine on the Kokkos execution space, for Real = double and Real = float: uploads the
 // host model once, runs the cell and node kernels each step, and the reductions at samples.
+#include <array>
 #include <cmath>
 #include <string>
 #include <stdexcept>
@@ -59,6 +60,14 @@ CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
   b.bond_mat = upload<std::uint8_t>("bond_mat", h.bond_mat);
   b.lambda = upload<Real>("angle_lambda", h.lambda);
   b.angle_mat = upload<std::uint8_t>("angle_mat", h.angle_mat);
+  b.Ac = upload<Real>("bond_Ac", h.Ac);
+  b.fs = View1<Real>("bond_fs", h.l0.size());
+  b.friction = View1<double>("cell_friction", h.ncell);
+  // Grain blocks get all-zero interface data, so that the interface kernel can run on them
+  // too (skip_interfaces = false) with the same result.
+  b.iface = h.iface.empty() ? View1<std::uint32_t>("cell_iface", h.ncell) : upload<std::uint32_t>("cell_iface", h.iface);
+  b.c_n = h.c_n.empty() ? View1<Real>("bond_c_n", h.l0.size()) : upload<Real>("bond_c_n", h.c_n);
+  b.c_s = h.c_s.empty() ? View1<Real>("bond_c_s", h.l0.size()) : upload<Real>("bond_c_s", h.c_s);
   b.broken = View1<std::uint32_t>("cell_broken", h.ncell);
   b.released = View1<double>("cell_released", h.ncell);
   b.energy = View1<double>("cell_energy", h.ncell);
@@ -72,8 +81,19 @@ class KokkosEngine final : public Engine {
       : opt_(opt), angles_(!opt.skip_angles || m.any_angle_stiffness()) {
     if (m.num_nodes() > std::size_t(1) << 30 || m.num_slots() > std::size_t(1) << 30)
       throw std::runtime_error("model too large for 32-bit indices");
-    tri_ = upload_block<Real>(m.tri, m);
-    quad_ = upload_block<Real>(m.quad, m);
+    const auto hb = m.blocks();
+    for (int k = 0; k < 4; ++k) blocks_[k] = upload_block<Real>(*hb[k], m);
+    interface_block_ = {false, false, true, true};
+    const GrainBoundary& gb = opt.contact;
+    cp_.tensile_strength = Real(gb.tensile_strength);
+    cp_.cohesion = Real(gb.cohesion);
+    cp_.tan_phi = Real(std::tan(gb.friction_deg * M_PI / 180.0));
+    cp_.k_n = Real(gb.k_n);
+    cp_.k_s = Real(gb.k_s);
+    cp_.joint_normal = gb.normal_contact == NormalContact::joint;
+    ruptured_flag_ = View1<int>("ruptured_flag", 1);
+    ruptured_host_ = Kokkos::create_mirror_view(ruptured_flag_);
+    crack_faces_ = !opt.skip_crack_faces;
     std::vector<double> er, et;
     for (const auto& mat : m.materials) {
       er.push_back(mat.eps_r);
@@ -115,13 +135,42 @@ class KokkosEngine final : public Engine {
   bool runs_angle_kernel() const override { return angles_; }
 
   void compute_forces() override {
-    if (angles_) {
-      run_cells<3, true, false>(tri_);
-      run_cells<4, true, false>(quad_);
-    } else {
-      run_cells<3, false, false>(tri_);
-      run_cells<4, false, false>(quad_);
+    for (int k = 0; k < 4; ++k) dispatch<false>(k);
+    if (!crack_faces_) {
+      // The first rupture turns crack faces on from the next step: a bond that has just
+      // ruptured is stretched past l0, so its crack face carries nothing yet (exact skip).
+      Kokkos::deep_copy(ruptured_host_, ruptured_flag_);
+      crack_faces_ = ruptured_host_(0) != 0;
     }
+  }
+
+  bool crack_faces_active() const override { return crack_faces_; }
+
+  template <bool EnergyOnly>
+  void dispatch(int k) {
+    const CellBlock<Real>& cb = blocks_[k];
+    if (cb.ncell == 0) return;
+    const bool iface = interface_block_[k] || !opt_.skip_interfaces;
+    if (cb.N == 3) dispatch_n<3, EnergyOnly>(cb, iface);
+    else dispatch_n<4, EnergyOnly>(cb, iface);
+  }
+
+  template <int N, bool EnergyOnly>
+  void dispatch_n(const CellBlock<Real>& cb, bool iface) {
+    if (angles_) dispatch_a<N, true, EnergyOnly>(cb, iface);
+    else dispatch_a<N, false, EnergyOnly>(cb, iface);
+  }
+
+  template <int N, bool A, bool EnergyOnly>
+  void dispatch_a(const CellBlock<Real>& cb, bool iface) {
+    if (iface) dispatch_i<N, A, EnergyOnly, true>(cb);
+    else dispatch_i<N, A, EnergyOnly, false>(cb);
+  }
+
+  template <int N, bool A, bool EnergyOnly, bool I>
+  void dispatch_i(const CellBlock<Real>& cb) {
+    if (crack_faces_) run_cells<N, A, EnergyOnly, I, true>(cb);
+    else run_cells<N, A, EnergyOnly, I, false>(cb);
   }
 
   void advance(double scale) override { run_nodes<false>(scale); }
@@ -158,45 +207,58 @@ class KokkosEngine final : public Engine {
 
   void set_state(const StateSnapshot& st) override {
     const std::size_t nn = std::size_t(ns_.nnode);
+    std::size_t ncell = 0, nbond = 0;
+    for (const auto& cb : blocks_) {
+      ncell += cb.ncell;
+      nbond += cb.fs.extent(0);
+    }
     if (st.x.size() != nn || st.y.size() != nn || st.vx.size() != nn || st.vy.size() != nn ||
-        st.broken_tri.size() != std::size_t(tri_.ncell) || st.broken_quad.size() != std::size_t(quad_.ncell))
+        st.broken.size() != ncell || (!st.shear_force.empty() && st.shear_force.size() != nbond))
       throw std::invalid_argument("set_state: the state does not match the model's sizes");
-    copy_in(ns_.x, st.x);
-    copy_in(ns_.y, st.y);
-    copy_in(ns_.vx, st.vx);
-    copy_in(ns_.vy, st.vy);
-    copy_in(tri_.broken, st.broken_tri);
-    copy_in(quad_.broken, st.broken_quad);
+    copy_in(ns_.x, st.x, 0);
+    copy_in(ns_.y, st.y, 0);
+    copy_in(ns_.vx, st.vx, 0);
+    copy_in(ns_.vy, st.vy, 0);
+    std::size_t oc = 0, ob = 0;
+    std::uint32_t any = 0;
+    for (auto& cb : blocks_) {
+      copy_in(cb.broken, st.broken, oc);
+      for (std::size_t c = 0; c < std::size_t(cb.ncell); ++c) any |= st.broken[oc + c];
+      if (!st.shear_force.empty()) copy_in(cb.fs, st.shear_force, ob);
+      else Kokkos::deep_copy(cb.fs, Real(0));
+      oc += cb.ncell;
+      ob += cb.fs.extent(0);
+    }
+    if (any) {
+      crack_faces_ = true;
+      Kokkos::deep_copy(ruptured_flag_, 1);
+    }
   }
 
-  template <class T>
-  static void copy_in(const View1<T>& v, const std::vector<T>& src) {
+  template <class T, class S>
+  static void copy_in(const View1<T>& v, const std::vector<S>& src, std::size_t offset) {
     auto h = Kokkos::create_mirror_view(v);
-    for (std::size_t i = 0; i < src.size(); ++i) h(i) = src[i];
+    for (std::size_t i = 0; i < v.extent(0); ++i) h(i) = T(src[offset + i]);
     Kokkos::deep_copy(v, h);
   }
 
   Sample advance_sampled(double scale) override {
     Sample s;
-    if (angles_) {
-      run_cells<3, true, true>(tri_);
-      run_cells<4, true, true>(quad_);
-    } else {
-      run_cells<3, false, true>(tri_);
-      run_cells<4, false, true>(quad_);
+    for (int k = 0; k < 4; ++k) {
+      dispatch<true>(k);
+      s.strain_energy += sum_cells(blocks_[k], &CellBlock<Real>::energy);
+      s.rupture_energy += sum_cells(blocks_[k], &CellBlock<Real>::released);
+      s.friction_dissipation += sum_cells(blocks_[k], &CellBlock<Real>::friction);
+      count_broken(blocks_[k], s);
     }
-    s.strain_energy = sum_cells(tri_, &CellBlock<Real>::energy) + sum_cells(quad_, &CellBlock<Real>::energy);
-    s.rupture_energy =
-        sum_cells(tri_, &CellBlock<Real>::released) + sum_cells(quad_, &CellBlock<Real>::released);
     s.top_force = platen_force(top_);
     s.bottom_force = platen_force(bottom_);
-    count_broken(tri_, 3, s);
-    count_broken(quad_, 4, s);
     run_nodes<true>(scale);
     const NodeState ns = ns_;
     s.kinetic_energy = sum_(ns.nnode, KOKKOS_LAMBDA(const int n) { return ns.ke(n); });
     s.kinetic_energy_half = sum_(ns.nnode, KOKKOS_LAMBDA(const int n) { return ns.ke_half(n); });
-    s.damping_dissipation = sum_(ns.nnode, KOKKOS_LAMBDA(const int n) { return ns.damp_diss(n); });
+    s.damping_dissipation = sum_(ns.nnode, KOKKOS_LAMBDA(const int n) { return ns.damp_diss(n); }) +
+                            s.friction_dissipation;
     s.external_work =
         sum_(int(ns.work_ext.extent(0)), KOKKOS_LAMBDA(const int k) { return ns.work_ext(k); });
     s.finite = std::isfinite(s.strain_energy) && std::isfinite(s.kinetic_energy_half) &&
@@ -206,31 +268,41 @@ class KokkosEngine final : public Engine {
   }
 
   void keep_good_state(long long step, double time) override {
-    if (good_x_.extent(0) == 0) {
-      good_x_ = clone(ns_.x, "good_x");
-      good_y_ = clone(ns_.y, "good_y");
-      good_vx_ = clone(ns_.vx, "good_vx");
-      good_vy_ = clone(ns_.vy, "good_vy");
-      good_tri_ = clone(tri_.broken, "good_broken_tri");
-      good_quad_ = clone(quad_.broken, "good_broken_quad");
-    } else {
-      Kokkos::deep_copy(good_x_, ns_.x);
-      Kokkos::deep_copy(good_y_, ns_.y);
-      Kokkos::deep_copy(good_vx_, ns_.vx);
-      Kokkos::deep_copy(good_vy_, ns_.vy);
-      Kokkos::deep_copy(good_tri_, tri_.broken);
-      Kokkos::deep_copy(good_quad_, quad_.broken);
+    const bool first = good_x_.extent(0) == 0;
+    auto keep = [&](auto& dst, const auto& src, const char* label) {
+      if (first) dst = clone(src, label);
+      else Kokkos::deep_copy(dst, src);
+    };
+    keep(good_x_, ns_.x, "good_x");
+    keep(good_y_, ns_.y, "good_y");
+    keep(good_vx_, ns_.vx, "good_vx");
+    keep(good_vy_, ns_.vy, "good_vy");
+    for (int k = 0; k < 4; ++k) {
+      keep(good_broken_[k], blocks_[k].broken, "good_broken");
+      keep(good_fs_[k], blocks_[k].fs, "good_fs");
     }
     good_step_ = step;
     good_time_ = time;
   }
 
   StateSnapshot good_state() const override {
-    return snapshot(good_step_, good_time_, good_x_, good_y_, good_vx_, good_vy_, good_tri_, good_quad_);
+    std::array<View1<std::uint32_t>, 4> br;
+    std::array<View1<Real>, 4> fs;
+    for (int k = 0; k < 4; ++k) {
+      br[k] = good_broken_[k];
+      fs[k] = good_fs_[k];
+    }
+    return snapshot(good_step_, good_time_, good_x_, good_y_, good_vx_, good_vy_, br, fs);
   }
 
   StateSnapshot current_state(long long step, double time) const override {
-    return snapshot(step, time, ns_.x, ns_.y, ns_.vx, ns_.vy, tri_.broken, quad_.broken);
+    std::array<View1<std::uint32_t>, 4> br;
+    std::array<View1<Real>, 4> fs;
+    for (int k = 0; k < 4; ++k) {
+      br[k] = blocks_[k].broken;
+      fs[k] = blocks_[k].fs;
+    }
+    return snapshot(step, time, ns_.x, ns_.y, ns_.vx, ns_.vy, br, fs);
   }
 
   void locate_blowup(int& node, double& speed) const override {
@@ -252,13 +324,11 @@ class KokkosEngine final : public Engine {
   }
 
  // Helpers stay public: CUDA's extended lambdas may not live in private member functions.
-  template <int N, bool WithAngles, bool EnergyOnly>
+  template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool WithCrackFaces>
   void run_cells(const CellBlock<Real>& cb) {
-    if (cb.ncell == 0) return;
-    Kokkos::parallel_for(EnergyOnly ? "cell_energy" : "cell_forces",
-                         Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
-                         CellForces<Real, N, WithAngles, EnergyOnly>{cb, mat_, ns_.x, ns_.y,
-                                                                      fx_slot_, fy_slot_});
+    CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, WithCrackFaces> f{
+        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, ruptured_flag_};
+    Kokkos::parallel_for(EnergyOnly ? "cell_energy" : "cell_forces", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), f);
   }
 
   double sum_cells(const CellBlock<Real>& cb, View1<double> CellBlock<Real>::*field) {
@@ -277,33 +347,42 @@ class KokkosEngine final : public Engine {
     });
   }
 
-  void count_broken(const CellBlock<Real>& cb, int N, Sample& s) {
-    const int nb = N * (N - 1) / 2;
+  // Crack classes from the rupture masks. Integer sums are exact in any order: four 16-bit
+  // fields would overflow, so two reductions of two 32-bit fields each.
+  void count_broken(const CellBlock<Real>& cb, Sample& s) {
+    if (cb.ncell == 0) return;
+    const int nb = cb.N * (cb.N - 1) / 2;
     const std::uint32_t bond_bits = (1u << nb) - 1u;
-    const View1<std::uint32_t> br = cb.broken;
-    // Integer sums are exact in any order; bonds in the low 32 bits, angles in the high.
-    long long packed = 0;
+    const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
+    const View1<std::uint32_t> br = cb.broken, ifc = cb.iface;
+    long long bonds = 0, classes = 0;
     Kokkos::parallel_reduce(
         "count_broken", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
         KOKKOS_LAMBDA(const int c, long long& acc) {
           const std::uint32_t m = br(c);
-          long long b = 0, a = 0;
-          for (int k = 0; k < 32; ++k) {
-            if (!(m & (1u << k))) continue;
-            if ((1u << k) & bond_bits) ++b;
-            else ++a;
-          }
-          acc += b + (a << 32);
+          acc += km::popcount(m & bond_bits & ~ifc(c)) + (km::popcount(m & angle_bits) << 32);
         },
-        packed);
-    s.broken_bonds += packed & 0xffffffffLL;
-    s.broken_angles += packed >> 32;
+        bonds);
+    Kokkos::parallel_reduce(
+        "count_broken_inter", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
+        KOKKOS_LAMBDA(const int c, long long& acc) {
+          const std::uint32_t m = br(c), inter = m & ifc(c) & bond_bits;
+          const std::uint32_t shear = (m >> shear_bit0) & inter;
+          acc += km::popcount(inter & ~shear) + (km::popcount(shear) << 32);
+        },
+        classes);
+    s.intra_tensile += bonds & 0xffffffffLL;
+    s.intra_shear += bonds >> 32;
+    s.inter_tensile += classes & 0xffffffffLL;
+    s.inter_shear += classes >> 32;
+    s.broken_bonds = s.intra_tensile + s.inter_tensile + s.inter_shear;
+    s.broken_angles = s.intra_shear;
   }
 
-  static StateSnapshot snapshot(long long step, double time, const View1<double>& x,
-                                const View1<double>& y, const View1<double>& vx,
-                                const View1<double>& vy, const View1<std::uint32_t>& bt,
-                                const View1<std::uint32_t>& bq) {
+  static StateSnapshot snapshot(long long step, double time, const View1<double>& x, const View1<double>& y,
+                                const View1<double>& vx, const View1<double>& vy,
+                                const std::array<View1<std::uint32_t>, 4>& broken,
+                                const std::array<View1<Real>, 4>& fs) {
     StateSnapshot s;
     s.step = step;
     s.time = time;
@@ -311,21 +390,31 @@ class KokkosEngine final : public Engine {
     s.y = download(y);
     s.vx = download(vx);
     s.vy = download(vy);
-    s.broken_tri = download(bt);
-    s.broken_quad = download(bq);
+    for (int k = 0; k < 4; ++k) {
+      const auto b = download(broken[k]);
+      s.broken.insert(s.broken.end(), b.begin(), b.end());
+      const auto f = download(fs[k]);
+      s.shear_force.insert(s.shear_force.end(), f.begin(), f.end());
+    }
     return s;
   }
 
  private:
   EngineOptions opt_;
   bool angles_;
-  CellBlock<Real> tri_, quad_;
+  std::array<CellBlock<Real>, 4> blocks_;  // HostModel::blocks() order
+  std::array<bool, 4> interface_block_;
+  ContactParams<Real> cp_;
+  View1<int> ruptured_flag_;
+  typename View1<int>::HostMirror ruptured_host_;
+  bool crack_faces_ = false;
   MaterialTable<Real> mat_;
   NodeState ns_;
   View1<int> top_, bottom_;
   View1<Real> fx_slot_, fy_slot_;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;
-  View1<std::uint32_t> good_tri_, good_quad_;
+  std::array<View1<std::uint32_t>, 4> good_broken_;
+  std::array<View1<Real>, 4> good_fs_;
   long long good_step_ = 0;
   double good_time_ = 0;
   DetSum sum_;

@@ -43,15 +43,15 @@ struct Evaluated {
 };
 
 // Evaluates the state (forces, ruptures), keeping the engine's rupture state.
-Evaluated evaluate(Engine& e, const HostModel& m, StateSnapshot st) {
+Evaluated evaluate(Engine& e, StateSnapshot st) {
   const StateSnapshot now = e.current_state(0, 0);
-  st.broken_tri = now.broken_tri;
-  st.broken_quad = now.broken_quad;
+  st.broken = now.broken;
+  st.shear_force = now.shear_force;
   e.set_state(st);
   e.compute_forces();
   Evaluated r{e.advance_sampled(1.0), 0};
   const StateSnapshot after = e.current_state(0, 0);
-  r.mask = m.tri.ncell ? after.broken_tri[0] : after.broken_quad[0];
+  r.mask = after.broken[0];
   return r;
 }
 
@@ -76,12 +76,12 @@ TEST(Rupture, BondsRuptureAtEpsRAndStayRuptured) {
   const HostModel m = model_of(one_triangle(), material(0.2, eps_r, 0.5));
   auto e = free_engine(m);
   // Uniform dilation: every bond at strain ε, no angle changes.
-  Evaluated below = evaluate(*e, m, deformed(m, 1 + eps_r * (1 - 1e-6), 0, 0, 1 + eps_r * (1 - 1e-6)));
+  Evaluated below = evaluate(*e, deformed(m, 1 + eps_r * (1 - 1e-6), 0, 0, 1 + eps_r * (1 - 1e-6)));
   EXPECT_EQ(below.mask, 0u);
   EXPECT_EQ(below.s.broken_bonds, 0);
   EXPECT_GT(below.s.strain_energy, 0.0);
   const double held = below.s.strain_energy;
-  Evaluated above = evaluate(*e, m, deformed(m, 1 + eps_r * (1 + 1e-6), 0, 0, 1 + eps_r * (1 + 1e-6)));
+  Evaluated above = evaluate(*e, deformed(m, 1 + eps_r * (1 + 1e-6), 0, 0, 1 + eps_r * (1 + 1e-6)));
   EXPECT_EQ(above.mask & 7u, 7u);
   EXPECT_EQ(above.s.broken_bonds, 3);
   EXPECT_EQ(above.s.broken_angles, 0);  // the angles died with their bonds; none ruptured by ε_θ
@@ -89,11 +89,11 @@ TEST(Rupture, BondsRuptureAtEpsRAndStayRuptured) {
   // The released energy is what the bonds held at rupture: ½ A (r − l0)² each.
   EXPECT_NEAR(above.s.rupture_energy, held, 1e-5 * held);
   // Unloaded: still ruptured, no force.
-  Evaluated back = evaluate(*e, m, deformed(m, 1, 0, 0, 1));
+  Evaluated back = evaluate(*e, deformed(m, 1, 0, 0, 1));
   EXPECT_EQ(back.s.broken_bonds, 3);
   std::vector<double> fx, fy;
   StateSnapshot stretched = deformed(m, 1.001, 0, 0, 1.001);
-  stretched.broken_tri = e->current_state(0, 0).broken_tri;
+  stretched.broken = e->current_state(0, 0).broken;
   e->set_state(stretched);
   e->compute_forces();
   e->node_forces(fx, fy);
@@ -107,12 +107,12 @@ TEST(Rupture, OneBondRupturesAlone) {
   // Stretch along x only: the bond of largest x-extent, (0,1), strains most.
   const double l0 = m.tri.l0[0], dx = 1e-3;
   const double stretch_x = 1 + (eps_r * 1.0001) * l0 * l0 / (dx * dx);
-  Evaluated r = evaluate(*e, m, deformed(m, stretch_x, 0, 0, 1));
+  Evaluated r = evaluate(*e, deformed(m, stretch_x, 0, 0, 1));
   EXPECT_EQ(r.s.broken_bonds, 1);
   EXPECT_EQ(r.mask & 7u, 1u);
   // Its two angles (centres 0 and 1) are now inactive; the third (centre 2) still acts.
   StateSnapshot sheared = deformed(m, 1, 0.002, 0, 1);
-  sheared.broken_tri = e->current_state(0, 0).broken_tri;
+  sheared.broken = e->current_state(0, 0).broken;
   e->set_state(sheared);
   EXPECT_GT(strain_energy(*e), 0.0);
 }
@@ -131,12 +131,12 @@ TEST(Rupture, AnglesRuptureAtEpsThetaAndStayRuptured) {
       (d > eps_theta ? hi : lo) = g;
     }
     auto e = free_engine(m);
-    EXPECT_EQ(evaluate(*e, m, deformed(m, 1, lo * (1 - 1e-6), 0, 1)).s.broken_angles, 0);
-    const Evaluated r = evaluate(*e, m, deformed(m, 1, hi * (1 + 1e-6), 0, 1));
+    EXPECT_EQ(evaluate(*e, deformed(m, 1, lo * (1 - 1e-6), 0, 1)).s.broken_angles, 0);
+    const Evaluated r = evaluate(*e, deformed(m, 1, hi * (1 + 1e-6), 0, 1));
     EXPECT_GE(r.s.broken_angles, 1);
     EXPECT_EQ(r.s.broken_bonds, 0);
     EXPECT_GT(r.s.rupture_energy, 0.0);
-    const Evaluated back = evaluate(*e, m, deformed(m, 1, 0, 0, 1));
+    const Evaluated back = evaluate(*e, deformed(m, 1, 0, 0, 1));
     EXPECT_EQ(back.s.broken_angles, r.s.broken_angles);
   }
 }

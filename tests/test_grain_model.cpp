@@ -1,0 +1,101 @@
+// The grain model laid over a mesh: grain and interface cells, interface bonds across grains
+// only, their frames and contact areas; the boundary length found in the interface cells adds
+// up to the microstructure's boundary length.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host/grain_model.hpp"
+#include "host/grain_stats.hpp"
+#include "kernels/cell_topology.hpp"
+
+using namespace gbdvib;
+
+namespace {
+
+CaseSpec granite_case(double aspect, double size_mm) {
+  CaseSpec cs;
+  cs.height = 0.030;
+  cs.thickness = 0.020;
+  cs.mesh_size = size_mm * 1e-3;
+  Material q{"quartz", 20.26e9, 0.15, 2650, 2.4e-3, 1.92e-3}, f{"feldspar", 8.45e9, 0.2, 2600, 3.6e-3, 3.06e-3},
+      b{"biotite", 7.11e9, 0.3, 2600, 4.1e-3, 3.28e-3};
+  cs.minerals = {q, f, b};
+  cs.mineral_fractions = {0.30, 0.45, 0.25};
+  cs.grains.mean_size = 2.23e-3;
+  cs.grains.aspect = aspect;
+  cs.grains.seed = 3;
+  return cs;
+}
+
+template <int N>
+void check_block(const CellBlockHost& b, const HostModel& m, bool interface) {
+  using T = CellTopology<N>;
+  for (std::size_t c = 0; c < b.ncell; ++c) {
+    const int* nd = &b.nodes[c * N];
+    for (int k = 0; k < T::NB; ++k) {
+      const bool across = m.node_grain[nd[T::bi(k)]] != m.node_grain[nd[T::bj(k)]];
+      const bool flagged = interface && (b.iface[c] >> k & 1u);
+      ASSERT_EQ(across, flagged) << "cell " << c << " bond " << k;  // interface bond ⇔ joins two grains
+      if (flagged) {
+        ASSERT_GT(b.Ac[c * T::NB + k], 0.0);
+        // c_n² + c_s² = 1/A_c²: the boundary's (n, s) is an orthonormal frame
+        const double cn = b.c_n[c * T::NB + k], cs = b.c_s[c * T::NB + k], ac = b.Ac[c * T::NB + k];
+        ASSERT_NEAR((cn * cn + cs * cs) * ac * ac, 1.0, 1e-9);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST(GrainModel, InterfaceBondsJoinTwoGrainsAndOnlyThey) {
+  for (double aspect : {1.0, 2.0}) {
+    const CaseSpec cs = granite_case(aspect, 0.5);
+    const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+    const GrainModel gm = build_case_model(cs, mesh);
+    const HostModel& m = gm.model;
+    EXPECT_GT(m.tri_if.ncell, 0u);
+    EXPECT_GT(m.tri.ncell, 0u);
+    EXPECT_EQ(m.num_cells(), mesh.num_cells());
+    check_block<3>(m.tri, m, false);
+    check_block<3>(m.tri_if, m, true);
+  }
+}
+
+TEST(GrainModel, BoundaryLengthInInterfaceCellsMatchesTheGrains) {
+  for (double aspect : {1.0, 2.0}) {
+    const CaseSpec cs = granite_case(aspect, 0.25);
+    const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+    const GrainModel gm = build_case_model(cs, mesh);
+    const VoronoiInterfaces geo(gm.grains, gm.spec);
+    const GrainStats st = grain_statistics(gm.grains, 3, cs.thickness, cs.height);
+    VoronoiInterfaces g2(gm.grains, gm.spec);
+    g2.set_node_grains(&gm.model.node_grain);
+    double total = 0.0;
+    const CellBlockHost& b = gm.model.tri_if;
+    for (std::size_t c = 0; c < b.ncell; ++c) total += g2.boundary_length(mesh, &b.nodes[c * 3], 3);
+    // Boundaries that graze a cell without separating its nodes are missed; a few % at most.
+    EXPECT_NEAR(total / st.boundary_length, 1.0, 0.05) << "aspect " << aspect;
+    std::printf("aspect %.1f: boundary length in interface cells %.2f mm, of the grains %.2f mm\n", aspect,
+                total * 1e3, st.boundary_length * 1e3);
+  }
+}
+
+TEST(GrainModel, InterfaceBondsTakeTheGrainBoundaryModulus) {
+  const CaseSpec cs = granite_case(1.0, 0.5);
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+  const HostModel m = build_case_model(cs, mesh).model;
+  const CellBlockHost& b = m.tri_if;
+  for (std::size_t c = 0; c < b.ncell; ++c)
+    for (int k = 0; k < 3; ++k) {
+      const int i = b.nodes[c * 3 + CellTopology<3>::bi(k)], j = b.nodes[c * 3 + CellTopology<3>::bj(k)];
+      const Material& mi = cs.minerals[m.grain_mineral[m.node_grain[i]]];
+      Material expect = mi;
+      if (b.iface[c] >> k & 1u) {
+        expect.E = cs.grain_boundary.E;
+        expect.mu = 0.5 * (mi.mu + cs.minerals[m.grain_mineral[m.node_grain[j]]].mu);
+      }
+      ASSERT_DOUBLE_EQ(b.A[c * 3 + k], bond_A(expect, b.volume[c], 3, b.l0[c * 3 + k]));
+    }
+}
