@@ -27,10 +27,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CGAL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+# No contraction of a*b+c into FMAs: each template instance of a kernel would otherwise round
+# differently, and a run with a skip on must give the same bits as with it off.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(GBDVIB_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -42,6 +46,9 @@ add_library(gbdvib_core
   host/grains.cpp
   host/grain_stats.cpp
   host/grain_model.cpp
+  host/grains_output.cpp
+  host/picture.cpp
+  host/cmd_grains.cpp
   host/mesh.cpp
   host/mesh_order.cpp
   host/model_build.cpp
@@ -55,7 +62,7 @@ add_library(gbdvib_core
 )
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL
+target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
   ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
 target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   {
     RunOptions off;
     off.skip_crack_faces = false;
+    rows.push_back(compare("homogeneous UCS", "crack faces before first rupture", load("ucs_homogeneous.toml", {}), off));
     rows.push_back(compare("granite UCS", "crack faces before first rupture", load("ucs_granite.toml", {}), off));
   }
   std::printf("bench_skips: each run with the skip on, then off (40 x 20 mm at %.3g mm)\n", size_mm);

@@ -1,4 +1,4 @@
-// The command line: gbdvib run | check. Exit codes: 0 done, 1 failure, 2 bad input,
+// The command line: gbdvib run | check | grains. Exit codes: 0 done, 1 failure, 2 bad input,
 // 3 stopped by the numerical blow-up guard.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "host/case_file.hpp"
+#include "host/cmd_grains.hpp"
 #include "host/run.hpp"
 
 namespace {
@@ -54,9 +55,15 @@ int main(int argc, char** argv) {
   check->add_option("case", case_path, "case file (TOML)")->required();
   check->add_option("--set", sets, "override a case key: section.key=value (repeatable)");
 
+  auto* grains = app.add_subcommand("grains", "write the microstructure alone: grains.h5 (+ .xdmf), grains.png, statistics");
+  grains->add_option("case", case_path, "case file (TOML) with [[minerals]]")->required();
+  grains->add_option("--set", sets, "override a case key: section.key=value (repeatable)");
+  grains->add_option("--out", out, "output folder (default out/<case-name>)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (check->parsed()) return cmd_check(case_path, sets);
+    if (grains->parsed()) return gbdvib::cmd_grains(case_path, sets, out);
     return cmd_run(case_path, sets, out);
   } catch (const gbdvib::CaseError& e) {
     for (const auto& l : e.lines) std::fprintf(stderr, "error: %s\n", l.c_str());

@@ -129,6 +129,7 @@ struct CellForces {
         if (d < -pi) d += 2 * pi;
         const int k = c * NA + a;
         const Real lam = cb.lambda(k);
+        if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
         const Real half_l_d2 = Real(0.5) * lam * d * d;
         if (EnergyOnly) {
           energy += half_l_d2;

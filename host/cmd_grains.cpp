@@ -1,0 +1,117 @@
+#include "cmd_grains.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "case_file.hpp"
+#include "grain_model.hpp"
+#include "grain_stats.hpp"
+#include "grains_output.hpp"
+#include "mesh.hpp"
+#include "picture.hpp"
+
+namespace gbdvib {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The picture's width: about 1400 px tall for a tall specimen, 1600 px wide at most.
+int picture_width(const CaseSpec& cs) {
+  return std::clamp(int(std::lround(1400.0 * cs.thickness / cs.height)) + 240, 600, 1600);
+}
+
+void print_statistics(const CaseSpec& cs, const Mesh& mesh, const GrainModel& gm) {
+  const HostModel& m = gm.model;
+  const std::size_t nm = cs.minerals.size();
+  const GrainStats st = grain_statistics(gm.grains, int(nm), cs.thickness, cs.height);
+  const GrainCellFields f = grain_cell_fields(mesh, gm);
+
+  std::printf("%s: %d grains on T %.4g mm x H %.4g mm; mesh %.4g mm %s, %zu nodes\n", cs.name.c_str(), st.grains,
+              cs.thickness * 1e3, cs.height * 1e3, cs.mesh_size * 1e3,
+              !cs.mesh_file.empty() ? cs.mesh_file.c_str() : cs.shape == CellShape::quad ? "quads" : "triangles",
+              mesh.num_nodes());
+  const double target = gm.spec.mean_size;
+  std::printf("  mean grain size D_g  %.3f mm measured, %.3f mm target (%+.1f %%)\n", st.mean_size * 1e3,
+              target * 1e3, target > 0 ? 100 * (st.mean_size / target - 1) : 0.0);
+
+  // area per mineral: of the grain polygons, and of the mesh cells by their (first node's) mineral
+  std::vector<double> cell_area_of(nm, 0.0);
+  double total_area = 0;
+  for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
+    const bool tri = c < mesh.num_tri();
+    const double a = std::fabs(tri ? cell_area(mesh, mesh.tri, 3, c) : cell_area(mesh, mesh.quad, 4, c - mesh.num_tri()));
+    total_area += a;
+    if (f.mineral[c] >= 0 && std::size_t(f.mineral[c]) < nm) cell_area_of[f.mineral[c]] += a;
+  }
+  std::size_t wname = 7;
+  for (const Material& mat : cs.minerals) wname = std::max(wname, mat.name.size());
+  std::printf("  %-*s  measured    target   (cells)\n", int(wname), "mineral");
+  for (std::size_t k = 0; k < nm; ++k)
+    std::printf("  %-*s  %6.2f %%  %6.2f %%  (%6.2f %%)\n", int(wname), cs.minerals[k].name.c_str(),
+                100 * st.fractions[k], 100 * cs.mineral_fractions[k],
+                total_area > 0 ? 100 * cell_area_of[k] / total_area : 0.0);
+
+  const std::size_t cells = m.num_cells(), grain_cells = m.tri.ncell + m.quad.ncell;
+  const std::size_t iface_cells = m.num_interface_cells();
+  long long iface_bonds = 0;
+  for (int b : f.interface_bonds) iface_bonds += b;
+  std::printf("  cells                %zu: %zu grain cells, %zu interface cells (%.2f %%)\n", cells, grain_cells,
+              iface_cells, cells ? 100.0 * double(iface_cells) / double(cells) : 0.0);
+  std::printf("  interface bonds      %lld\n", iface_bonds);
+  std::printf("  grain boundaries     %.1f mm internal length (%.3f mm per mm^2)\n", st.boundary_length * 1e3,
+              st.boundary_length * 1e3 / (cs.thickness * cs.height * 1e6));
+
+  std::printf("  boundary orientation (share of the internal boundary length; degrees from x, 90 = vertical):\n");
+  const double hmax = st.orientation_hist.empty()
+                          ? 0.0
+                          : *std::max_element(st.orientation_hist.begin(), st.orientation_hist.end());
+  for (std::size_t b = 0; b < st.orientation_hist.size(); ++b) {
+    const double h = st.orientation_hist[b];
+    const int bar = hmax > 0 ? int(std::lround(40.0 * h / hmax)) : 0;
+    std::printf("    %3zu-%3zu  %5.1f %%  %s\n", 10 * b, 10 * b + 10, 100 * h, std::string(bar, '#').c_str());
+  }
+  std::printf("  grain shape          mean aspect %.2f; mean long axis %.1f deg from x (90 = vertical), "
+              "spread %.1f deg RMS (grains clear of the sides; asked: aspect %.2f, %.1f deg)\n",
+              st.mean_aspect, st.mean_long_axis_deg, st.long_axis_spread_deg, gm.spec.aspect, gm.spec.direction_deg);
+}
+
+}  // namespace
+
+int cmd_grains(const std::string& case_path, const std::vector<std::string>& sets, std::string out_dir) {
+  const CaseSpec cs = load_case(case_path, sets);  // CaseError: the caller prints it
+  if (!cs.has_grains())
+    throw std::runtime_error(case_path + ": `gbdvib grains` needs a grain case: [[minerals]] entries with their "
+                             "fractions (and [grains]); this case is homogeneous");
+  if (out_dir.empty()) out_dir = "out/" + cs.name;
+
+  auto t = Clock::now();
+  const Mesh mesh = cs.mesh_file.empty() ? mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape)
+                                         : read_msh(cs.mesh_file, cs.mesh_file_unit);
+  const double t_mesh = seconds_since(t);
+  t = Clock::now();
+  const GrainModel gm = build_case_model(cs, mesh);
+  const double t_model = seconds_since(t);
+
+  std::filesystem::create_directories(out_dir);
+  const std::string h5 = out_dir + "/grains.h5", xdmf = out_dir + "/grains.xdmf", png = out_dir + "/grains.png";
+  t = Clock::now();
+  write_grains_h5(h5, mesh, gm, cs);
+  write_grains_xdmf(xdmf, "grains.h5", mesh, gm);
+  const double t_h5 = seconds_since(t);
+  t = Clock::now();
+  draw_grains_png(png, mesh, gm, cs, picture_width(cs));
+  const double t_png = seconds_since(t);
+
+  print_statistics(cs, mesh, gm);
+  std::printf("  wrote %s, %s (ParaView), %s\n", h5.c_str(), xdmf.c_str(), png.c_str());
+  std::printf("  wall: mesh %.2f s, grains + model %.2f s, h5 + xdmf %.2f s, png %.2f s\n", t_mesh, t_model, t_h5,
+              t_png);
+  return 0;
+}
+
+}  // namespace gbdvib

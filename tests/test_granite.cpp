@@ -1,0 +1,59 @@
+// The paper's granite (cases/granite.toml) in direct tension and uniaxial compression on a
+// small specimen at the quick mesh: both run to failure and show all four crack classes, and
+// in tension the inter-granular cracks come first and dominate (the paper, section 3.2).
+#include <gtest/gtest.h>
+
+#include "host/case_file.hpp"
+#include "host/run.hpp"
+
+using namespace gbdvib;
+
+namespace {
+
+// Intra-granular tensile cracks are rare in tension (a few per thousand cracks): the tension
+// specimen is 50 × 25 mm so that some occur; compression breaks enough on 30 × 15 mm.
+RunResult run_small(const char* file, const char* height, const char* thickness) {
+  const CaseSpec cs = load_case(std::string(GBDVIB_SOURCE_DIR) + "/cases/" + file,
+                                {height, thickness, "output.progress=false"});
+  return run_case(cs, RunOptions{});
+}
+
+void expect_all_classes(const RunResult& r) {
+  ASSERT_FALSE(r.blew_up) << r.diagnosis;
+  EXPECT_EQ(r.stop_reason, "stress fell below stop.post_peak_fraction of the peak");
+  const SeriesRow& end = r.series.back();
+  EXPECT_GT(end.intra_tensile, 0);
+  EXPECT_GT(end.intra_shear, 0);
+  EXPECT_GT(end.inter_tensile, 0);
+  EXPECT_GT(end.inter_shear, 0);
+  EXPECT_EQ(end.broken_bonds, end.intra_tensile + end.inter_tensile + end.inter_shear);
+  EXPECT_EQ(end.broken_angles, end.intra_shear);
+  std::printf("peak %.2f MPa at strain %.5f, E %.2f GPa; cracks: intra tensile %lld, intra shear %lld, inter "
+              "tensile %lld, inter shear %lld; energy balance error %.2f %%\n",
+              r.peak_stress * 1e-6, r.strain_at_peak, r.youngs_modulus * 1e-9, end.intra_tensile, end.intra_shear,
+              end.inter_tensile, end.inter_shear, 100 * r.balance_error);
+}
+
+}  // namespace
+
+TEST(Granite, DirectTensionInterGranularFirstAndDominant) {
+  const RunResult r = run_small("tension_granite.toml", "geometry.height_mm=50", "geometry.thickness_mm=25");
+  expect_all_classes(r);
+  for (const SeriesRow& row : r.series) {
+    const long long inter = row.inter_tensile + row.inter_shear, intra = row.intra_tensile + row.intra_shear;
+    if (inter + intra == 0) continue;
+    EXPECT_GT(inter, 0) << "first cracks at t " << row.time << " s";
+    EXPECT_EQ(intra, 0) << "first cracks at t " << row.time << " s";
+    break;
+  }
+  const SeriesRow& end = r.series.back();
+  EXPECT_GT(end.inter_tensile + end.inter_shear, end.intra_tensile + end.intra_shear);
+}
+
+TEST(Granite, UniaxialCompressionToFailure) {
+  const RunResult r = run_small("ucs_granite.toml", "geometry.height_mm=30", "geometry.thickness_mm=15");
+  expect_all_classes(r);
+  // compression breaks more than tension, with more intra-granular cracks (the paper, 3.3)
+  const SeriesRow& end = r.series.back();
+  EXPECT_GT(end.intra_tensile + end.intra_shear, end.inter_tensile + end.inter_shear);
+}
