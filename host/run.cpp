@@ -115,7 +115,8 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const Constraints bc = make_platens(mesh, cs);
   res.cells = model.num_cells();
   res.nodes = model.num_nodes();
-  res.dt_bound = stable_dt(model, 1.0);
+  const bool joint = cs.grain_boundary.normal_contact == NormalContact::joint;
+  res.dt_bound = stable_dt(model, 1.0, joint ? cs.grain_boundary.k_n : 0.0);
   res.dt = cs.dt > 0.0 ? cs.dt : cs.safety_factor * res.dt_bound;
 
   EngineOptions eo;

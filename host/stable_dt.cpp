@@ -2,6 +2,7 @@
 // block: a bond (i, j) gives A e⊗e, an angle λ g gᵀ with g = ∂θ/∂x (MODEL.md).
 #include "stable_dt.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -35,13 +36,14 @@ void add_outer(std::vector<Row>& K, int p, int q, const double* a, const double*
 }
 
 template <int N>
-void assemble_block(const HostModel& m, const CellBlockHost& b, std::vector<Row>& K) {
+void assemble_block(const HostModel& m, const CellBlockHost& b, std::vector<Row>& K, double joint_k_n) {
   using Topo = CellTopology<N>;
   for (std::size_t c = 0; c < b.ncell; ++c) {
     const int* nd = &b.nodes[c * N];
     for (int k = 0; k < Topo::NB; ++k) {
       const int i = nd[Topo::bi(k)], j = nd[Topo::bj(k)];
-      const double l0 = b.l0[c * Topo::NB + k], A = b.A[c * Topo::NB + k];
+      const double l0 = b.l0[c * Topo::NB + k];
+      const double A = std::max(b.A[c * Topo::NB + k], joint_k_n * b.Ac[c * Topo::NB + k]);
       const double e[2] = {(m.x[j] - m.x[i]) / l0, (m.y[j] - m.y[i]) / l0};
       const double me[2] = {-e[0], -e[1]};
       // gradient of r: −e at i, +e at j
@@ -68,17 +70,19 @@ void assemble_block(const HostModel& m, const CellBlockHost& b, std::vector<Row>
   }
 }
 
-std::vector<Row> assemble(const HostModel& m) {
+std::vector<Row> assemble(const HostModel& m, double joint_k_n) {
   std::vector<Row> K(m.num_nodes());
-  assemble_block<3>(m, m.tri, K);
-  assemble_block<4>(m, m.quad, K);
+  for (const CellBlockHost* b : m.blocks()) {
+    if (b->N == 3) assemble_block<3>(m, *b, K, joint_k_n);
+    else assemble_block<4>(m, *b, K, joint_k_n);
+  }
   return K;
 }
 
 }  // namespace
 
-double omega_max_gershgorin(const HostModel& m) {
-  const std::vector<Row> K = assemble(m);
+double omega_max_gershgorin(const HostModel& m, double joint_k_n) {
+  const std::vector<Row> K = assemble(m, joint_k_n);
   double w2 = 0.0;
   for (std::size_t n = 0; n < K.size(); ++n) {
     double rx = 0.0, ry = 0.0;
@@ -92,7 +96,7 @@ double omega_max_gershgorin(const HostModel& m) {
 }
 
 double omega_max_power(const HostModel& m, int iterations) {
-  const std::vector<Row> K = assemble(m);
+  const std::vector<Row> K = assemble(m, 0.0);
   const std::size_t nn = K.size();
   // Power iteration on the symmetric M^-1/2 K M^-1/2, whose spectrum equals that of M⁻¹K.
   std::vector<double> v(2 * nn), w(2 * nn);
@@ -125,8 +129,8 @@ double omega_max_power(const HostModel& m, int iterations) {
   return std::sqrt(std::abs(lambda));
 }
 
-double stable_dt(const HostModel& m, double safety) {
-  const double w = omega_max_gershgorin(m);
+double stable_dt(const HostModel& m, double safety, double joint_k_n) {
+  const double w = omega_max_gershgorin(m, joint_k_n);
   if (!(w > 0.0) || !std::isfinite(w)) throw std::runtime_error("stable_dt: the stiffness bound is not positive");
   return safety * 2.0 / w;
 }

@@ -5,11 +5,13 @@
 
 namespace gbdvib {
 
-// Gershgorin bound: ω_max² ≤ max_rows Σ_cols |K_rc| / m_r (rad²/s²).
-double omega_max_gershgorin(const HostModel& m);
+// Gershgorin bound: ω_max² ≤ max_rows Σ_cols |K_rc| / m_r (rad²/s²). joint_k_n > 0: every
+// bond may become a crack face of normal stiffness k_n·A_c (the "joint" reading), so each bond
+// counts with max(A, k_n·A_c) and the step stays stable after any rupture.
+double omega_max_gershgorin(const HostModel& m, double joint_k_n = 0.0);
 // ω_max by power iteration on M⁻¹K (for tests and benchmarks: how tight the bound is).
 double omega_max_power(const HostModel& m, int iterations);
 // dt = safety · 2/ω_max (s).
-double stable_dt(const HostModel& m, double safety);
+double stable_dt(const HostModel& m, double safety, double joint_k_n = 0.0);
 
 }  // namespace gbdvib

@@ -22,12 +22,17 @@ namespace gbdvib {
 // library atan2 only where it is valid.
 template <class Real>
 KOKKOS_INLINE_FUNCTION Real bond_rotation(Real vx, Real vy, Real inv_r, Real e0x, Real e0y) {
-  const Real S = (e0x * vy - e0y * vx) * inv_r, C = (e0x * vx + e0y * vy) * inv_r;
+  const Real S = km::fma(e0x, vy, -e0y * vx) * inv_r, C = km::fma(e0x, vx, e0y * vy) * inv_r;
   if (C > Real(0) && km::abs(S) <= Real(0.0625)) {
     const Real x2 = S * S;
     // asin x = x + x³/6 + 3x⁵/40 + …; the first omitted term is below 1e-18 relative
-    return S * (Real(1) + x2 * (Real(1) / 6 + x2 * (Real(3) / 40 + x2 * (Real(5) / 112 +
-               x2 * (Real(35) / 1152 + x2 * (Real(63) / 2816 + x2 * (Real(231) / 13312)))))));
+    Real p = Real(231) / 13312;
+    p = km::fma(p, x2, Real(63) / 2816);
+    p = km::fma(p, x2, Real(35) / 1152);
+    p = km::fma(p, x2, Real(5) / 112);
+    p = km::fma(p, x2, Real(3) / 40);
+    p = km::fma(p, x2, Real(1) / 6);
+    return km::fma(S * x2, p, S);
   }
   return km::atan2(S, C);
 }
@@ -74,7 +79,7 @@ struct CellForces {
       // Differences of nearby positions are formed in double, then rounded once to Real.
       vxb[b] = Real(px[j] - px[i]);
       vyb[b] = Real(py[j] - py[i]);
-      const Real r2 = vxb[b] * vxb[b] + vyb[b] * vyb[b];
+      const Real r2 = km::fma(vxb[b], vxb[b], vyb[b] * vyb[b]);
       inv_r[b] = Real(1) / km::sqrt(r2);
       f_over_r[b] = Real(0);
       ft[b] = Real(0);
@@ -164,7 +169,7 @@ struct CellForces {
       const int i = Topo::bi(b), j = Topo::bj(b);
       Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
       if (WithCrackFaces) g += ft[b] * inv_r[b];
-      const Real qx = f_over_r[b] * vxb[b] - g * vyb[b], qy = f_over_r[b] * vyb[b] + g * vxb[b];
+      const Real qx = km::fma(f_over_r[b], vxb[b], -g * vyb[b]), qy = km::fma(f_over_r[b], vyb[b], g * vxb[b]);
       fx[i] += qx;
       fy[i] += qy;
       fx[j] -= qx;

@@ -2,6 +2,7 @@
 // in 3.7. Device code calls only these wrappers, so one header absorbs the difference.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <cmath>
 #include <cstdint>
 
 #if KOKKOS_VERSION >= 30700
@@ -27,6 +28,20 @@ template <class T>
 KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
 template <class T>
 KOKKOS_INLINE_FUNCTION T sign(T a) { return a > T(0) ? T(1) : (a < T(0) ? T(-1) : T(0)); }
+
+// a·b + c: one fused instruction where the build's processor has FMA, written out where it
+// matters instead of left to the compiler (the build disables contraction, so that every
+// template instance of a kernel rounds alike).
+template <class T>
+KOKKOS_INLINE_FUNCTION T fma(T a, T b, T c) {
+#if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
+  return ::fma(a, b, c);
+#elif defined(__FMA__)
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
 
 KOKKOS_INLINE_FUNCTION long long popcount(std::uint32_t v) {
   long long n = 0;

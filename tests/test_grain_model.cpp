@@ -7,6 +7,7 @@
 
 #include "host/grain_model.hpp"
 #include "host/grain_stats.hpp"
+#include "host/stable_dt.hpp"
 #include "kernels/cell_topology.hpp"
 
 using namespace gbdvib;
@@ -98,4 +99,15 @@ TEST(GrainModel, InterfaceBondsTakeTheGrainBoundaryModulus) {
       }
       ASSERT_DOUBLE_EQ(b.A[c * 3 + k], bond_A(expect, b.volume[c], 3, b.l0[c * 3 + k]));
     }
+}
+
+TEST(GrainModel, StableStepBoundCoversInterfaceCells) {
+  const CaseSpec cs = granite_case(1.0, 0.5);
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+  const HostModel m = build_case_model(cs, mesh).model;
+  const double wg = omega_max_gershgorin(m), wp = omega_max_power(m, 3000);
+  EXPECT_GE(wg, wp * (1 - 1e-9));
+  EXPECT_LT(wg, 2.0 * wp);
+  // the joint reading of k_n can only raise the bound
+  EXPECT_GE(omega_max_gershgorin(m, 1e20), wg);
 }
