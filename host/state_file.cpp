@@ -1,44 +1,12 @@
 #include "state_file.hpp"
 
-#include <hdf5.h>
+#include "h5_writer.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 
 namespace gbdvib {
 namespace {
-
-template <class T>
-hid_t h5type();
-template <>
-hid_t h5type<double>() { return H5T_NATIVE_DOUBLE; }
-template <>
-hid_t h5type<int>() { return H5T_NATIVE_INT; }
-template <>
-hid_t h5type<std::uint32_t>() { return H5T_NATIVE_UINT32; }
-
-template <class T>
-void write_ds(hid_t file, const char* name, const std::vector<T>& v, const char* unit) {
-  const hsize_t dims[1] = {hsize_t(v.size())};
-  const hid_t space = H5Screate_simple(1, dims, nullptr);
-  // No creation times in the object headers: the same state gives the same file bytes.
-  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  H5Pset_obj_track_times(dcpl, false);
-  const hid_t ds = H5Dcreate2(file, name, h5type<T>(), space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-  H5Pclose(dcpl);
-  if (ds < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  if (!v.empty()) H5Dwrite(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  const hid_t aspace = H5Screate(H5S_SCALAR);
-  const hid_t str = H5Tcopy(H5T_C_S1);
-  H5Tset_size(str, std::string(unit).size() + 1);
-  const hid_t attr = H5Acreate2(ds, "unit", str, aspace, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, str, unit);
-  H5Aclose(attr);
-  H5Tclose(str);
-  H5Sclose(aspace);
-  H5Dclose(ds);
-  H5Sclose(space);
-}
 
 template <class T>
 std::vector<T> read_ds(hid_t file, const char* name) {
@@ -58,30 +26,35 @@ std::vector<T> read_ds(hid_t file, const char* name) {
 
 void write_state(const std::string& path, const HostModel& model, const StateSnapshot& s) {
   const std::string tmp = path + ".tmp";
-  const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error(path + ": cannot create the state file");
-  write_ds(f, "step", std::vector<double>{double(s.step)}, "1");
-  write_ds(f, "time", std::vector<double>{s.time}, "s");
-  write_ds(f, "x0", model.x, "m");
-  write_ds(f, "y0", model.y, "m");
-  write_ds(f, "x", s.x, "m");
-  write_ds(f, "y", s.y, "m");
-  write_ds(f, "vx", s.vx, "m/s");
-  write_ds(f, "vy", s.vy, "m/s");
-  std::vector<int> nodes, shape;
-  for (const CellBlockHost* b : model.blocks())
-    for (std::size_t c = 0; c < b->ncell; ++c) {
-      shape.push_back(b->N);
-      for (int a = 0; a < 4; ++a) nodes.push_back(a < b->N ? b->nodes[c * b->N + a] : -1);
-    }
-  write_ds(f, "cell_nodes", nodes, "node ids, 4 per cell (-1 pads a triangle)");
-  write_ds(f, "cell_shape", shape, "nodes per cell");
-  write_ds(f, "broken", s.broken, "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26");
-  write_ds(f, "shear_force", s.shear_force, "N/m");
-  H5Fflush(f, H5F_SCOPE_GLOBAL);
-  H5Fclose(f);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  try {
+    H5Writer w(tmp);
+    w.dataset("step", std::vector<double>{double(s.step)}, 0, "1");
+    w.dataset("time", std::vector<double>{s.time}, 0, "s");
+    w.dataset("x0", model.x, 0, "m");
+    w.dataset("y0", model.y, 0, "m");
+    w.dataset("x", s.x, 0, "m");
+    w.dataset("y", s.y, 0, "m");
+    w.dataset("vx", s.vx, 0, "m/s");
+    w.dataset("vy", s.vy, 0, "m/s");
+    std::vector<int> nodes, shape;
+    for (const CellBlockHost* b : model.blocks())
+      for (std::size_t c = 0; c < b->ncell; ++c) {
+        shape.push_back(b->N);
+        for (int a = 0; a < 4; ++a) nodes.push_back(a < b->N ? b->nodes[c * b->N + a] : -1);
+      }
+    w.dataset("cell_nodes", nodes, 4, "node ids, 4 per cell (-1 pads a triangle)");
+    w.dataset("cell_shape", shape, 0, "nodes per cell");
+    w.dataset("broken", s.broken, 0,
+              "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26");
+    w.dataset("shear_force", s.shear_force, 0, "N/m");
+  } catch (...) {
+    std::remove(tmp.c_str());  // nothing half-written stays behind
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot move the state file into place");
+  }
 }
 
 StateSnapshot read_state(const std::string& path) {

@@ -25,6 +25,7 @@ gbdvib_test(test_grains)
 gbdvib_test(test_grain_model)
 gbdvib_test(test_granite)
 gbdvib_test(test_grains_output)
+gbdvib_test(test_state_file)
 
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
