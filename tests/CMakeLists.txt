@@ -15,6 +15,7 @@ function(gbdvib_test name)
 endfunction()
 
 gbdvib_test(test_case_file)
+gbdvib_test(test_case_grains)
 gbdvib_test(test_mesh)
 gbdvib_test(test_forces)
 gbdvib_test(test_rupture)
