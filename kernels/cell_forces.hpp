@@ -89,7 +89,7 @@ struct CellForces {
       const Real r = r2 * inv_r[b], L0 = cb.l0(k), A = cb.A(k);
       const Real stretch = r - L0;
       if (old_mask & (1u << b)) {
-        if (WithCrackFaces) crack_face(c, k, b, r, L0, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
+        if (WithCrackFaces) crack_face(k, b, r, L0, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
       }
       const Real half_A_s2 = Real(0.5) * A * stretch * stretch;
@@ -186,10 +186,9 @@ struct CellForces {
   // spring on the sliding increment (v_j − v_i)·t dt, t = perp(e), capped by friction. Sets the
   // central force over r and the tangential force (on node i, along t); in EnergyOnly mode adds
   // the stored energy (closure and shear spring) instead. Separated faces carry nothing.
-  KOKKOS_INLINE_FUNCTION void crack_face(int c, int k, int b, Real r, Real L0, Real A, const int* nd,
+  KOKKOS_INLINE_FUNCTION void crack_face(int k, int b, Real r, Real L0, Real A, const int* nd,
                                          Real& f_over_r, Real& ft, double& energy, double& friction,
                                          Real vx_b, Real vy_b, Real inv_r) const {
-    (void)c;
     const Real Ac = cb.Ac(k);
     const Real fn = crack_normal_force(r, L0, A, Ac, cp);
     Real fs = cb.fs(k);
