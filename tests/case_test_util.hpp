@@ -30,7 +30,8 @@ inline const fs::path& temp_dir() {
     }
   };
   static const Dir dir{[] {
-    std::string tmpl = (fs::temp_directory_path() / "gbdvib_case_file_XXXXXX").string();
+    // mkdtemp replaces the six trailing X of its template with a unique suffix
+    std::string tmpl = (fs::temp_directory_path() / "gbdvib_case_file_").string() + std::string(6, 'X');
     if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
     return fs::path(tmpl);
   }()};

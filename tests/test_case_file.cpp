@@ -220,12 +220,7 @@ TEST(CaseFile, DefaultsAreTheCaseSpecDefaultsInSI) {
   EXPECT_EQ(c.shape, d.shape);
   EXPECT_EQ(c.mesh_file, "");
   EXPECT_DOUBLE_EQ(c.mesh_file_unit, d.mesh_file_unit);
-  EXPECT_EQ(c.material.name, d.material.name);
-  EXPECT_DOUBLE_EQ(c.material.E, d.material.E);
-  EXPECT_DOUBLE_EQ(c.material.mu, d.material.mu);
-  EXPECT_DOUBLE_EQ(c.material.rho, d.material.rho);
-  EXPECT_DOUBLE_EQ(c.material.eps_r, d.material.eps_r);
-  EXPECT_DOUBLE_EQ(c.material.eps_theta, d.material.eps_theta);
+  expect_material(c.material, d.material);
   EXPECT_EQ(c.test, d.test);
   EXPECT_DOUBLE_EQ(c.platen_velocity, d.platen_velocity);
   EXPECT_DOUBLE_EQ(c.ramp_time, d.ramp_time);

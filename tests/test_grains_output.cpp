@@ -378,30 +378,27 @@ TEST(GrainsOutput, H5IsReproducible) {
   EXPECT_TRUE(a == c) << "the same grains gave different file bytes";
 }
 
+// Writes the .h5 and .xdmf of `b` into a fresh folder and checks both against the model.
+static void write_and_check(const Built& b, const char* folder, const char* topology) {
+  TempDir dir(folder);
+  write_grains_h5(dir / "grains.h5", b.mesh, b.gm, b.cs);
+  write_grains_xdmf(dir / "grains.xdmf", "grains.h5", b.mesh, b.gm);
+  check_h5(dir / "grains.h5", b);
+  check_xdmf(dir / "grains.xdmf", dir / "grains.h5", b, topology);
+  EXPECT_FALSE(dir.has_tmp_files());
+}
+
 TEST(GrainsOutput, H5RoundTripQuadsAndMixed) {
-  {
-    Built q;
-    q.cs = small_case(CellShape::quad);
-    q.mesh = mesh_rectangle(q.cs.thickness, q.cs.height, q.cs.mesh_size, CellShape::quad);
-    q.gm = build_case_model(q.cs, q.mesh);
-    ASSERT_EQ(q.mesh.num_tri(), 0u);
-    TempDir dir("grains_h5_quad");
-    write_grains_h5(dir / "grains.h5", q.mesh, q.gm, q.cs);
-    write_grains_xdmf(dir / "grains.xdmf", "grains.h5", q.mesh, q.gm);
-    check_h5(dir / "grains.h5", q);
-    check_xdmf(dir / "grains.xdmf", dir / "grains.h5", q, "Quadrilateral");
-  }
-  {
-    const Built mx = mixed_case();
-    ASSERT_GT(mx.mesh.num_tri(), 0u);
-    ASSERT_GT(mx.mesh.num_quad(), 0u);
-    TempDir dir("grains_h5_mixed");
-    write_grains_h5(dir / "grains.h5", mx.mesh, mx.gm, mx.cs);
-    write_grains_xdmf(dir / "grains.xdmf", "grains.h5", mx.mesh, mx.gm);
-    check_h5(dir / "grains.h5", mx);
-    check_xdmf(dir / "grains.xdmf", dir / "grains.h5", mx, "Mixed");
-    EXPECT_FALSE(dir.has_tmp_files());
-  }
+  Built q;
+  q.cs = small_case(CellShape::quad);
+  q.mesh = mesh_rectangle(q.cs.thickness, q.cs.height, q.cs.mesh_size, CellShape::quad);
+  q.gm = build_case_model(q.cs, q.mesh);
+  ASSERT_EQ(q.mesh.num_tri(), 0u);
+  write_and_check(q, "grains_h5_quad", "Quadrilateral");
+  const Built mx = mixed_case();
+  ASSERT_GT(mx.mesh.num_tri(), 0u);
+  ASSERT_GT(mx.mesh.num_quad(), 0u);
+  write_and_check(mx, "grains_h5_mixed", "Mixed");
 }
 
 TEST(GrainsOutput, XdmfItemsMatchTheH5) {
