@@ -48,6 +48,9 @@ add_library(gbdvib_core
   host/grain_model.cpp
   host/grains_output.cpp
   host/picture.cpp
+  host/snapshots.cpp
+  host/failure_picture.cpp
+  host/cmd_pictures.cpp
   host/cmd_grains.cpp
   host/mesh.cpp
   host/mesh_order.cpp
@@ -57,7 +60,15 @@ add_library(gbdvib_core
   host/modulus.cpp
   host/state_file.cpp
   host/run.cpp
+  host/run_figures.cpp
+  host/fragments.cpp
+  host/hoek_brown.cpp
+  host/study.cpp
+  host/cmd_study.cpp
   host/run_output.cpp
+  host/checkpoint.cpp
+  host/interrupt.cpp
+  host/progress.cpp
   kernels/solver.cpp
 )
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}

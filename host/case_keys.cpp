@@ -8,6 +8,9 @@
 // [[minerals]]. Every [[minerals]] key is required. Errors name an entry as minerals[i], i
 // counted from 1 in the order of the file; --set names it by its name: minerals.quartz.E_GPa=21.
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -29,10 +32,17 @@ const std::vector<Section> kSchema = {
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
       "ks_kPa_per_mm", "normal_contact"}},
-    {"loading", {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping"}},
+    {"loading",
+     {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "confining_pressure_MPa",
+      "confining_ramp_time_s", "confining_hold_time_s"}},
+    {"sfut",
+     {"release_fraction", "reference_ucs_MPa", "reference_summary", "damping_after_release",
+      "after_failure_time_s", "ejection_speed_m_s"}},
     {"stop", {"post_peak_fraction", "strain", "time_s", "steps"}},
     {"solver", {"safety_factor", "dt_s", "precision"}},
-    {"output", {"sample_every", "progress"}},
+    {"output",
+     {"sample_every", "progress", "snapshot_every_steps", "snapshot_every_strain",
+      "snapshot_events", "pictures", "checkpoint_every_steps"}},
 };
 
 constexpr std::size_t kMaxMinerals = 255;
@@ -177,6 +187,53 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
                                                                            : NormalContact::joint;
 }
 
+// The reference UCS of an SFUT: given, or the peak stress of a UCS run's summary.json (read
+// now, so that a missing or unreadable summary stops the case before any work).
+double read_reference_ucs(Reader& r, const std::string& summary) {
+  fs::path p = fs::path(r.last().site.dir) / summary;
+  std::error_code ec;
+  p = fs::absolute(p, ec).lexically_normal();
+  std::ifstream in(p);
+  if (!in) {
+    r.fail("must name a UCS run's summary.json (a relative path is taken from the case file's "
+           "folder); cannot read " + p.string());
+    return 0.0;
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "\"peak_stress_MPa\":";
+  const auto at = text.find(key);
+  double v = 0.0;
+  if (at != std::string::npos) v = std::strtod(text.c_str() + at + key.size(), nullptr);
+  if (!(v > 0.0)) {
+    r.fail(p.string() + " holds no positive peak_stress_MPa: it must be a finished UCS run's summary");
+    return 0.0;
+  }
+  r.set({"sfut", "reference_summary"}, p.string());
+  return v * 1e6;
+}
+
+void read_sfut(Reader& r, CaseSpec& c) {
+  r.in("sfut");
+  CaseSpec::Sfut& s = c.sfut;
+  s.release_fraction = r.number("release_fraction", 0.8, {0, 1, false, true}, "of the reference UCS");
+  const double ucs = r.number("reference_ucs_MPa", 0.0, at_least(0), "MPa; 0: from reference_summary");
+  s.reference_ucs = ucs * 1e6;
+  s.reference_summary = r.string("reference_summary", "");
+  if (!s.reference_summary.empty()) {
+    if (ucs > 0)
+      r.fail("give either sfut.reference_ucs_MPa or sfut.reference_summary, not both");
+    else
+      s.reference_ucs = read_reference_ucs(r, s.reference_summary);
+  } else if (c.test == TestKind::sfut && !(ucs > 0)) {
+    r.fail({"sfut", "reference_ucs_MPa"},
+           "must be > 0 when loading.test = \"sfut\" (the right face is released at "
+           "sfut.release_fraction of it), or set sfut.reference_summary to a UCS run's summary.json");
+  }
+  s.damping_after_release = r.number("damping_after_release", 0.05, {0, 1, true, true}, "");
+  s.after_failure_time = r.number("after_failure_time_s", 2e-3, at_least(0), "s");
+  s.ejection_speed = r.number("ejection_speed_m_s", 1.0, above(0), "m/s");
+}
+
 }  // namespace
 
 CaseSpec resolve(Reader& r, const std::string& source_name) {
@@ -238,13 +295,20 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   read_grain_boundary(r, c);
 
   r.in("loading");
-  c.test = r.choice("test", {"uniaxial_compression", "direct_tension"}, 0) == 0
-               ? TestKind::uniaxial_compression
-               : TestKind::direct_tension;
+  c.test = static_cast<TestKind>(
+      r.choice("test", {"uniaxial_compression", "direct_tension", "confined_compression", "sfut"}, 0));
   c.platen_velocity = r.number("platen_velocity_m_s", 0.05, {0, 10, true, false}, "m/s");
   c.ramp_time = r.number("ramp_time_s", 0.0, at_least(0), "s");
   c.platens = r.choice("platens", {"rough", "smooth"}, 0) == 0 ? Platens::rough : Platens::smooth;
   c.damping = r.number("damping", 0.7, {0, 1, false, true}, "");
+  c.confining_pressure = r.number("confining_pressure_MPa", 0.0, at_least(0), "MPa") * 1e6;
+  if (c.confining_pressure > 0 && c.test != TestKind::confined_compression && r.ok({"loading", "test"}))
+    r.fail("must be 0 unless loading.test = \"confined_compression\" (it is \"" +
+           std::string(test_name(c.test)) + "\")");
+  c.confining_ramp_time = r.number("confining_ramp_time_s", 1e-3, above(0), "s");
+  c.confining_hold_time = r.number("confining_hold_time_s", 5e-4, at_least(0), "s");
+
+  read_sfut(r, c);
 
   r.in("stop");
   c.stop_post_peak_fraction = r.number("post_peak_fraction", 0.3, {0, 1, false, true}, "");
@@ -261,6 +325,11 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   r.in("output");
   c.sample_every = r.integer("sample_every", 200, 1);
   c.progress = r.boolean("progress", true);
+  c.snapshot_every_steps = r.integer("snapshot_every_steps", 0, 0);
+  c.snapshot_every_strain = r.number("snapshot_every_strain", 0.0, {0, 1, false, true}, "; 0: none");
+  c.snapshot_events = r.boolean("snapshot_events", true);
+  c.pictures = r.boolean("pictures", true);
+  c.checkpoint_every_steps = r.integer("checkpoint_every_steps", 0, 0);
   return c;
 }
 
@@ -289,3 +358,15 @@ void check_schema(const std::vector<Entry>& entries) {
 }
 
 }  // namespace gbdvib::case_detail
+
+namespace gbdvib {
+const char* test_name(TestKind t) {
+  switch (t) {
+    case TestKind::uniaxial_compression: return "uniaxial_compression";
+    case TestKind::direct_tension: return "direct_tension";
+    case TestKind::confined_compression: return "confined_compression";
+    case TestKind::sfut: return "sfut";
+  }
+  return "?";
+}
+}  // namespace gbdvib

@@ -41,7 +41,11 @@ struct GrainSettings {
   double direction_deg = 90.0;    // long-axis direction from the x axis (90: vertical)
 };
 
-enum class TestKind { uniaxial_compression, direct_tension };
+// uniaxial_compression, direct_tension: platens only. confined_compression: a confining pressure
+// on the lateral faces, ramped first and then held while the top platen moves (plane strain,
+// biaxial). sfut: the single face unloading test (MODEL.md, the paper's section 4).
+enum class TestKind { uniaxial_compression, direct_tension, confined_compression, sfut };
+const char* test_name(TestKind t);
 enum class Platens { rough, smooth };  // rough: platen nodes held in x too; smooth: free to slide
 enum class Precision { f64, f32 };
 
@@ -76,6 +80,24 @@ struct CaseSpec {
   double ramp_time = 0.0;         // s, the platen velocity rises linearly over this time
   Platens platens = Platens::rough;
   double damping = 0.7;           // local damping coefficient α
+  // confined_compression: σ3 on the left and right faces, ramped linearly over
+  // confining_ramp_time with the platens at rest, then held for confining_hold_time before
+  // the top platen starts to move.
+  double confining_pressure = 0.0;     // Pa
+  double confining_ramp_time = 1e-3;   // s
+  double confining_hold_time = 5e-4;   // s
+
+  // sfut: left and right faces held in x, bottom platen in y, top platen moving down; at
+  // release_fraction of the reference UCS the right face is released at once; the run goes
+  // on until failure (stop_post_peak_fraction) and then for after_failure_time.
+  struct Sfut {
+    double release_fraction = 0.8;
+    double reference_ucs = 0.0;        // Pa; from reference_ucs_MPa or reference_summary
+    std::string reference_summary;     // a UCS run's summary.json the reference came from
+    double damping_after_release = 0.05;  // local damping α after the release (dynamic phase)
+    double after_failure_time = 2e-3;  // s the fragments fly after failure
+    double ejection_speed = 1.0;       // m/s out of the free face: a detached fragment is ejected
+  } sfut;
 
   // end criteria (the run stops at the first one met)
   double stop_post_peak_fraction = 0.3;  // stress fell below this fraction of the peak, after it
@@ -91,6 +113,11 @@ struct CaseSpec {
   // output
   long long sample_every = 200;  // steps between samples (time series rows, guard checks)
   bool progress = true;          // a progress line on the terminal
+  long long snapshot_every_steps = 0;  // snapshots.h5 at this step interval (0: none)
+  double snapshot_every_strain = 0.0;  // ... and at this axial strain interval (0: none)
+  bool snapshot_events = true;         // snapshots at the events: peak, release, failure, end
+  bool pictures = true;                // failure-pattern PNGs at the events
+  long long checkpoint_every_steps = 0;  // checkpoint.h5 at this step interval (0: none)
 
   std::string resolved_toml;  // the resolved case as TOML text (what `gbdvib check` prints)
   std::string resolved_json;  // the same as JSON (what summary.json embeds)

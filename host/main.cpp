@@ -1,12 +1,15 @@
-// The command line: gbdvib run | check | grains. Exit codes: 0 done, 1 failure, 2 bad input,
+// The command line: gbdvib run | check | grains | study. Exit codes: 0 done, 1 failure, 2 bad input,
 // 3 stopped by the numerical blow-up guard.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "host/case_file.hpp"
 #include "host/cmd_grains.hpp"
+#include "host/cmd_pictures.hpp"
+#include "host/cmd_study.hpp"
 #include "host/run.hpp"
 
 namespace {
@@ -17,13 +20,28 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   return 0;
 }
 
-int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out) {
+int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out,
+            const std::string& restart) {
   const gbdvib::CaseSpec cs = gbdvib::load_case(path, sets);  // validates before any work
   if (out.empty()) out = "out/" + cs.name;
+  if (!restart.empty() && !std::filesystem::is_regular_file(restart)) {
+    std::fprintf(stderr, "error: --restart %s: no such checkpoint file (a run writes out/<case>/checkpoint.h5 "
+                         "with output.checkpoint_every_steps > 0, and when interrupted)\n", restart.c_str());
+    return 2;
+  }
   Kokkos::ScopeGuard kokkos;
   gbdvib::RunOptions opt;
   opt.out_dir = out;
+  opt.restart = restart;
+  opt.handle_signals = true;
   const gbdvib::RunResult r = gbdvib::run_case(cs, opt);
+  if (r.interrupted_by) {
+    std::fprintf(stderr, "gbdvib: %s at step %lld (t = %.6g s); the time series is flushed and the state is in "
+                         "%s/checkpoint.h5: continue with\n  gbdvib run %s --restart %s/checkpoint.h5 (and the same --set options)\n",
+                 r.stop_reason.c_str(), r.steps, r.series.empty() ? 0.0 : r.series.back().time, out.c_str(),
+                 path.c_str(), out.c_str());
+    return 128 + r.interrupted_by;
+  }
   if (r.blew_up) {
     std::fprintf(stderr, "gbdvib: %s\ngbdvib: the last good state (step before the failed check) is in %s/last_good_state.h5\n",
                  r.diagnosis.c_str(), out.c_str());
@@ -50,6 +68,8 @@ int main(int argc, char** argv) {
   run->add_option("case", case_path, "case file (TOML)")->required();
   run->add_option("--set", sets, "override a case key: section.key=value (repeatable)");
   run->add_option("--out", out, "output folder");
+  std::string restart;
+  run->add_option("--restart", restart, "continue from a checkpoint.h5 of this case (bitwise the same as not stopping)");
 
   auto* check = app.add_subcommand("check", "validate a case and print it resolved; do nothing else");
   check->add_option("case", case_path, "case file (TOML)")->required();
@@ -60,11 +80,35 @@ int main(int argc, char** argv) {
   grains->add_option("--set", sets, "override a case key: section.key=value (repeatable)");
   grains->add_option("--out", out, "output folder (default out/<case-name>)");
 
+  auto* study = app.add_subcommand("study", "run a parameter study (values x seeds over a base case); finished runs are skipped");
+  std::string study_path;
+  bool dry_run = false;
+  study->add_option("study", study_path, "study file (TOML) with [study] and [[study.parameter]]")->required();
+  study->add_option("--out", out, "output folder (default out/study/<study-name>)");
+  study->add_flag("--dry-run", dry_run, "validate every run and print the plan; run nothing");
+
+  auto* pictures = app.add_subcommand(
+      "pictures", "draw a run's pictures from OUT_DIR/snapshots.h5: failure_<event>_<step>.png, frames/, animation.mp4");
+  std::string pictures_dir;
+  gbdvib::PicturesOptions pictures_opt;
+  bool no_animation = false;
+  pictures->add_option("out_dir", pictures_dir, "the run's output folder (holding snapshots.h5)")->required();
+  pictures->add_option("--every", pictures_opt.every, "frames of every K-th snapshot (default 1)")->check(CLI::PositiveNumber);
+  pictures->add_flag("--no-animation", no_animation, "no animation.mp4 (ffmpeg not needed)");
+  pictures->add_option("--width", pictures_opt.width_px, "picture width in px (default 1000)")->check(CLI::Range(200, 8000));
+  pictures->add_option("--magnify", pictures_opt.magnification, "displacements drawn x this (default 1)")
+      ->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (check->parsed()) return cmd_check(case_path, sets);
     if (grains->parsed()) return gbdvib::cmd_grains(case_path, sets, out);
-    return cmd_run(case_path, sets, out);
+    if (pictures->parsed()) {
+      pictures_opt.animation = !no_animation;
+      return gbdvib::cmd_pictures(pictures_dir, pictures_opt);
+    }
+    if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run);
+    return cmd_run(case_path, sets, out, restart);
   } catch (const gbdvib::CaseError& e) {
     for (const auto& l : e.lines) std::fprintf(stderr, "error: %s\n", l.c_str());
     return 2;

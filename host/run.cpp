@@ -1,27 +1,47 @@
-// The time loop of one run. Per step: cell kernels (forces, ruptures), then node kernels;
-// at sampling steps in between: reductions, the blow-up guard, end criteria, a row of output.
+// The time loop of one run. Per step: the protocol's settings for the step (phase, platen
+// rate, confining load, the SFUT's release), the cell kernels (forces, ruptures), the node
+// kernels; at sampling steps in between: reductions, the blow-up guard, events, end criteria,
+// a row of output. Snapshots and checkpoints at their intervals, a clean end on a signal.
 #include "run.hpp"
-
-#include <unistd.h>
 
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
-#include "kernels/engine.hpp"
+#include "checkpoint.hpp"
+#include "failure_picture.hpp"
+#include "fragments.hpp"
 #include "grain_model.hpp"
+#include "interrupt.hpp"
+#include "kernels/engine.hpp"
 #include "model.hpp"
 #include "modulus.hpp"
+#include "progress.hpp"
 #include "protocol.hpp"
+#include "run_figures.hpp"
 #include "run_output.hpp"
+#include "snapshots.hpp"
 #include "stable_dt.hpp"
 #include "state_file.hpp"
 
 namespace gbdvib {
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::confining: return "confining";
+    case Phase::loading: return "loading";
+    case Phase::unloading: return "unloading";
+    case Phase::flight: return "flight";
+  }
+  return "?";
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -43,30 +63,6 @@ double energy_floor(const HostModel& m) {
   const double eps = 1e-3 * eps_r;
   return 0.5 * E * eps * eps * area;
 }
-
-class Progress {
- public:
-  Progress(const CaseSpec& cs, bool quiet) : cs_(cs), on_(cs.progress && !quiet), tty_(isatty(2)) {}
-  void update(long long step, double t, double strain, double stress, long long bb, long long ba,
-              double wall, bool force) {
-    if (!on_ || (!force && wall - last_ < (tty_ ? 0.5 : 5.0))) return;
-    last_ = wall;
-    const double frac = std::max({strain / cs_.stop_strain, t / cs_.stop_time, double(step) / cs_.stop_steps});
-    const double eta = frac > 0 ? wall * (1.0 - frac) / frac : 0.0;
-    std::fprintf(stderr, "%s[%s] step %lld  t %.4g ms  strain %.4f %%  stress %.2f MPa  broken %lld bonds %lld angles  %.3g steps/s  ETA <= %.0f s%s",
-                 tty_ ? "\r" : "", cs_.name.c_str(), step, t * 1e3, strain * 100, stress * 1e-6, bb, ba,
-                 wall > 0 ? step / wall : 0.0, eta, tty_ ? "   " : "\n");
-    std::fflush(stderr);
-  }
-  void done() {
-    if (on_ && tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  const CaseSpec& cs_;
-  bool on_, tty_;
-  double last_ = -1e9;
-};
 
 std::string blowup_message(const Engine& engine, const HostModel& model, const CaseSpec& cs,
                           long long step, double t, bool finite) {
@@ -102,6 +98,8 @@ std::string state_digest(const StateSnapshot& st) {
   return buf;
 }
 
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
 }  // namespace
 
 RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
@@ -118,9 +116,10 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const bool joint = cs.grain_boundary.normal_contact == NormalContact::joint;
   res.dt_bound = stable_dt(model, 1.0, joint ? cs.grain_boundary.k_n : 0.0);
   res.dt = cs.dt > 0.0 ? cs.dt : cs.safety_factor * res.dt_bound;
+  const double dt = res.dt;
 
   EngineOptions eo;
-  eo.dt = res.dt;
+  eo.dt = dt;
   eo.damping = cs.damping;
   eo.precision = cs.precision;
   eo.skip_angles = opt.skip_angles;
@@ -130,91 +129,246 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   auto engine = make_engine(model, bc, eo);
   res.angle_kernel = engine->runs_angle_kernel();
 
+  const bool sfut = cs.test == TestKind::sfut;
+  const bool confined = cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0;
+  const std::string digest = restart_digest(cs.resolved_toml);
+  LoopState ls;
+  ls.phase = confined ? Phase::confining : Phase::loading;
+  if (!opt.restart.empty()) {
+    EngineCheckpoint ec;
+    read_checkpoint(opt.restart, digest, ec, ls);  // refuses a checkpoint of another case
+    engine->restore(ec);
+    res.restarted_from = opt.restart;
+  }
+
   const bool files = !opt.out_dir.empty();
   if (files) std::filesystem::create_directories(opt.out_dir);
-  const auto out = [&](const char* name) { return files ? opt.out_dir + "/" + name : std::string(); };
+  const auto out = [&](const std::string& name) { return files ? opt.out_dir + "/" + name : std::string(); };
+  // A restart rewrites the rows up to the checkpoint: the file is then the same bytes as an
+  // uninterrupted run's.
   SeriesWriter series(out("timeseries.csv"));
+  for (const SeriesRow& r : ls.series) series.row(r);
+  const bool want_snapshots = files && (cs.snapshot_every_steps > 0 || cs.snapshot_every_strain > 0 ||
+                                        cs.snapshot_events || sfut);
+  std::unique_ptr<SnapshotWriter> snaps;
+  if (want_snapshots)
+    snaps = std::make_unique<SnapshotWriter>(out("snapshots.h5"), out("snapshots.xdmf"), model,
+                                             opt.restart.empty() ? -1 : ls.step);
+  if (snaps) snaps->set_case_name(cs.name);
   Progress progress(cs, opt.quiet);
+  if (opt.handle_signals) install_interrupt_handlers();
 
   const double height = cs.height, width = bc.loaded_width;
   const double floor = energy_floor(model);
-  double disp = 0.0, t = 0.0;  // top platen displacement (m, signed), time (s)
-  long long step = 0, bb = 0, ba = 0;
-  std::vector<double> strains, stresses;
+  const double release_target = cs.sfut.release_fraction * cs.sfut.reference_ucs;  // Pa
+  const double confining_end = cs.confining_ramp_time + cs.confining_hold_time;
+  const double frame_dt = cs.sfut.after_failure_time > 0 ? cs.sfut.after_failure_time / 50 : 2e-5;
+  FragmentOptions fo;
+  fo.speed_threshold = cs.sfut.ejection_speed;
+  SeriesRow now{};  // the latest row
+  if (!ls.series.empty()) now = ls.series.back();
+
+  const auto event = [&](const char* name) {
+    if (!files) return;
+    const StateSnapshot st = engine->current_state(ls.step, ls.t);
+    if (snaps && (cs.snapshot_events || std::string(name) == "interval"))
+      snaps->write(st, SnapshotMeta{name, now.strain, now.stress});
+    if (cs.pictures && std::string(name) != "interval") {
+      FailurePictureOptions po;
+      po.case_name = cs.name;
+      draw_failure_png(out(failure_picture_name(name, st.step)), model, st, SnapshotMeta{name, now.strain, now.stress},
+                       po);
+    }
+  };
+  const auto checkpoint = [&]() {
+    if (!files) return;
+    series.flush();
+    write_checkpoint(out("checkpoint.h5"), digest, engine->checkpoint(ls.step, ls.t), ls);
+  };
+  const auto fraction_done = [&]() {
+    double f = std::max({now.strain / cs.stop_strain, ls.t / cs.stop_time, double(ls.step) / cs.stop_steps});
+    if (sfut && !ls.released && release_target > 0) f = std::max(f, 0.5 * now.stress / release_target);
+    if (ls.failed && cs.sfut.after_failure_time > 0)
+      f = std::max(f, 0.5 + 0.5 * (ls.t - ls.failure_time) / cs.sfut.after_failure_time);
+    return f;
+  };
+
+  const long long first_step = ls.step;
   const auto t_loop = Clock::now();
-  for (;; ++step) {
-    const bool last = t >= cs.stop_time || step >= cs.stop_steps;
+  for (;;) {
+    const long long step = ls.step;
+    const bool last = ls.t >= cs.stop_time || step >= cs.stop_steps;
+    // The protocol's settings for the step from t to t + dt, at its midpoint.
+    const double tm = ls.t + 0.5 * dt;
+    if (confined) engine->set_load_scale(std::min(1.0, tm / cs.confining_ramp_time));
+    if (ls.phase == Phase::confining && ls.t >= confining_end) {
+      ls.phase = Phase::loading;
+      ls.t_load0 = ls.t;
+    }
+    const double scale = ls.phase == Phase::confining ? 0.0 : ramp_scale(cs, tm - ls.t_load0);
     engine->compute_forces();
-    const double scale = ramp_scale(cs, t + 0.5 * res.dt);
-    if (step % cs.sample_every != 0 && !last) {
+    bool sampled = step % cs.sample_every == 0 || last;
+    bool release_now = false;
+    if (sfut && !ls.released && ls.near_release) {
+      double top, bottom;
+      engine->platen_forces(top, bottom);
+      if (bc.stress_sign * 0.5 * (top - bottom) / width >= release_target) release_now = sampled = true;
+    }
+    if (release_now) {
+      // The right face is free from this step's update on; the dynamic phase's damping too.
+      engine->set_held_masks(released_masks(bc));
+      engine->set_damping(cs.sfut.damping_after_release);
+    }
+    if (!sampled) {
       engine->advance(scale);
-      disp += bc.top_velocity * scale * res.dt;
-      t += res.dt;
-      continue;
+      ls.disp += bc.top_velocity * scale * dt;
+      ls.t += dt;
+      ++ls.step;
+    } else {
+      const Sample s = engine->advance_sampled(scale);
+      SeriesRow row{ls.t, -bc.stress_sign * ls.disp / height + 0.0,
+                    bc.stress_sign * 0.5 * (s.top_force - s.bottom_force) / width, s.broken_bonds,
+                    s.broken_angles, s.strain_energy, s.kinetic_energy, s.external_work,
+                    s.damping_dissipation, s.rupture_energy, s.intra_tensile, s.intra_shear,
+                    s.inter_tensile, s.inter_shear};
+      row.phase = ls.phase;
+      row.broken_cells = s.broken_cells;
+      ls.disp += bc.top_velocity * scale * dt;
+      ls.t += dt;
+      ++ls.step;
+      // The guard reads ½ m v(n+½)², which grows without bound in an instability (the
+      // balance's ½ m v(n−½)·v(n+½) can stay bounded even then).
+      const double excess = row.U + s.kinetic_energy_half + row.D + row.R - row.W;
+      if (!s.finite || (excess > 0.05 * std::max(row.W, row.U + row.K) && excess > floor)) {
+        res.blew_up = true;
+        res.diagnosis = blowup_message(*engine, model, cs, step, row.time, s.finite);
+        res.stop_reason = "blow-up";
+        break;
+      }
+      engine->keep_good_state(ls.step, ls.t);
+      if (release_now) {
+        ls.released = true;
+        ls.phase = row.phase = Phase::unloading;
+        ls.release_step = step;
+        ls.release_time = row.time;
+        ls.release_stress = row.stress;
+        ls.release_strain = row.strain;
+        ls.release_U = row.U;
+        ls.next_frame_time = ls.t;
+      }
+      if (sfut && !ls.released && row.stress >= 0.9 * release_target) ls.near_release = true;
+      if (sfut && ls.released) {
+        // Fragments of the state at the end of this step.
+        const FragmentStats fr = analyse_fragments(model, engine->current_state(ls.step, ls.t), fo);
+        row.ejected_fragments = fr.ejected;
+        row.ejected_mass = fr.ejected_mass;
+        row.ejected_kinetic_energy = fr.ejected_kinetic_energy;
+      }
+      series.row(row);
+      ls.series.push_back(row);
+      now = row;
+      ls.bb = s.broken_bonds;
+      ls.ba = s.broken_angles;
+      if (row.stress > ls.peak) {
+        ls.peak = row.stress;
+        ls.strain_at_peak = row.strain;
+      }
+      if (release_now) event("release");
+      const bool past_peak = ls.bb + ls.ba > 0 && row.strain > ls.strain_at_peak;
+      if (!ls.post_peak_event && past_peak && row.stress < 0.97 * ls.peak) {
+        ls.post_peak_event = true;  // the first sample 3 % below the peak: the peak's pattern
+        event("post_peak");
+      }
+      if (cs.snapshot_every_strain > 0 && row.strain >= ls.next_snapshot_strain) {
+        event("interval");
+        ls.next_snapshot_strain = (std::floor(row.strain / cs.snapshot_every_strain) + 1) * cs.snapshot_every_strain;
+      }
+      progress.update(ls.phase, ls.step, ls.t, row.strain, row.stress, row.broken_cells, fraction_done(),
+                      ls.step - first_step, seconds_since(t_loop), false);
+      if (last) {
+        res.stop_reason = ls.t >= cs.stop_time ? "time limit (stop.time_s)" : "step limit (stop.steps)";
+        break;
+      }
+      if (row.strain >= cs.stop_strain) {
+        res.stop_reason = "strain limit (stop.strain)";
+        break;
+      }
+      if (!ls.failed && past_peak && row.stress < cs.stop_post_peak_fraction * ls.peak) {
+        ls.failed = true;
+        ls.failure_time = ls.t;
+        if (!sfut || !ls.released || cs.sfut.after_failure_time <= 0) {
+          res.stop_reason = sfut && !ls.released
+                                ? "the specimen failed before the release (stop.post_peak_fraction of the peak)"
+                                : "stress fell below stop.post_peak_fraction of the peak";
+          break;
+        }
+        ls.phase = Phase::flight;
+        event("failure");
+      }
+      if (ls.phase == Phase::flight && ls.t >= ls.failure_time + cs.sfut.after_failure_time) {
+        res.stop_reason = "failure, then sfut.after_failure_time of flight";
+        break;
+      }
     }
-    const Sample s = engine->advance_sampled(scale);
-    const double strain = -bc.stress_sign * disp / height + 0.0;
-    const double stress = bc.stress_sign * 0.5 * (s.top_force - s.bottom_force) / width;
-    const SeriesRow row{t, strain, stress, s.broken_bonds, s.broken_angles, s.strain_energy, s.kinetic_energy,
-                        s.external_work, s.damping_dissipation, s.rupture_energy, s.intra_tensile,
-                        s.intra_shear, s.inter_tensile, s.inter_shear};
-    disp += bc.top_velocity * scale * res.dt;
-    t += res.dt;
-    // The guard reads ½ m v(n+½)², which grows without bound in an instability (the balance's
-    // ½ m v(n−½)·v(n+½) can stay bounded even then).
-    const double excess = row.U + s.kinetic_energy_half + row.D + row.R - row.W;
-    if (!s.finite || (excess > 0.05 * std::max(row.W, row.U + row.K) && excess > floor)) {
-      res.blew_up = true;
-      res.diagnosis = blowup_message(*engine, model, cs, step, row.time, s.finite);
-      res.stop_reason = "blow-up";
-      break;
+    // Between steps: snapshots and checkpoints at their intervals, a signal.
+    if (cs.snapshot_every_steps > 0 && ls.step % cs.snapshot_every_steps == 0) event("interval");
+    else if (sfut && ls.released && ls.t >= ls.next_frame_time && cs.snapshot_every_steps == 0) {
+      event("interval");  // the unloading phase's frames, for the animation
+      ls.next_frame_time += frame_dt;
     }
-    engine->keep_good_state(step + 1, t);
-    series.row(row);
-    res.series.push_back(row);
-    strains.push_back(strain);
-    stresses.push_back(stress);
-    bb = s.broken_bonds;
-    ba = s.broken_angles;
-    if (stress > res.peak_stress) {
-      res.peak_stress = stress;
-      res.strain_at_peak = strain;
-    }
-    progress.update(step, row.time, strain, stress, bb, ba, seconds_since(t_loop), false);
-    if (last) {
-      res.stop_reason = t >= cs.stop_time ? "time limit (stop.time_s)" : "step limit (stop.steps)";
-      break;
-    }
-    if (strain >= cs.stop_strain) {
-      res.stop_reason = "strain limit (stop.strain)";
-      break;
-    }
-    if (bb + ba > 0 && strain > res.strain_at_peak && stress < cs.stop_post_peak_fraction * res.peak_stress) {
-      res.stop_reason = "stress fell below stop.post_peak_fraction of the peak";
+    if (cs.checkpoint_every_steps > 0 && ls.step % cs.checkpoint_every_steps == 0) checkpoint();
+    if ((opt.handle_signals && interrupt_signal() != 0) || (opt.interrupt_at_step > 0 && ls.step == opt.interrupt_at_step)) {
+      res.interrupted_by = opt.handle_signals && interrupt_signal() != 0 ? interrupt_signal() : SIGINT;
+      res.stop_reason = std::string("interrupted by ") + signal_name(res.interrupted_by);
+      checkpoint();
       break;
     }
   }
-  ++step;  // the step that broke out of the loop was taken too
-  res.steps = step;
+  res.steps = ls.step;
   res.loop_wall_s = seconds_since(t_loop);
-  progress.update(step, t, strains.empty() ? 0 : strains.back(), stresses.empty() ? 0 : stresses.back(), bb, ba,
-                  res.loop_wall_s, true);
+  progress.update(ls.phase, ls.step, ls.t, now.strain, now.stress, now.broken_cells, fraction_done(),
+                  ls.step - first_step, res.loop_wall_s, true);
   progress.done();
   series.flush();
 
-  const ModulusFit fit = fit_modulus(strains, stresses);
-  res.youngs_modulus = fit.E;
-  res.modulus_method = fit.method;
-  if (!res.series.empty()) {
-    const SeriesRow& r = res.series.back();
+  res.series = ls.series;
+  res.peak_stress = ls.peak;
+  res.strain_at_peak = ls.strain_at_peak;
+  res.released = ls.released;
+  res.release_step = ls.release_step;
+  res.release_time = ls.release_time;
+  res.release_stress = ls.release_stress;
+  res.release_strain = ls.release_strain;
+  res.release_strain_energy = ls.release_U;
+  {
+    // The modulus of the loading phase before any release (the SFUT's is laterally held).
+    std::vector<double> strains, stresses;
+    for (const SeriesRow& r : ls.series)
+      if (r.phase == Phase::loading) {
+        strains.push_back(r.strain);
+        stresses.push_back(r.stress);
+      }
+    const ModulusFit fit = fit_modulus(strains, stresses);
+    res.youngs_modulus = fit.E;
+    res.modulus_method = fit.method + (sfut ? "; loading phase with both lateral faces held in x (a constrained modulus)"
+                                            : confined ? "; loading phase under the confining pressure" : "");
+  }
+  if (!ls.series.empty()) {
+    const SeriesRow& r = ls.series.back();
     res.balance_error = r.W > 0 ? std::abs(r.W - (r.U + r.K + r.D + r.R)) / r.W : 0.0;
   }
-  const StateSnapshot final_state = res.blew_up ? engine->good_state() : engine->current_state(step, t);
+  const StateSnapshot final_state = res.blew_up ? engine->good_state() : engine->current_state(ls.step, ls.t);
   res.state_digest = state_digest(final_state);
-  if (files) write_state(out(res.blew_up ? "last_good_state.h5" : "final_state.h5"), model, final_state);
+  fo.speed_threshold = cs.sfut.ejection_speed;
+  const FragmentStats burst = analyse_fragments(model, final_state, fo);
+  if (files) {
+    write_state(out(res.blew_up ? "last_good_state.h5" : "final_state.h5"), model, final_state);
+    if (!res.blew_up && !res.interrupted_by) event("end");
+  }
   res.wall_s = seconds_since(t_start);
+  res.figures = run_figures(cs, res, burst);
   if (files)
-    write_summary(out("summary.json"), cs, res, bb, ba, mesh.num_tri(), mesh.num_quad(),
+    write_summary(out("summary.json"), cs, res, burst, mesh.num_tri(), mesh.num_quad(),
                   Kokkos::DefaultExecutionSpace().concurrency());
   return res;
 }

@@ -12,7 +12,8 @@ SeriesWriter::SeriesWriter(const std::string& path) {
                "time_s,axial_strain,axial_stress_MPa,broken_bonds,broken_angles,"
                "strain_energy_J_per_m,kinetic_energy_J_per_m,external_work_J_per_m,"
                "damping_dissipation_J_per_m,rupture_energy_J_per_m,balance_residual_J_per_m,"
-               "intra_tensile,intra_shear,inter_tensile,inter_shear\n");
+               "intra_tensile,intra_shear,inter_tensile,inter_shear,phase,broken_cells,"
+               "ejected_fragments,ejected_mass_kg_per_m,ejected_kinetic_energy_J_per_m\n");
 }
 
 SeriesWriter::~SeriesWriter() {
@@ -21,9 +22,10 @@ SeriesWriter::~SeriesWriter() {
 
 void SeriesWriter::row(const SeriesRow& r) {
   if (!f_) return;
-  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld\n", r.time,
-               r.strain, r.stress * 1e-6, r.broken_bonds, r.broken_angles, r.U, r.K, r.W, r.D, r.R,
-               r.W - (r.U + r.K + r.D + r.R), r.intra_tensile, r.intra_shear, r.inter_tensile, r.inter_shear);
+  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld,%s,%lld,%lld,%.9e,%.9e\n",
+               r.time, r.strain, r.stress * 1e-6, r.broken_bonds, r.broken_angles, r.U, r.K, r.W, r.D, r.R,
+               r.W - (r.U + r.K + r.D + r.R), r.intra_tensile, r.intra_shear, r.inter_tensile, r.inter_shear,
+               phase_name(r.phase), r.broken_cells, r.ejected_fragments, r.ejected_mass, r.ejected_kinetic_energy);
 }
 
 void SeriesWriter::flush() {
@@ -42,15 +44,18 @@ std::string json_string(const std::string& s) {
 }
 }  // namespace
 
-void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r,
-                   long long broken_bonds, long long broken_angles, std::size_t num_tri,
-                   std::size_t num_quad, int threads) {
+void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r, const FragmentStats& b,
+                   std::size_t num_tri, std::size_t num_quad, int threads) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write the summary");
   const SeriesRow last = r.series.empty() ? SeriesRow{} : r.series.back();
   std::fprintf(f, "{\n");
-  std::fprintf(f, "  \"status\": %s,\n", json_string(r.blew_up ? "blow-up" : "completed").c_str());
+  const long long broken_bonds = last.broken_bonds, broken_angles = last.broken_angles;
+  std::fprintf(f, "  \"status\": %s,\n",
+               json_string(r.blew_up ? "blow-up" : r.interrupted_by ? "interrupted" : "completed").c_str());
+  std::fprintf(f, "  \"test\": %s,\n", json_string(test_name(cs.test)).c_str());
+  if (!r.restarted_from.empty()) std::fprintf(f, "  \"restarted_from\": %s,\n", json_string(r.restarted_from).c_str());
   std::fprintf(f, "  \"stop_reason\": %s,\n", json_string(r.stop_reason).c_str());
   if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", json_string(r.diagnosis).c_str());
   std::fprintf(f, "  \"peak_stress_MPa\": %.9g,\n", r.peak_stress * 1e-6);
@@ -62,6 +67,23 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::fprintf(f, "  \"cracks\": {\"intra_granular_tensile\": %lld, \"intra_granular_shear\": %lld, "
                   "\"inter_granular_tensile\": %lld, \"inter_granular_shear\": %lld},\n",
                last.intra_tensile, last.intra_shear, last.inter_tensile, last.inter_shear);
+  if (cs.test == TestKind::sfut)
+    std::fprintf(f, "  \"release\": {\"released\": %s, \"step\": %lld, \"time_s\": %.9g, \"stress_MPa\": %.9g, "
+                    "\"strain\": %.9g, \"strain_energy_J_per_m\": %.9g, \"target_stress_MPa\": %.9g},\n",
+                 r.released ? "true" : "false", r.release_step, r.release_time, r.release_stress * 1e-6,
+                 r.release_strain, r.release_strain_energy, cs.sfut.release_fraction * cs.sfut.reference_ucs * 1e-6);
+  std::fprintf(f, "  \"fragments\": {\"count\": %d, \"main_body_mass_kg_per_m\": %.9g, \"detached\": %d, "
+                  "\"ejected\": %d, \"ejected_mass_kg_per_m\": %.9g, \"max_ejection_speed_m_s\": %.9g, "
+                  "\"mean_ejection_speed_m_s\": %.9g, \"ejected_kinetic_energy_J_per_m\": %.9g, "
+                  "\"ejection_speed_threshold_m_s\": %.9g, \"failure_area_mm2\": %.9g, \"failure_area_fraction\": %.9g, "
+                  "\"tensile_cracks\": %lld, \"shear_cracks\": %lld, \"tensile_shear_ratio\": %.9g},\n",
+               b.fragments, b.main_body_mass, b.detached, b.ejected, b.ejected_mass, b.max_ejection_speed,
+               b.mean_ejection_speed, b.ejected_kinetic_energy, cs.sfut.ejection_speed, b.failure_area * 1e6,
+               b.failure_area_fraction, b.tensile_cracks, b.shear_cracks, b.tensile_shear_ratio);
+  std::fprintf(f, "  \"figures\": {");
+  for (std::size_t k = 0; k < r.figures.size(); ++k)
+    std::fprintf(f, "%s\"%s\": %.9g", k ? ", " : "", r.figures[k].name.c_str(), r.figures[k].value);
+  std::fprintf(f, "},\n");
   std::fprintf(f, "  \"cells\": %zu,\n  \"triangles\": %zu,\n  \"quads\": %zu,\n", r.cells, num_tri, num_quad);
   std::fprintf(f, "  \"nodes\": %zu,\n", r.nodes);
   std::fprintf(f, "  \"steps\": %lld,\n", r.steps);

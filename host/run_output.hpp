@@ -4,6 +4,7 @@
 #include <string>
 
 #include "case_spec.hpp"
+#include "fragments.hpp"
 #include "run.hpp"
 
 namespace gbdvib {
@@ -21,8 +22,8 @@ class SeriesWriter {
   std::FILE* f_ = nullptr;
 };
 
-void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r,
-                   long long broken_bonds, long long broken_angles, std::size_t num_tri,
-                   std::size_t num_quad, int threads);
+// Written atomically (temporary file, then rename). wall_time_s there is up to the summary.
+void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r, const FragmentStats& burst,
+                   std::size_t num_tri, std::size_t num_quad, int threads);
 
 }  // namespace gbdvib

@@ -110,7 +110,11 @@ struct CellForces {
       }
       if (rupture) {
         newly_bonds |= 1u << b;
-        released += half_A_s2;
+        // A bond that ruptures compressed (a shear failure) goes on as a closed crack face,
+        // which keeps ½ k s² of its energy (all of it with the bond's own A, k = A): only the
+        // rest is released, or the balance would count that energy twice.
+        const Real k_face = cp.joint_normal ? cp.k_n * cb.Ac(k) : A;
+        released += stretch < Real(0) ? half_A_s2 - Real(0.5) * k_face * stretch * stretch : half_A_s2;
         continue;
       }
       f_over_r[b] = fn * inv_r[b];

@@ -19,7 +19,7 @@ struct Sample {
   double strain_energy = 0;   // Σ Φ2 + Φ3 of intact bonds and angles (J per m)
   double kinetic_energy = 0;  // ½ Σ m v(n−½)·v(n+½) (J per m)
   double kinetic_energy_half = 0;  // ½ Σ m v(n+½)² (J per m): grows without bound in a blow-up
-  double external_work = 0;   // work of the platens on the body so far (J per m)
+  double external_work = 0;   // work of the platens and confining loads on the body so far (J per m)
   double damping_dissipation = 0;  // J per m
   double rupture_energy = 0;  // energy held by bonds and angles when they ruptured (J per m)
   double top_force = 0;       // Σ internal y force on the top platen nodes (N per m)
@@ -30,6 +30,7 @@ struct Sample {
   // (angle, ε_θ), inter-granular tensile / shear (interface bond by σ̄_n / by c − σ_n tan φ).
   long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;
   double friction_dissipation = 0;  // crack-face sliding (J per m)
+  long long broken_cells = 0;  // cells with at least one ruptured bond or angle
   bool finite = true;
 };
 
@@ -40,6 +41,19 @@ struct StateSnapshot {
   std::vector<double> x, y, vx, vy;
   std::vector<std::uint32_t> broken;  // rupture mask per cell, blocks in HostModel::blocks() order
   std::vector<double> shear_force;     // crack-face shear force per bond, same order (N per m)
+};
+
+// Everything that evolves, for a checkpoint: the state, the energy accounts per node and per
+// cell, and the settings a protocol changes during a run. Restoring it continues bit for bit.
+struct EngineCheckpoint {
+  StateSnapshot state;
+  std::vector<double> damp_diss;   // per node (J per m)
+  std::vector<double> work_ext;    // per held node (J per m)
+  std::vector<double> work_load;   // per node, empty without confining loads (J per m)
+  std::vector<double> released, friction;  // per cell, block order (J per m)
+  std::vector<std::uint8_t> held_mask;     // per held node
+  double damping = 0, load_scale = 0;
+  bool crack_faces = false;
 };
 
 struct EngineOptions {
@@ -73,6 +87,16 @@ class Engine {
   virtual void locate_blowup(int& node, double& speed) const = 0;
   virtual bool runs_angle_kernel() const = 0;
   virtual bool crack_faces_active() const = 0;
+  // Protocol changes between steps: local damping α; the factor on the confining loads; the
+  // held components of the held nodes (Constraints::held order), e.g. the SFUT's release.
+  virtual void set_damping(double alpha) = 0;
+  virtual void set_load_scale(double s) = 0;
+  virtual void set_held_masks(const std::vector<std::uint8_t>& mask) = 0;
+  // Σ internal y force on the top and bottom platen nodes from the last compute_forces()
+  // (N per m): a cheap check between samples (the SFUT's release).
+  virtual void platen_forces(double& top, double& bottom) = 0;
+  virtual EngineCheckpoint checkpoint(long long step, double time) const = 0;
+  virtual void restore(const EngineCheckpoint& c) = 0;
 };
 
 std::unique_ptr<Engine> make_engine(const HostModel& model, const Constraints& bc,

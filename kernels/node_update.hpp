@@ -39,22 +39,32 @@ KOKKOS_INLINE_FUNCTION void store_ke(const NodeState& ns, int n, double m, doubl
   ns.ke_half(n) = 0.5 * m * (vx1 * vx1 + vy1 * vy1);
 }
 
-template <class Real, bool Damped, bool Sampled>
+// A confining load (at `lscale` of the full pressure) joins the node's force before damping,
+// which acts on the whole unbalanced force; its work F·v(n) dt is kept per node.
+KOKKOS_INLINE_FUNCTION void add_load(const NodeState& ns, int n, double lscale, double& fx, double& fy) {
+  fx += lscale * ns.load_fx(n);
+  fy += lscale * ns.load_fy(n);
+}
+
+template <class Real, bool Damped, bool Sampled, bool Loaded = false>
 struct FreeNodeUpdate {
   NodeState ns;
   View1<Real> fxs, fys;
-  double dt, alpha;
+  double dt, alpha, lscale = 0.0;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
     const int n = ns.free_nodes(k);
     double fx, fy;
     gather_force(ns, fxs, fys, n, fx, fy);
+    if (Loaded) add_load(ns, n, lscale, fx, fy);
     const double m = ns.mass(n), dt_over_m = dt / m;
     double diss = 0.0;
     const double vx0 = ns.vx(n), vy0 = ns.vy(n);
     const double vx1 = free_component<Damped>(vx0, fx, dt_over_m, dt, alpha, diss);
     const double vy1 = free_component<Damped>(vy0, fy, dt_over_m, dt, alpha, diss);
     if (Damped) ns.damp_diss(n) += diss;
+    if (Loaded)
+      ns.work_load(n) += lscale * (ns.load_fx(n) * 0.5 * (vx0 + vx1) + ns.load_fy(n) * 0.5 * (vy0 + vy1)) * dt;
     if (Sampled) store_ke(ns, n, m, vx0, vy0, vx1, vy1);
     ns.vx(n) = vx1;
     ns.vy(n) = vy1;
@@ -64,12 +74,14 @@ struct FreeNodeUpdate {
 };
 
 // Held nodes: a held component follows its prescribed velocity (times the loading ramp
-// `scale`); the constraint force R = m Δv/dt − F does work R · v(n) dt on the body.
-template <class Real, bool Sampled>
+// `scale`); the constraint force R = m Δv/dt − F does work R · v(n) dt on the body. A load on
+// a held component is taken up by the constraint (R includes it), so only free components
+// feel it.
+template <class Real, bool Sampled, bool Loaded = false>
 struct HeldNodeUpdate {
   NodeState ns;
   View1<Real> fxs, fys;
-  double dt, alpha, scale;
+  double dt, alpha, scale, lscale = 0.0;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
     const int n = ns.held_nodes(k);
@@ -77,22 +89,27 @@ struct HeldNodeUpdate {
     double fx, fy;
     gather_force(ns, fxs, fys, n, fx, fy);
     const double m = ns.mass(n), dt_over_m = dt / m;
-    double diss = 0.0, work = 0.0;
+    double diss = 0.0, work = 0.0, wload = 0.0;
     const double vx0 = ns.vx(n), vy0 = ns.vy(n);
     double vx1, vy1;
     if (mask & 1u) {
       vx1 = ns.held_vx(k) * scale;
       work += (m * (vx1 - vx0) / dt - fx) * 0.5 * (vx0 + vx1) * dt;
     } else {
-      vx1 = free_component<true>(vx0, fx, dt_over_m, dt, alpha, diss);
+      const double lx = Loaded ? lscale * ns.load_fx(n) : 0.0;
+      vx1 = free_component<true>(vx0, fx + lx, dt_over_m, dt, alpha, diss);
+      if (Loaded) wload += lx * 0.5 * (vx0 + vx1) * dt;
     }
     if (mask & 2u) {
       vy1 = ns.held_vy(k) * scale;
       work += (m * (vy1 - vy0) / dt - fy) * 0.5 * (vy0 + vy1) * dt;
     } else {
-      vy1 = free_component<true>(vy0, fy, dt_over_m, dt, alpha, diss);
+      const double ly = Loaded ? lscale * ns.load_fy(n) : 0.0;
+      vy1 = free_component<true>(vy0, fy + ly, dt_over_m, dt, alpha, diss);
+      if (Loaded) wload += ly * 0.5 * (vy0 + vy1) * dt;
     }
     ns.work_ext(k) += work;
+    if (Loaded) ns.work_load(n) += wload;
     ns.damp_diss(n) += diss;
     if (Sampled) store_ke(ns, n, m, vx0, vy0, vx1, vy1);
     ns.vx(n) = vx1;

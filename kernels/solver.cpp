@@ -124,6 +124,17 @@ class KokkosEngine final : public Engine {
     ns_.damp_diss = View1<double>("damp_diss", m.num_nodes());
     ns_.ke = View1<double>("ke", m.num_nodes());
     ns_.ke_half = View1<double>("ke_half", m.num_nodes());
+    if (!bc.load_nodes.empty()) {
+      std::vector<double> lx(m.num_nodes(), 0.0), ly(m.num_nodes(), 0.0);
+      for (std::size_t k = 0; k < bc.load_nodes.size(); ++k) {
+        lx[bc.load_nodes[k]] += bc.load_fx[k];
+        ly[bc.load_nodes[k]] += bc.load_fy[k];
+      }
+      ns_.load_fx = upload<double>("load_fx", lx);
+      ns_.load_fy = upload<double>("load_fy", ly);
+      ns_.work_load = View1<double>("work_load", m.num_nodes());
+      loaded_ = true;
+    }
     top_ = upload<int>("top_nodes", bc.top);
     bottom_ = upload<int>("bottom_nodes", bc.bottom);
 
@@ -177,17 +188,81 @@ class KokkosEngine final : public Engine {
 
   template <bool Sampled>
   void run_nodes(double scale) {
+    if (loaded_) run_nodes_l<Sampled, true>(scale);
+    else run_nodes_l<Sampled, false>(scale);
+  }
+
+  template <bool Sampled, bool Loaded>
+  void run_nodes_l(double scale) {
     const int nfree = int(ns_.free_nodes.extent(0)), nheld = int(ns_.held_nodes.extent(0));
     if (opt_.damping > 0.0) {
       Kokkos::parallel_for("free_node_update", Kokkos::RangePolicy<ExecSpace>(0, nfree),
-                           FreeNodeUpdate<Real, true, Sampled>{ns_, fx_slot_, fy_slot_, opt_.dt, opt_.damping});
+                           FreeNodeUpdate<Real, true, Sampled, Loaded>{ns_, fx_slot_, fy_slot_, opt_.dt,
+                                                                       opt_.damping, load_scale_});
     } else {
       Kokkos::parallel_for("free_node_update", Kokkos::RangePolicy<ExecSpace>(0, nfree),
-                           FreeNodeUpdate<Real, false, Sampled>{ns_, fx_slot_, fy_slot_, opt_.dt, 0.0});
+                           FreeNodeUpdate<Real, false, Sampled, Loaded>{ns_, fx_slot_, fy_slot_, opt_.dt, 0.0,
+                                                                        load_scale_});
     }
     if (nheld > 0)
       Kokkos::parallel_for("held_node_update", Kokkos::RangePolicy<ExecSpace>(0, nheld),
-                           HeldNodeUpdate<Real, Sampled>{ns_, fx_slot_, fy_slot_, opt_.dt, opt_.damping, scale});
+                           HeldNodeUpdate<Real, Sampled, Loaded>{ns_, fx_slot_, fy_slot_, opt_.dt, opt_.damping,
+                                                                 scale, load_scale_});
+  }
+
+  void set_damping(double alpha) override { opt_.damping = alpha; }
+  void set_load_scale(double s) override { load_scale_ = s; }
+  void set_held_masks(const std::vector<std::uint8_t>& mask) override {
+    if (mask.size() != ns_.held_mask.extent(0))
+      throw std::invalid_argument("set_held_masks: one mask per held node expected");
+    copy_in(ns_.held_mask, mask, 0);
+  }
+  void platen_forces(double& top, double& bottom) override {
+    top = platen_force(top_);
+    bottom = platen_force(bottom_);
+  }
+
+  EngineCheckpoint checkpoint(long long step, double time) const override {
+    EngineCheckpoint c;
+    c.state = current_state(step, time);
+    c.damp_diss = download(ns_.damp_diss);
+    c.work_ext = download(ns_.work_ext);
+    if (loaded_) c.work_load = download(ns_.work_load);
+    for (const auto& cb : blocks_) {
+      const auto r = download(cb.released), f = download(cb.friction);
+      c.released.insert(c.released.end(), r.begin(), r.end());
+      c.friction.insert(c.friction.end(), f.begin(), f.end());
+    }
+    c.held_mask = download(ns_.held_mask);
+    c.damping = opt_.damping;
+    c.load_scale = load_scale_;
+    c.crack_faces = crack_faces_;
+    return c;
+  }
+
+  void restore(const EngineCheckpoint& c) override {
+    set_state(c.state);
+    std::size_t ncell = 0;
+    for (const auto& cb : blocks_) ncell += cb.ncell;
+    if (c.damp_diss.size() != std::size_t(ns_.nnode) || c.work_ext.size() != ns_.work_ext.extent(0) ||
+        c.work_load.size() != (loaded_ ? std::size_t(ns_.nnode) : 0) || c.released.size() != ncell ||
+        c.friction.size() != ncell || c.held_mask.size() != ns_.held_mask.extent(0))
+      throw std::invalid_argument("restore: the checkpoint does not match the model's sizes");
+    copy_in(ns_.damp_diss, c.damp_diss, 0);
+    copy_in(ns_.work_ext, c.work_ext, 0);
+    if (loaded_) copy_in(ns_.work_load, c.work_load, 0);
+    std::size_t oc = 0;
+    for (auto& cb : blocks_) {
+      copy_in(cb.released, c.released, oc);
+      copy_in(cb.friction, c.friction, oc);
+      oc += cb.ncell;
+    }
+    copy_in(ns_.held_mask, c.held_mask, 0);
+    opt_.damping = c.damping;
+    load_scale_ = c.load_scale;
+    crack_faces_ = c.crack_faces;
+    Kokkos::deep_copy(ruptured_flag_, c.crack_faces ? 1 : 0);
+    keep_good_state(c.state.step, c.state.time);
   }
 
   void node_forces(std::vector<double>& fx, std::vector<double>& fy) const override {
@@ -261,6 +336,7 @@ class KokkosEngine final : public Engine {
                             s.friction_dissipation;
     s.external_work =
         sum_(int(ns.work_ext.extent(0)), KOKKOS_LAMBDA(const int k) { return ns.work_ext(k); });
+    if (loaded_) s.external_work += sum_(ns.nnode, KOKKOS_LAMBDA(const int n) { return ns.work_load(n); });
     s.finite = std::isfinite(s.strain_energy) && std::isfinite(s.kinetic_energy_half) &&
                std::isfinite(s.top_force) && std::isfinite(s.bottom_force) &&
                std::isfinite(s.damping_dissipation) && std::isfinite(s.external_work);
@@ -371,6 +447,11 @@ class KokkosEngine final : public Engine {
           acc += km::popcount(inter & ~shear) + (km::popcount(shear) << 32);
         },
         classes);
+    long long cells = 0;
+    Kokkos::parallel_reduce(
+        "count_broken_cells", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
+        KOKKOS_LAMBDA(const int c, long long& acc) { acc += br(c) != 0u ? 1 : 0; }, cells);
+    s.broken_cells += cells;
     s.intra_tensile += bonds & 0xffffffffLL;
     s.intra_shear += bonds >> 32;
     s.inter_tensile += classes & 0xffffffffLL;
@@ -408,6 +489,8 @@ class KokkosEngine final : public Engine {
   View1<int> ruptured_flag_;
   typename View1<int>::HostMirror ruptured_host_;
   bool crack_faces_ = false;
+  bool loaded_ = false;      // confining loads on some nodes
+  double load_scale_ = 0.0;  // their factor now (0 … 1 of the full pressure)
   MaterialTable<Real> mat_;
   NodeState ns_;
   View1<int> top_, bottom_;

@@ -27,7 +27,31 @@ gbdvib_test(test_grain_model)
 gbdvib_test(test_granite)
 gbdvib_test(test_grains_output)
 gbdvib_test(test_state_file)
+gbdvib_test(test_fragments)
+gbdvib_test(test_hoek_brown)
+gbdvib_test(test_study)
 
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
+gbdvib_test(test_protocols)
+gbdvib_test(test_restart)
+# Interruption and restart end to end (tests/cli_signals.sh).
+add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:gbdvib>
+  ${CMAKE_SOURCE_DIR})
+# Snapshots and pictures (issue 5): the HDF5 file and its XDMF, the failure picture, and
+# `gbdvib pictures`, the last two checks on a fixture file written by make_snapshot_fixture.
+gbdvib_test(test_snapshots)
+gbdvib_test(test_failure_picture)
+add_executable(make_snapshot_fixture make_snapshot_fixture.cpp)
+target_link_libraries(make_snapshot_fixture PRIVATE gbdvib_core)
+set(gbdvib_snapshot_fixture ${CMAKE_CURRENT_BINARY_DIR}/snapshot_fixture)
+add_test(NAME snapshots.fixture COMMAND make_snapshot_fixture ${gbdvib_snapshot_fixture})
+set_tests_properties(snapshots.fixture PROPERTIES FIXTURES_SETUP snapshot_file)
+add_test(NAME snapshots.check_xdmf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py
+  ${gbdvib_snapshot_fixture}/snapshots.xdmf)
+set_tests_properties(snapshots.check_xdmf PROPERTIES FIXTURES_REQUIRED snapshot_file)
+add_test(NAME cli.pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pictures.sh $<TARGET_FILE:gbdvib>
+  $<TARGET_FILE:make_snapshot_fixture>)
+# The plot scripts (scripts/plot_curves.py, plot_study.py) on made-up tables.
+add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py ${CMAKE_SOURCE_DIR})

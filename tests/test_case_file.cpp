@@ -245,7 +245,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 35u) << c.resolved_toml;  // [grain_boundary] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 49u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_FALSE(t.contains("grains"));
   EXPECT_FALSE(t.contains("minerals"));
   EXPECT_EQ(t["grain_boundary"]["mu"].value<std::string>(), "mean");
@@ -312,3 +312,36 @@ TEST(CaseFile, ShippedCasesLoad) {
 }
 
 // ---- grain cases: good paths ----
+
+// ---- the protocols' keys: confined compression and the SFUT ----
+
+TEST(CaseFile, ConfiningPressureOnlyForConfinedCompression) {
+  expect_one("[loading]\ntest = \"uniaxial_compression\"\nconfining_pressure_MPa = 10\n",
+             {"loading.confining_pressure_MPa = 10", "confined_compression", "uniaxial_compression"});
+  const CaseSpec c = parse("[loading]\ntest = \"confined_compression\"\nconfining_pressure_MPa = 10\n");
+  EXPECT_EQ(c.test, gbdvib::TestKind::confined_compression);
+  EXPECT_DOUBLE_EQ(c.confining_pressure, 10e6);
+}
+
+TEST(CaseFile, SfutNeedsItsReferenceUcs) {
+  expect_one("[loading]\ntest = \"sfut\"\n", {"sfut.reference_ucs_MPa", "must be > 0", "reference_summary"});
+  const CaseSpec c = parse("[loading]\ntest = \"sfut\"\n[sfut]\nreference_ucs_MPa = 150\n");
+  EXPECT_DOUBLE_EQ(c.sfut.reference_ucs, 150e6);
+  EXPECT_DOUBLE_EQ(c.sfut.release_fraction, 0.8);
+  expect_one("[loading]\ntest = \"sfut\"\n[sfut]\nreference_ucs_MPa = 150\nreference_summary = \"x.json\"\n",
+             {"sfut.reference_summary", "not both"});
+}
+
+TEST(CaseFile, SfutReferenceFromAUcsSummary) {
+  const fs::path good = temp_dir() / "ucs_summary.json";
+  std::ofstream(good) << "{\n  \"status\": \"completed\",\n  \"peak_stress_MPa\": 123.5,\n}\n";
+  const CaseSpec c = parse("[loading]\ntest = \"sfut\"\n[sfut]\nreference_summary = \"ucs_summary.json\"\n");
+  EXPECT_DOUBLE_EQ(c.sfut.reference_ucs, 123.5e6);
+  EXPECT_NE(c.resolved_toml.find(good.string()), std::string::npos) << "the resolved case names the file read";
+  expect_one("[loading]\ntest = \"sfut\"\n[sfut]\nreference_summary = \"missing.json\"\n",
+             {"sfut.reference_summary", "missing.json", "cannot read"});
+  const fs::path empty = temp_dir() / "empty_summary.json";
+  std::ofstream(empty) << "{\"status\": \"blow-up\"}\n";
+  expect_one("[loading]\ntest = \"sfut\"\n[sfut]\nreference_summary = \"empty_summary.json\"\n",
+             {"sfut.reference_summary", "no positive peak_stress_MPa"});
+}

@@ -1,0 +1,212 @@
+#include "checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "h5_writer.hpp"
+
+namespace gbdvib {
+namespace {
+
+constexpr int kRowFields = 20;
+
+void pack_row(const SeriesRow& r, std::vector<double>& out) {
+  const double v[kRowFields] = {r.time, r.strain, r.stress, double(r.broken_bonds), double(r.broken_angles),
+                                r.U, r.K, r.W, r.D, r.R, double(r.intra_tensile), double(r.intra_shear),
+                                double(r.inter_tensile), double(r.inter_shear), double(int(r.phase)),
+                                double(r.broken_cells), double(r.ejected_fragments), r.ejected_mass,
+                                r.ejected_kinetic_energy, 0.0};
+  out.insert(out.end(), v, v + kRowFields);
+}
+
+SeriesRow unpack_row(const double* v) {
+  SeriesRow r{v[0], v[1], v[2], (long long)v[3], (long long)v[4], v[5], v[6], v[7], v[8], v[9]};
+  r.intra_tensile = (long long)v[10];
+  r.intra_shear = (long long)v[11];
+  r.inter_tensile = (long long)v[12];
+  r.inter_shear = (long long)v[13];
+  r.phase = Phase(int(v[14]));
+  r.broken_cells = (long long)v[15];
+  r.ejected_fragments = (long long)v[16];
+  r.ejected_mass = v[17];
+  r.ejected_kinetic_energy = v[18];
+  return r;
+}
+
+// The loop's scalars, in a fixed order (integers are exact as doubles below 2^53).
+std::vector<double> pack_loop(const LoopState& s) {
+  return {double(s.step), s.t, s.disp, double(int(s.phase)), s.t_load0, s.peak, s.strain_at_peak,
+          double(s.near_release), double(s.released), double(s.release_step), s.release_time,
+          s.release_stress, s.release_strain, s.release_U, double(s.post_peak_event), double(s.failed),
+          s.failure_time, s.next_snapshot_strain, s.next_frame_time, double(s.bb), double(s.ba)};
+}
+
+void unpack_loop(const std::vector<double>& v, LoopState& s) {
+  if (v.size() != 21) throw std::runtime_error("checkpoint: the loop state has the wrong size");
+  s.step = (long long)v[0];
+  s.t = v[1];
+  s.disp = v[2];
+  s.phase = Phase(int(v[3]));
+  s.t_load0 = v[4];
+  s.peak = v[5];
+  s.strain_at_peak = v[6];
+  s.near_release = v[7] != 0;
+  s.released = v[8] != 0;
+  s.release_step = (long long)v[9];
+  s.release_time = v[10];
+  s.release_stress = v[11];
+  s.release_strain = v[12];
+  s.release_U = v[13];
+  s.post_peak_event = v[14] != 0;
+  s.failed = v[15] != 0;
+  s.failure_time = v[16];
+  s.next_snapshot_strain = v[17];
+  s.next_frame_time = v[18];
+  s.bb = (long long)v[19];
+  s.ba = (long long)v[20];
+}
+
+template <class T>
+std::vector<T> read_ds(hid_t file, const std::string& path, const char* name) {
+  const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error(path + ": not a gbdvib checkpoint (no dataset " + name + ")");
+  const hid_t space = H5Dget_space(ds);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<T> v(dims[0] * (rank == 2 ? dims[1] : 1));
+  const herr_t r = v.empty() ? 0 : H5Dread(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(space);
+  H5Dclose(ds);
+  if (r < 0) throw std::runtime_error(path + ": cannot read " + name);
+  return v;
+}
+
+std::string read_string_attr(hid_t file, const char* name) {
+  if (H5Aexists(file, name) <= 0) return "";
+  const hid_t a = H5Aopen(file, name, H5P_DEFAULT);
+  const hid_t t = H5Aget_type(a);
+  std::string s(H5Tget_size(t), '\0');
+  H5Aread(a, t, s.data());
+  H5Tclose(t);
+  H5Aclose(a);
+  s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
+  return s;
+}
+
+}  // namespace
+
+std::string text_digest(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
+  return buf;
+}
+
+std::string restart_digest(const std::string& resolved_toml) {
+  std::string kept, line;
+  bool skip = false;
+  for (std::size_t i = 0; i <= resolved_toml.size(); ++i) {
+    if (i < resolved_toml.size() && resolved_toml[i] != '\n') {
+      line += resolved_toml[i];
+      continue;
+    }
+    if (!line.empty() && line[0] == '[') skip = line == "[stop]" || line == "[output]";
+    if (!skip) kept += line + "\n";
+    line.clear();
+  }
+  return text_digest(kept);
+}
+
+void write_checkpoint(const std::string& path, const std::string& case_digest, const EngineCheckpoint& e,
+                      const LoopState& s) {
+  const std::string tmp = path + ".tmp";
+  try {
+    H5Writer w(tmp);
+    w.string_attribute(w.file(), "format", "gbdvib checkpoint 1");
+    w.string_attribute(w.file(), "case_digest", case_digest);
+    w.dataset("loop", pack_loop(s), 0, "loop state (host/checkpoint.cpp)");
+    std::vector<double> rows;
+    for (const SeriesRow& r : s.series) pack_row(r, rows);
+    w.dataset("series", rows, kRowFields, "time-series rows (host/checkpoint.cpp)");
+    const StateSnapshot& st = e.state;
+    w.dataset("x", st.x, 0, "m");
+    w.dataset("y", st.y, 0, "m");
+    w.dataset("vx", st.vx, 0, "m/s");
+    w.dataset("vy", st.vy, 0, "m/s");
+    w.dataset("broken", st.broken, 0, "rupture mask per cell");
+    w.dataset("shear_force", st.shear_force, 0, "N/m");
+    w.dataset("damp_diss", e.damp_diss, 0, "J/m");
+    w.dataset("work_ext", e.work_ext, 0, "J/m");
+    w.dataset("work_load", e.work_load, 0, "J/m");
+    w.dataset("released", e.released, 0, "J/m");
+    w.dataset("friction", e.friction, 0, "J/m");
+    w.dataset("held_mask", e.held_mask, 0, "bit 0 x, bit 1 y");
+    w.dataset("engine", std::vector<double>{double(st.step), st.time, e.damping, e.load_scale,
+                                            double(e.crack_faces)}, 0, "step, time (s), damping, load scale, crack faces");
+    w.close();
+    // On disk before it replaces the previous checkpoint.
+    const int fd = ::open(tmp.c_str(), O_RDONLY);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      if (fd >= 0) ::close(fd);
+      throw std::runtime_error(tmp + ": cannot flush the checkpoint to disk");
+    }
+    ::close(fd);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot move the checkpoint into place");
+  }
+}
+
+void read_checkpoint(const std::string& path, const std::string& case_digest, EngineCheckpoint& e,
+                     LoopState& s) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error(path + ": cannot open the checkpoint (not an HDF5 file?)");
+  try {
+    if (read_string_attr(f, "format") != "gbdvib checkpoint 1")
+      throw std::runtime_error(path + ": not a gbdvib checkpoint");
+    const std::string d = read_string_attr(f, "case_digest");
+    if (d != case_digest)
+      throw std::runtime_error(path + ": the checkpoint is of another case (case digest " + d + ", this case " +
+                               case_digest + "): restart with the case file and --set options it was written with");
+    unpack_loop(read_ds<double>(f, path, "loop"), s);
+    const std::vector<double> rows = read_ds<double>(f, path, "series");
+    s.series.clear();
+    for (std::size_t k = 0; k + kRowFields <= rows.size(); k += kRowFields) s.series.push_back(unpack_row(&rows[k]));
+    StateSnapshot& st = e.state;
+    st.x = read_ds<double>(f, path, "x");
+    st.y = read_ds<double>(f, path, "y");
+    st.vx = read_ds<double>(f, path, "vx");
+    st.vy = read_ds<double>(f, path, "vy");
+    st.broken = read_ds<std::uint32_t>(f, path, "broken");
+    st.shear_force = read_ds<double>(f, path, "shear_force");
+    e.damp_diss = read_ds<double>(f, path, "damp_diss");
+    e.work_ext = read_ds<double>(f, path, "work_ext");
+    e.work_load = read_ds<double>(f, path, "work_load");
+    e.released = read_ds<double>(f, path, "released");
+    e.friction = read_ds<double>(f, path, "friction");
+    e.held_mask = read_ds<std::uint8_t>(f, path, "held_mask");
+    const std::vector<double> eng = read_ds<double>(f, path, "engine");
+    if (eng.size() != 5) throw std::runtime_error(path + ": bad engine record");
+    st.step = (long long)eng[0];
+    st.time = eng[1];
+    e.damping = eng[2];
+    e.load_scale = eng[3];
+    e.crack_faces = eng[4] != 0;
+  } catch (...) {
+    H5Fclose(f);
+    throw;
+  }
+  H5Fclose(f);
+}
+
+}  // namespace gbdvib

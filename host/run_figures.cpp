@@ -1,0 +1,43 @@
+#include "run_figures.hpp"
+
+namespace gbdvib {
+
+std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const FragmentStats& b) {
+  const SeriesRow last = r.series.empty() ? SeriesRow{} : r.series.back();
+  std::vector<Figure> f;
+  if (cs.test == TestKind::confined_compression) f.push_back({"confining_pressure_MPa", cs.confining_pressure * 1e-6});
+  f.push_back({"peak_stress_MPa", r.peak_stress * 1e-6});
+  f.push_back({"strain_at_peak", r.strain_at_peak});
+  f.push_back({"youngs_modulus_GPa", r.youngs_modulus * 1e-9});
+  f.push_back({"broken_bonds", double(last.broken_bonds)});
+  f.push_back({"broken_angles", double(last.broken_angles)});
+  f.push_back({"intra_granular_tensile", double(last.intra_tensile)});
+  f.push_back({"intra_granular_shear", double(last.intra_shear)});
+  f.push_back({"inter_granular_tensile", double(last.inter_tensile)});
+  f.push_back({"inter_granular_shear", double(last.inter_shear)});
+  f.push_back({"tensile_shear_ratio", b.tensile_shear_ratio});
+  f.push_back({"failure_area_mm2", b.failure_area * 1e6});
+  f.push_back({"failure_area_fraction", b.failure_area_fraction});
+  f.push_back({"fragments", double(b.fragments)});
+  if (cs.test == TestKind::sfut) {
+    double max_ke = 0.0;
+    for (const SeriesRow& row : r.series) max_ke = std::max(max_ke, row.ejected_kinetic_energy);
+    f.push_back({"release_stress_MPa", r.release_stress * 1e-6});
+    f.push_back({"release_strain", r.release_strain});
+    f.push_back({"release_strain_energy_J_per_m", r.release_strain_energy});
+    f.push_back({"ejected_fragments", double(b.ejected)});
+    f.push_back({"ejected_mass_kg_per_m", b.ejected_mass});
+    f.push_back({"max_ejection_speed_m_s", b.max_ejection_speed});
+    f.push_back({"mean_ejection_speed_m_s", b.mean_ejection_speed});
+    f.push_back({"ejected_kinetic_energy_J_per_m", b.ejected_kinetic_energy});
+    f.push_back({"max_ejected_kinetic_energy_J_per_m", max_ke});
+    f.push_back({"ejected_kinetic_energy_ratio",
+                 r.release_strain_energy > 0 ? b.ejected_kinetic_energy / r.release_strain_energy : 0.0});
+  }
+  f.push_back({"energy_balance_error", r.balance_error});
+  f.push_back({"steps", double(r.steps)});
+  f.push_back({"wall_time_s", r.wall_s});
+  return f;
+}
+
+}  // namespace gbdvib

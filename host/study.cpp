@@ -1,0 +1,919 @@
+// Parameter studies (host/study.hpp): reading and validating the study file, expanding it into
+// runs, running what is not finished, and the tables written from the runs' row.toml files.
+#include "study.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "case_file.hpp"
+#include "checkpoint.hpp"
+#include "interrupt.hpp"
+
+namespace gbdvib {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---- text ----
+
+// The shortest text that reads back to the same double (nan, inf, -inf as TOML writes them).
+std::string shortest(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, x);
+  return std::string(b, r.ptr);
+}
+
+// A TOML float: the shortest text, with ".0" where it would read as an integer.
+std::string toml_float(double x) {
+  std::string s = shortest(x);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+// A TOML basic string (also a JSON string for the characters a label or key may hold).
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (c == '\n') {
+      o += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+// A value of the study file as written (its source region in `text`), for error lines; toml++'s
+// own printing where the region is unknown.
+std::string written(const toml::node& n, const std::string& text) {
+  const toml::source_region& r = n.source();
+  // Byte offset of (line, column), both from 1, columns counted in UTF-8 code points.
+  auto offset = [&](const toml::source_position& p) -> std::size_t {
+    std::size_t i = 0;
+    for (toml::source_index line = 1; line < p.line && i < text.size(); ++i)
+      if (text[i] == '\n') ++line;
+    for (toml::source_index col = 1; col < p.column && i < text.size(); ++col)
+      do ++i;
+      while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80);
+    return i;
+  };
+  if (r.begin.line > 0 && r.end.line > 0) {
+    const std::size_t a = offset(r.begin), b = offset(r.end);
+    if (a < b && b <= text.size()) return text.substr(a, b - a);
+  }
+  std::ostringstream os;
+  os << toml::node_view<const toml::node>(&n);
+  return os.str();
+}
+
+bool label_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+         c == '.' || c == '=' || c == '+';
+}
+
+// A label names a folder: [A-Za-z0-9_.=+-]+, not "." or "..".
+bool label_chars(const std::string& s) {
+  return !s.empty() && s != "." && s != ".." && std::all_of(s.begin(), s.end(), label_char);
+}
+
+// A value's text for a label: characters outside the label set become '_'.
+std::string label_text(std::string s) {
+  for (char& c : s)
+    if (!label_char(c)) c = '_';
+  return s;
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+// ---- reading the study file ----
+
+// The key of a "section.key=value" override, without spaces.
+std::string set_key(const std::string& s) {
+  std::string k;
+  for (char c : s.substr(0, s.find('=')))
+    if (c != ' ' && c != '\t') k += c;
+  return k;
+}
+
+const std::vector<std::string> kStudyKeys = {"name", "base", "mode", "seeds", "set", "parameter"};
+const std::vector<std::string> kParameterKeys = {"key", "values", "labels"};
+
+class StudyReader {
+ public:
+  StudyReader(std::string file, std::string dir, const std::string& text)
+      : file_(std::move(file)), dir_(std::move(dir)), text_(text) {}
+  std::vector<std::string> errors;
+
+  void fail(const std::string& key, const toml::node* n, const std::string& allowed) {
+    errors.push_back(file_ + ": " + key + (n ? " = " + written(*n, text_) : "") + ": " + allowed);
+  }
+
+  void unknown_keys(const toml::table& t, const std::string& label, const std::vector<std::string>& allowed,
+                    const std::string& where) {
+    for (const auto& [k, v] : t) {
+      const std::string key(k.str());
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        fail(label + "." + key, &v, "unknown key; allowed in " + where + ": " + join(allowed, ", "));
+    }
+  }
+
+  StudyPlan read(const toml::table& doc) {
+    StudyPlan p;
+    p.file = file_;
+    for (const auto& [k, v] : doc)
+      if (k.str() != "study")
+        fail(std::string(k.str()), &v, "unknown top-level key; a study file holds one [study] table");
+    const toml::table* st = doc.get_as<toml::table>("study");
+    if (!st) {
+      errors.push_back(file_ + ": study: missing; a study file holds a [study] table with name, base, "
+                               "seeds, set, mode and [[study.parameter]] entries");
+      return p;
+    }
+    unknown_keys(*st, "study", kStudyKeys, "[study]");
+
+    p.name = fs::path(file_).stem().string();
+    if (const toml::node* n = st->get("name")) {
+      if (!n->is_string() || !label_chars(n->value_or(std::string())) ||
+          n->value_or(std::string()).find_first_of("=+") != std::string::npos)
+        fail("study.name", n, "must be a string matching [A-Za-z0-9_.-]+ (and not . or ..): it names out/study/<name>");
+      else
+        p.name = *n->value<std::string>();
+    }
+
+    const toml::node* base = st->get("base");
+    if (!base || !base->is_string() || base->value_or(std::string()).empty()) {
+      fail("study.base", base, "must be the path of a case file (relative to the study file's folder)");
+    } else {
+      const fs::path bp = (fs::path(dir_) / *base->value<std::string>()).lexically_normal();
+      std::error_code ec;
+      if (!fs::is_regular_file(bp, ec))
+        fail("study.base", base, "must be an existing case file (a relative path is taken from the study file's "
+                                 "folder); not found: " + bp.string());
+      p.base = bp.string();
+    }
+
+    if (const toml::node* n = st->get("mode")) {
+      const std::string m = n->value_or(std::string());
+      if (m == "grid") p.mode = StudyMode::grid;
+      else if (m == "zip") p.mode = StudyMode::zip;
+      else fail("study.mode", n, "must be \"grid\" (every combination of the values) or \"zip\" (the i-th values together)");
+    }
+
+    if (const toml::node* n = st->get("seeds")) {
+      const toml::array* a = n->as_array();
+      if (!a) fail("study.seeds", n, "must be a list of integers in [0, 4294967295], each a grains.seed");
+      for (std::size_t i = 0; a && i < a->size(); ++i) {
+        const toml::node& e = *a->get(i);
+        const auto v = e.value_exact<long long>();
+        const std::string key = "study.seeds[" + std::to_string(i + 1) + "]";
+        if (!v || *v < 0 || *v > 4294967295LL) fail(key, &e, "must be an integer in [0, 4294967295] (a grains.seed)");
+        else if (std::find(p.seeds.begin(), p.seeds.end(), *v) != p.seeds.end()) fail(key, &e, "must be unique; it is listed twice");
+        else p.seeds.push_back(*v);
+      }
+    }
+
+    if (const toml::node* n = st->get("set")) {
+      const toml::array* a = n->as_array();
+      if (!a) fail("study.set", n, "must be a list of strings \"section.key=value\", as gbdvib run --set takes them");
+      for (std::size_t i = 0; a && i < a->size(); ++i) {
+        const toml::node& e = *a->get(i);
+        const std::string s = e.value_or(std::string());
+        if (!e.is_string() || s.find('=') == std::string::npos)
+          fail("study.set[" + std::to_string(i + 1) + "]", &e, "must be a string \"section.key=value\", e.g. \"stop.steps=2000\"");
+        else p.sets.push_back(s);
+      }
+    }
+
+    if (const toml::node* n = st->get("parameter")) {
+      const toml::array* a = n->as_array();
+      if (!a || !a->is_array_of_tables()) fail("study.parameter", nullptr, "must be [[study.parameter]] tables, each with key and values");
+      for (std::size_t i = 0; a && a->is_array_of_tables() && i < a->size(); ++i)
+        read_parameter(*a->get(i)->as_table(), i, p);
+    }
+
+    const toml::array* given = st->get_as<toml::array>("parameter");
+    const toml::array* seeds = st->get_as<toml::array>("seeds");
+    if ((!given || given->empty()) && (!seeds || seeds->empty()))
+      errors.push_back(file_ + ": study: no [[study.parameter]] and no seeds; a study needs at least one of them");
+    if (p.mode == StudyMode::zip) {
+      for (std::size_t i = 1; i < p.parameters.size(); ++i)
+        if (p.parameters[i].values.size() != p.parameters[0].values.size())
+          errors.push_back(file_ + ": " + name(i) + ".values: " + std::to_string(p.parameters[i].values.size()) +
+                           " values where " + name(0) + " has " +
+                           std::to_string(p.parameters[0].values.size()) +
+                           "; mode = \"zip\" takes the i-th values together, so every parameter needs as many");
+    }
+    for (std::size_t i = 0; i < p.parameters.size(); ++i) {
+      const std::string& key = p.parameters[i].key;
+      if (key == "grains.seed" && !p.seeds.empty())
+        errors.push_back(file_ + ": " + name(i) + ".key = \"grains.seed\": study.seeds sets it already; drop one of them");
+      for (const std::string& s : p.sets)
+        if (set_key(s) == key)
+          errors.push_back(file_ + ": study.set = " + quoted(s) + ": sets " + name(i) + ".key " + quoted(key) +
+                           " too; drop it from set");
+    }
+    if (!p.seeds.empty())
+      for (const std::string& s : p.sets)
+        if (set_key(s) == "grains.seed")
+          errors.push_back(file_ + ": study.set = " + quoted(s) + ": study.seeds sets grains.seed already; drop one of them");
+    return p;
+  }
+
+ private:
+  std::string file_, dir_;
+  const std::string& text_;
+  std::vector<std::size_t> index_;  // per accepted parameter: its place in the file, from 0
+
+  std::string name(std::size_t accepted) const {
+    return "study.parameter[" + std::to_string(index_[accepted] + 1) + "]";
+  }
+
+  void read_parameter(const toml::table& t, std::size_t i, StudyPlan& p) {
+    const std::string lab = "study.parameter[" + std::to_string(i + 1) + "]";
+    unknown_keys(t, lab, kParameterKeys, "[[study.parameter]]");
+    StudyParameter par;
+    bool ok = true;
+    const toml::node* key = t.get("key");
+    const std::string k = key ? key->value_or(std::string()) : std::string();
+    const auto dot = k.find('.');
+    if (!key || !key->is_string() || dot == std::string::npos || dot == 0 || dot + 1 == k.size() ||
+        k.find_first_of("= \t") != std::string::npos) {
+      fail(lab + ".key", key, "must be a case key as --set takes it, section.key, e.g. \"geometry.height_mm\"");
+      ok = false;
+    } else {
+      for (const StudyParameter& q : p.parameters)
+        if (q.key == k) {
+          fail(lab + ".key", key, "must be unique; an earlier [[study.parameter]] has the same key");
+          ok = false;
+        }
+      par.key = k;
+    }
+    const toml::node* values = t.get("values");
+    const toml::array* va = values ? values->as_array() : nullptr;
+    if (!va || va->empty()) {
+      fail(lab + ".values", values, "must be a non-empty list of values (numbers, strings or booleans)");
+      return;
+    }
+    for (std::size_t j = 0; j < va->size(); ++j) {
+      const toml::node& e = *va->get(j);
+      std::string text, cell;
+      double number = std::numeric_limits<double>::quiet_NaN();
+      if (const auto iv = e.value_exact<long long>()) {
+        text = cell = std::to_string(*iv);
+        number = double(*iv);
+      } else if (const auto fv = e.value_exact<double>()) {
+        text = toml_float(*fv);
+        cell = shortest(*fv);
+        number = *fv;
+      } else if (const auto bv = e.value_exact<bool>()) {
+        text = cell = *bv ? "true" : "false";
+      } else if (const auto sv = e.value_exact<std::string>()) {
+        text = quoted(*sv);
+        cell = *sv;
+      } else {
+        fail(lab + ".values[" + std::to_string(j + 1) + "]", &e, "must be a number, a string or a boolean");
+        ok = false;
+        continue;
+      }
+      par.values.push_back(text);
+      par.cells.push_back(cell);
+      par.numbers.push_back(number);
+    }
+    if (const toml::node* labels = t.get("labels")) {
+      const toml::array* la = labels->as_array();
+      if (!la || la->size() != va->size()) {
+        fail(lab + ".labels", labels, "must be a list of " + std::to_string(va->size()) +
+                                          " strings, one per value");
+        ok = false;
+      } else {
+        for (std::size_t j = 0; j < la->size(); ++j) {
+          const toml::node& e = *la->get(j);
+          const std::string s = e.value_or(std::string());
+          if (!e.is_string() || !label_chars(s)) {
+            fail(lab + ".labels[" + std::to_string(j + 1) + "]", &e,
+                 "must be a string matching [A-Za-z0-9_.=+-]+ (it names the run's folder)");
+            ok = false;
+          } else if (std::find(par.labels.begin(), par.labels.end(), s) != par.labels.end()) {
+            fail(lab + ".labels[" + std::to_string(j + 1) + "]", &e, "must be unique within the parameter");
+            ok = false;
+          }
+          par.labels.push_back(s);
+        }
+      }
+    }
+    if (!ok) return;
+    p.parameters.push_back(std::move(par));
+    index_.push_back(i);
+  }
+};
+
+// Default labels "<key>=<value>", the key shortened to its last part where that is unique.
+void default_labels(StudyPlan& p) {
+  auto short_key = [](const std::string& k) { return k.substr(k.rfind('.') + 1); };
+  for (StudyParameter& par : p.parameters) {
+    if (!par.labels.empty()) continue;
+    std::string name = short_key(par.key);
+    for (const StudyParameter& q : p.parameters)
+      if (&q != &par && short_key(q.key) == name) name = par.key;
+    for (const std::string& c : par.cells) par.labels.push_back(label_text(name + "=" + c));
+  }
+}
+
+// Combinations of value indices: the cartesian product (last parameter fastest) or the zip.
+std::vector<std::vector<std::size_t>> combinations(const StudyPlan& p) {
+  std::vector<std::vector<std::size_t>> out;
+  const std::size_t np = p.parameters.size();
+  if (np == 0) return {{}};
+  if (p.mode == StudyMode::zip) {
+    for (std::size_t j = 0; j < p.parameters[0].values.size(); ++j) out.emplace_back(np, j);
+    return out;
+  }
+  std::vector<std::size_t> idx(np, 0);
+  for (;;) {
+    out.push_back(idx);
+    std::size_t k = np;
+    while (k > 0 && ++idx[k - 1] == p.parameters[k - 1].values.size()) idx[--k] = 0;
+    if (k == 0) return out;
+  }
+}
+
+// Problems of the runs' cases, each line once, with the runs it shows in.
+class RunErrors {
+ public:
+  void add(const std::string& label, const std::vector<std::string>& lines) {
+    for (const std::string& l : lines) {
+      auto it = std::find_if(lines_.begin(), lines_.end(), [&](const auto& e) { return e.first == l; });
+      if (it == lines_.end()) lines_.push_back({l, {label}});
+      else it->second.push_back(label);
+    }
+  }
+  std::vector<std::string> text(const std::string& file, std::size_t runs) const {
+    std::vector<std::string> out;
+    for (const auto& [line, labels] : lines_) {
+      std::string who;
+      if (labels.size() == runs && runs > 1) {
+        who = "every run";
+      } else {
+        std::vector<std::string> shown(labels.begin(), labels.begin() + std::min<std::size_t>(3, labels.size()));
+        who = (labels.size() == 1 ? "run " : "runs ") + join(shown, ", ") +
+              (labels.size() > 3 ? " and " + std::to_string(labels.size() - 3) + " more" : "");
+      }
+      out.push_back(file + ": " + who + ": " + line);
+    }
+    return out;
+  }
+ private:
+  std::vector<std::pair<std::string, std::vector<std::string>>> lines_;
+};
+
+void expand(StudyPlan& p) {
+  default_labels(p);
+  const auto combos = combinations(p);
+  std::vector<std::string> errors;
+  // The base with the fixed overrides first: a homogeneous case has no grains.seed to set.
+  bool base_ok = true, grain_case = false;
+  try {
+    grain_case = load_case(p.base, p.sets).has_grains();
+  } catch (const CaseError&) {
+    base_ok = false;  // its lines are reported below, with the runs they spoil
+  }
+  if (base_ok && !grain_case && !p.seeds.empty()) {
+    std::string list;
+    for (long long s : p.seeds) list += (list.empty() ? "" : ", ") + std::to_string(s);
+    throw CaseError({p.file + ": study.seeds = [" + list + "]: the base case " + p.base +
+                     " is homogeneous (no [[minerals]]), so it has no grains.seed to set; drop seeds "
+                     "(a homogeneous run is deterministic) or use a grain case"});
+  }
+
+  const std::vector<long long> seeds = p.seeds.empty() ? std::vector<long long>{-1} : p.seeds;
+  RunErrors run_errors;
+  std::vector<std::string> seen;
+  for (std::size_t c = 0; c < combos.size(); ++c) {
+    std::vector<std::string> pieces;
+    for (std::size_t k = 0; k < p.parameters.size(); ++k) pieces.push_back(p.parameters[k].labels[combos[c][k]]);
+    p.combination_labels.push_back(pieces.empty() ? "base" : join(pieces, "_"));
+    for (long long seed : seeds) {
+      StudyRun r;
+      r.combination = c;
+      r.value = combos[c];
+      r.sets = p.sets;
+      for (std::size_t k = 0; k < p.parameters.size(); ++k)
+        r.sets.push_back(p.parameters[k].key + "=" + p.parameters[k].values[combos[c][k]]);
+      std::vector<std::string> lp = pieces;
+      if (seed >= 0) {
+        r.sets.push_back("grains.seed=" + std::to_string(seed));
+        lp.push_back("seed=" + std::to_string(seed));
+      }
+      r.label = lp.empty() ? "base" : join(lp, "_");
+      if (std::find(seen.begin(), seen.end(), r.label) != seen.end())
+        errors.push_back(p.file + ": run " + r.label + ": two runs have this label (values that read the same, "
+                                  "e.g. 2 and 2.0); give the parameter labels");
+      seen.push_back(r.label);
+      try {
+        r.cs = load_case(p.base, r.sets);
+        r.digest = case_digest(r.cs);
+        r.seed = r.cs.has_grains() ? std::to_string(r.cs.grains.seed) : "";
+      } catch (const CaseError& e) {
+        run_errors.add(r.label, e.lines);
+      }
+      p.runs.push_back(std::move(r));
+    }
+  }
+  for (const std::string& l : run_errors.text(p.file, p.runs.size())) errors.push_back(l);
+  if (!errors.empty()) throw CaseError(std::move(errors));
+}
+
+// ---- row.toml ----
+
+bool bare_key(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+std::string toml_key(const std::string& s) { return bare_key(s) ? s : quoted(s); }
+
+void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const StudyRow& row, double wall_s) {
+  const std::string path = dir + "/row.toml", tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(tmp + ": cannot write the study row");
+    f << "# One run of study " << plan.name << " (gbdvib study): written after the run; the study skips the run\n"
+      << "# while this file holds the digest of its case.\n";
+    f << "label = " << quoted(row.label) << "\n";
+    f << "digest = " << quoted(run.digest) << "\n";
+    f << "status = " << quoted(row.status) << "\n";
+    f << "message = " << quoted(row.message) << "\n";
+    if (!run.seed.empty()) f << "seed = " << run.seed << "\n";
+    f << "run_wall_s = " << toml_float(wall_s) << "\n";
+    f << "\n[parameters]\n";
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+      f << quoted(plan.parameters[k].key) << " = " << plan.parameters[k].values[run.value[k]] << "\n";
+    f << "\n[figures]  # name (with its unit) = value\n";
+    for (const Figure& g : row.figures) f << toml_key(g.name) << " = " << toml_float(g.value) << "\n";
+    if (!f.flush()) throw std::runtime_error(tmp + ": cannot write the study row");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot move the study row into place: " + ec.message());
+}
+
+using Clock = std::chrono::steady_clock;
+
+// An interrupted run (a checkpoint, no row.toml) continues from its checkpoint when that is of
+// this case (checkpoint.hpp: the same case apart from [stop] and [output]); "" otherwise. A run whose
+// row.toml is of another case starts afresh.
+std::string resumable_checkpoint(const std::string& dir, const CaseSpec& cs) {
+  const std::string cp = dir + "/checkpoint.h5";
+  std::error_code ec;
+  if (fs::exists(dir + "/row.toml", ec) || !fs::is_regular_file(cp, ec)) return "";
+  try {
+    EngineCheckpoint e;
+    LoopState s;
+    read_checkpoint(cp, restart_digest(cs.resolved_toml), e, s);
+  } catch (const std::exception&) {
+    return "";  // of another case, or unreadable: run from the start
+  }
+  return cp;
+}
+
+void say(std::FILE* f, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+void say(std::FILE* f, const char* fmt, ...) {
+  if (!f) return;
+  va_list ap;
+  va_start(ap, fmt);
+  std::vfprintf(f, fmt, ap);
+  va_end(ap);
+  std::fflush(f);
+}
+
+const Figure* find_figure(const StudyRow& r, const std::string& name) {
+  for (const Figure& f : r.figures)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::string peak_text(const StudyRow& r) {
+  const Figure* p = find_figure(r, "peak_stress_MPa");
+  if (!p) return "";
+  char b[48];
+  std::snprintf(b, sizeof b, " (peak %.4g MPa)", p->value);
+  return b;
+}
+
+}  // namespace
+
+// ---- the plan ----
+
+StudyPlan parse_study(const std::string& text, const std::string& source_name, const std::string& dir) {
+  toml::table doc;
+  try {
+    doc = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw CaseError({source_name + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                     ": not valid TOML: " + std::string(e.description())});
+  }
+  StudyReader r(source_name, dir, text);
+  StudyPlan p = r.read(doc);
+  if (!r.errors.empty()) throw CaseError(std::move(r.errors));
+  expand(p);
+  return p;
+}
+
+StudyPlan load_study(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw CaseError({path + ": cannot read the study file"});
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_study(ss.str(), path, fs::path(path).parent_path().string());
+}
+
+std::string case_digest(const CaseSpec& cs) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : cs.resolved_toml) h = (h ^ c) * 1099511628211ull;
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", (unsigned long long)h);
+  return b;
+}
+
+// ---- running ----
+
+int StudyOutcome::exit_code() const {
+  if (interrupted_by) return 128 + interrupted_by;
+  return failed > 0 || blew_up > 0 ? 1 : 0;
+}
+
+std::string study_out_dir(const StudyPlan& plan, const StudyOptions& opt) {
+  return opt.out_dir.empty() ? "out/study/" + plan.name : opt.out_dir;
+}
+
+std::string run_dir(const std::string& out_dir, const StudyRun& run) { return out_dir + "/runs/" + run.label; }
+
+bool read_finished_row(const std::string& dir, const std::string& digest, StudyRow& row) {
+  const std::string path = dir + "/row.toml";
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  toml::table t;
+  try {
+    t = toml::parse_file(path);
+  } catch (const toml::parse_error&) {
+    return false;  // a damaged row: the run is not finished
+  }
+  if (t["digest"].value_or(std::string()) != digest) return false;
+  row.label = t["label"].value_or(std::string());
+  row.status = t["status"].value_or(std::string());
+  row.message = t["message"].value_or(std::string());
+  row.figures.clear();
+  if (const toml::table* f = t["figures"].as_table()) {
+    // toml++ keeps keys sorted; the file's line order is the run's figure order.
+    std::vector<std::pair<std::size_t, Figure>> fs;
+    for (const auto& [k, v] : *f)
+      if (const auto x = v.value<double>()) fs.push_back({v.source().begin.line, {std::string(k.str()), *x}});
+    std::stable_sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& e : fs) row.figures.push_back(std::move(e.second));
+  }
+  return row.status == "completed" || row.status == "blow-up";
+}
+
+StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
+  StudyOutcome out;
+  out.out_dir = study_out_dir(plan, opt);
+  fs::create_directories(out.out_dir + "/runs");
+  const std::size_t total = plan.runs.size();
+  // run_case clears the recorded signal when it starts: a Ctrl-C between two runs is seen here.
+  if (opt.handle_signals) install_interrupt_handlers();
+  for (std::size_t i = 0; i < total; ++i) {
+    const StudyRun& run = plan.runs[i];
+    if (opt.handle_signals && interrupt_signal() != 0) {
+      out.interrupted_by = interrupt_signal();
+      say(opt.log, "study %s: interrupted (signal %d) before run %zu/%zu; a later call goes on from here\n",
+          plan.name.c_str(), out.interrupted_by, i + 1, total);
+      break;
+    }
+    const std::string dir = run_dir(out.out_dir, run);
+    say(opt.log, "study %s: run %zu/%zu %s ...", plan.name.c_str(), i + 1, total, run.label.c_str());
+    StudyRow row;
+    if (read_finished_row(dir, run.digest, row)) {
+      ++out.skipped;
+      if (row.status == "blow-up") ++out.blew_up;
+      say(opt.log, " skipped (finished%s)\n", row.status == "blow-up" ? ", blow-up" : "");
+      out.rows.push_back(std::move(row));
+      continue;
+    }
+    RunOptions ro;
+    ro.out_dir = dir;
+    ro.handle_signals = opt.handle_signals;
+    ro.restart = resumable_checkpoint(dir, run.cs);
+    ro.interrupt_at_step = opt.interrupt_at_step;
+    if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
+    // The run's own progress line (stderr) comes between the two halves of ours.
+    const bool run_progress = run.cs.progress;
+    if (run_progress) say(opt.log, "\n");
+    const auto t0 = Clock::now();
+    RunResult r;
+    std::string failure;
+    try {
+      r = run_case(run.cs, ro);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const std::string again =
+        run_progress ? "study " + plan.name + ": run " + std::to_string(i + 1) + "/" + std::to_string(total) + " " +
+                           run.label + " ..."
+                     : "";
+    if (!failure.empty()) {
+      ++out.failed;
+      say(opt.log, "%s failed after %.1f s: %s\n", again.c_str(), wall, failure.c_str());
+      out.rows.push_back({run.label, "failed", failure, {}});
+      continue;
+    }
+    if (r.interrupted_by) {
+      out.interrupted_by = r.interrupted_by;
+      say(opt.log, "%s interrupted after %.1f s (signal %d); the study stops, and a later call goes on from here\n",
+          again.c_str(), wall, r.interrupted_by);
+      break;
+    }
+    row.label = run.label;
+    row.status = r.blew_up ? "blow-up" : "completed";
+    row.message = r.blew_up ? r.diagnosis : r.stop_reason;
+    row.figures = r.figures;
+    write_row(dir, plan, run, row, wall);
+    // The tables are written from what row.toml holds, so a resumed study gives the same bytes.
+    if (!read_finished_row(dir, run.digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
+    ++out.ran;
+    if (r.blew_up) {
+      ++out.blew_up;
+      say(opt.log, "%s blow-up after %.1f s, recorded: %s\n", again.c_str(), wall, r.diagnosis.c_str());
+    } else {
+      say(opt.log, "%s done in %.1f s%s\n", again.c_str(), wall, peak_text(row).c_str());
+    }
+    out.rows.push_back(std::move(row));
+  }
+
+  write_study_csv(out.out_dir + "/study.csv", plan, out.rows);
+  write_summary_csv(out.out_dir + "/study_summary.csv", plan, out.rows);
+  say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
+               "study_summary.csv\n",
+      plan.name.c_str(), out.ran, out.skipped, out.failed, out.blew_up, out.out_dir.c_str());
+  if (has_confining_parameter(plan)) {
+    const std::vector<HoekBrownGroup> fits = study_hoek_brown(plan, out.rows);
+    write_hoek_brown_json(out.out_dir + "/hoek_brown.json", fits);
+    for (const HoekBrownGroup& g : fits) {
+      const std::string who = g.group.empty() ? "" : " [" + g.group + "]";
+      if (!g.ok) {
+        say(opt.log, "study %s: Hoek-Brown fit%s: none: %s\n", plan.name.c_str(), who.c_str(), g.error.c_str());
+        continue;
+      }
+      std::string res;
+      for (double x : g.fit.residuals) res += (res.empty() ? "" : ", ") + shortest(std::round(x * 1e-3) * 1e-3);
+      say(opt.log,
+          "study %s: Hoek-Brown fit%s over %zu confining pressures: sigma_c %.4g MPa, m_i %.4g, RMS residual %.3g MPa, "
+          "R^2 %.6f; residuals (MPa): %s (%s/hoek_brown.json)\n",
+          plan.name.c_str(), who.c_str(), g.sigma3_MPa.size(), g.fit.sigma_c * 1e-6, g.fit.m_i, g.fit.rms_residual * 1e-6,
+          g.fit.r2, res.c_str(), out.out_dir.c_str());
+    }
+  }
+  return out;
+}
+
+// ---- tables ----
+
+namespace {
+
+const StudyRow* row_of(const std::vector<StudyRow>& rows, const std::string& label) {
+  for (const StudyRow& r : rows)
+    if (r.label == label) return &r;
+  return nullptr;
+}
+
+std::string number_cell(double x) { return std::isnan(x) ? "" : shortest(x); }
+
+std::FILE* open_table(const std::string& path, std::string& tmp) {
+  tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot write the study table");
+  return f;
+}
+
+void close_table(std::FILE* f, const std::string& tmp, const std::string& path) {
+  const bool ok = std::fflush(f) == 0;
+  std::fclose(f);
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": cannot write the study table");
+}
+
+}  // namespace
+
+std::vector<std::string> figure_names(const std::vector<StudyRow>& rows) {
+  std::vector<std::string> names;
+  for (const StudyRow& r : rows)
+    for (const Figure& f : r.figures)
+      if (std::find(names.begin(), names.end(), f.name) == names.end()) names.push_back(f.name);
+  return names;
+}
+
+void write_study_csv(const std::string& path, const StudyPlan& plan, const std::vector<StudyRow>& rows) {
+  const std::vector<std::string> names = figure_names(rows);
+  std::string tmp;
+  std::FILE* f = open_table(path, tmp);
+  std::string head = "label";
+  for (const StudyParameter& p : plan.parameters) head += "," + csv_field(p.key);
+  head += ",seed,status";
+  for (const std::string& n : names) head += "," + csv_field(n);
+  std::fprintf(f, "%s\n", head.c_str());
+  for (const StudyRun& run : plan.runs) {
+    const StudyRow* r = row_of(rows, run.label);
+    if (!r) continue;  // not reached (an interrupted study)
+    std::string line = csv_field(run.label);
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k) line += "," + csv_field(plan.parameters[k].cells[run.value[k]]);
+    line += "," + run.seed + "," + r->status;
+    for (const std::string& n : names) {
+      const Figure* g = find_figure(*r, n);
+      line += "," + (g ? shortest(g->value) : std::string());
+    }
+    std::fprintf(f, "%s\n", line.c_str());
+  }
+  close_table(f, tmp, path);
+}
+
+std::vector<CombinationSummary> summarise(const StudyPlan& plan, const std::vector<StudyRow>& rows,
+                                          const std::vector<std::string>& names) {
+  std::vector<CombinationSummary> out(plan.combination_labels.size());
+  std::vector<std::vector<std::vector<double>>> values(out.size(), std::vector<std::vector<double>>(names.size()));
+  for (const StudyRun& run : plan.runs) {
+    CombinationSummary& s = out[run.combination];
+    ++s.runs;
+    const StudyRow* r = row_of(rows, run.label);
+    if (!r || r->status != "completed") continue;  // a blow-up's figures stop at the blow-up
+    ++s.n;
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (const Figure* g = find_figure(*r, names[k])) values[run.combination][k].push_back(g->value);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    for (const std::vector<double>& v : values[c]) {
+      double mean = nan, sd = nan;
+      if (!v.empty()) {
+        mean = 0;
+        for (double x : v) mean += x;
+        mean /= double(v.size());
+      }
+      if (v.size() >= 2) {  // the sample standard deviation, n − 1 in the denominator
+        double ss = 0;
+        for (double x : v) ss += (x - mean) * (x - mean);
+        sd = std::sqrt(ss / double(v.size() - 1));
+      }
+      out[c].mean.push_back(mean);
+      out[c].sd.push_back(sd);
+    }
+  }
+  return out;
+}
+
+void write_summary_csv(const std::string& path, const StudyPlan& plan, const std::vector<StudyRow>& rows) {
+  const std::vector<std::string> names = figure_names(rows);
+  const std::vector<CombinationSummary> sum = summarise(plan, rows, names);
+  std::string tmp;
+  std::FILE* f = open_table(path, tmp);
+  std::string head = "combination";
+  for (const StudyParameter& p : plan.parameters) head += "," + csv_field(p.key);
+  head += ",runs,n";
+  for (const std::string& n : names) head += "," + csv_field(n + "_mean") + "," + csv_field(n + "_std");
+  std::fprintf(f, "%s\n", head.c_str());
+  for (std::size_t c = 0; c < sum.size(); ++c) {
+    const StudyRun* first = nullptr;
+    for (const StudyRun& r : plan.runs)
+      if (r.combination == c) {
+        first = &r;
+        break;
+      }
+    std::string line = csv_field(plan.combination_labels[c]);
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+      line += "," + csv_field(first ? plan.parameters[k].cells[first->value[k]] : std::string());
+    line += "," + std::to_string(sum[c].runs) + "," + std::to_string(sum[c].n);
+    for (std::size_t k = 0; k < names.size(); ++k) line += "," + number_cell(sum[c].mean[k]) + "," + number_cell(sum[c].sd[k]);
+    std::fprintf(f, "%s\n", line.c_str());
+  }
+  close_table(f, tmp, path);
+}
+
+// ---- Hoek–Brown over the confining pressure ----
+
+bool has_confining_parameter(const StudyPlan& plan) {
+  for (const StudyParameter& p : plan.parameters)
+    if (p.key == kConfiningKey) return true;
+  return false;
+}
+
+std::vector<HoekBrownGroup> study_hoek_brown(const StudyPlan& plan, const std::vector<StudyRow>& rows) {
+  std::size_t conf = plan.parameters.size();
+  for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+    if (plan.parameters[k].key == kConfiningKey) conf = k;
+  if (conf == plan.parameters.size()) return {};
+  const std::vector<std::string> names{"peak_stress_MPa"};
+  const std::vector<CombinationSummary> sum = summarise(plan, rows, names);
+
+  std::vector<HoekBrownGroup> groups;
+  std::map<std::string, std::size_t> index;  // group text → position in `groups`
+  std::vector<bool> done(sum.size(), false);
+  for (const StudyRun& run : plan.runs) {
+    if (done[run.combination]) continue;
+    done[run.combination] = true;
+    HoekBrownGroup g;
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k) {
+      if (k == conf) continue;
+      g.group_keys.push_back(plan.parameters[k].key);
+      g.group_values.push_back(plan.parameters[k].values[run.value[k]]);
+      g.group += (g.group.empty() ? "" : ", ") + plan.parameters[k].key + "=" + plan.parameters[k].cells[run.value[k]];
+    }
+    auto it = index.find(g.group);
+    if (it == index.end()) {
+      it = index.emplace(g.group, groups.size()).first;
+      groups.push_back(g);
+    }
+    const CombinationSummary& s = sum[run.combination];
+    if (s.n > 0 && !std::isnan(s.mean[0])) {
+      groups[it->second].sigma3_MPa.push_back(plan.parameters[conf].numbers[run.value[conf]]);
+      groups[it->second].sigma1_MPa.push_back(s.mean[0]);
+    }
+  }
+  for (HoekBrownGroup& g : groups) {
+    try {
+      std::vector<double> s3, s1;  // Pa
+      for (double x : g.sigma3_MPa) s3.push_back(x * 1e6);
+      for (double x : g.sigma1_MPa) s1.push_back(x * 1e6);
+      g.fit = fit_hoek_brown(s3, s1);
+      g.ok = true;
+    } catch (const std::invalid_argument& e) {
+      g.error = e.what();
+    }
+  }
+  return groups;
+}
+
+void write_hoek_brown_json(const std::string& path, const std::vector<HoekBrownGroup>& fits) {
+  std::string tmp;
+  std::FILE* f = open_table(path, tmp);
+  auto list = [](const std::vector<double>& v, double scale) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + shortest(v[i] * scale);
+    return s + "]";
+  };
+  std::fprintf(f, "{\n  \"criterion\": \"sigma1 = sigma3 + sigma_c * sqrt(m_i * sigma3 / sigma_c + 1)\",\n");
+  std::fprintf(f, "  \"sigma3\": %s,\n  \"sigma1\": \"the mean peak_stress_MPa of the completed runs at each sigma3\",\n",
+               quoted(kConfiningKey).c_str());
+  std::fprintf(f, "  \"fits\": [");
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const HoekBrownGroup& g = fits[i];
+    std::string group = "{";
+    for (std::size_t k = 0; k < g.group_keys.size(); ++k)
+      group += (k ? ", " : "") + quoted(g.group_keys[k]) + ": " + g.group_values[k];
+    group += "}";
+    std::fprintf(f, "%s\n    {\"group\": %s, \"sigma3_MPa\": %s, \"sigma1_MPa\": %s", i ? "," : "", group.c_str(),
+                 list(g.sigma3_MPa, 1.0).c_str(), list(g.sigma1_MPa, 1.0).c_str());
+    if (g.ok)
+      std::fprintf(f, ",\n     \"sigma_c_MPa\": %s, \"m_i\": %s, \"residuals_MPa\": %s, \"rms_residual_MPa\": %s, \"r2\": %s}",
+                   shortest(g.fit.sigma_c * 1e-6).c_str(), shortest(g.fit.m_i).c_str(), list(g.fit.residuals, 1e-6).c_str(),
+                   shortest(g.fit.rms_residual * 1e-6).c_str(), shortest(g.fit.r2).c_str());
+    else
+      std::fprintf(f, ",\n     \"error\": %s}", quoted(g.error).c_str());
+  }
+  std::fprintf(f, "\n  ]\n}\n");
+  close_table(f, tmp, path);
+}
+
+}  // namespace gbdvib

@@ -1,0 +1,154 @@
+// The protocols of the lab tests beyond uniaxial loading: the confining loads of confined
+// compression, the SFUT's lateral holds and their release, and whole runs of both.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <set>
+
+#include "host/case_file.hpp"
+#include "host/protocol.hpp"
+#include "host/run.hpp"
+#include "host/state_file.hpp"
+
+using namespace gbdvib;
+
+namespace {
+
+const std::string kPaper = std::string(GBDVIB_SOURCE_DIR) + "/cases/paper/";
+
+// A small homogeneous specimen: 20 mm x 40 mm at 1 mm, smooth platens.
+CaseSpec homogeneous(TestKind test) {
+  CaseSpec cs;
+  cs.name = "protocol";
+  cs.height = 0.040;
+  cs.thickness = 0.020;
+  cs.mesh_size = 0.001;
+  cs.test = test;
+  cs.platens = Platens::smooth;
+  cs.platen_velocity = 0.2;
+  cs.sample_every = 50;
+  cs.progress = false;
+  return cs;
+}
+
+}  // namespace
+
+TEST(Protocols, ConfiningLoadsSumToPressureTimesHeight) {
+  CaseSpec cs = homogeneous(TestKind::confined_compression);
+  cs.confining_pressure = 12e6;
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
+  const Constraints bc = make_platens(mesh, cs);
+  double left = 0, right = 0, fy = 0;
+  const std::set<int> l(bc.left.begin(), bc.left.end());
+  for (std::size_t k = 0; k < bc.load_nodes.size(); ++k) {
+    (l.count(bc.load_nodes[k]) ? left : right) += bc.load_fx[k];
+    fy += std::abs(bc.load_fy[k]);
+  }
+  // p · H on each face, pointing inwards, exactly the face's length (N per m).
+  EXPECT_NEAR(left, 12e6 * 0.040, 1e-9 * 12e6 * 0.040);
+  EXPECT_NEAR(right, -12e6 * 0.040, 1e-9 * 12e6 * 0.040);
+  EXPECT_EQ(fy, 0.0);
+  EXPECT_EQ(bc.load_nodes.size(), bc.left.size() + bc.right.size());
+}
+
+TEST(Protocols, SfutHoldsBothFacesAndReleasesTheRightOne) {
+  CaseSpec cs = homogeneous(TestKind::sfut);
+  cs.platens = Platens::rough;
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
+  const Constraints bc = make_platens(mesh, cs);
+  const std::vector<std::uint8_t> after = released_masks(bc);
+  const std::set<int> left(bc.left.begin(), bc.left.end()), right(bc.right.begin(), bc.right.end()),
+      platen_nodes = [&] {
+        std::set<int> s(bc.top.begin(), bc.top.end());
+        s.insert(bc.bottom.begin(), bc.bottom.end());
+        return s;
+      }();
+  int freed = 0;
+  for (std::size_t k = 0; k < bc.held.size(); ++k) {
+    const int n = bc.held[k];
+    if (left.count(n) || right.count(n)) EXPECT_TRUE(bc.mask[k] & 1u) << "lateral node " << n << " not held in x";
+    if (left.count(n)) EXPECT_EQ(after[k], bc.mask[k]);
+    if (right.count(n) && !platen_nodes.count(n)) {
+      EXPECT_EQ(after[k], 0u) << "right-face node " << n << " still held";
+      ++freed;
+    }
+    if (right.count(n) && platen_nodes.count(n)) EXPECT_EQ(after[k], 3u);  // a rough platen's corner
+  }
+  EXPECT_EQ(freed, int(bc.right.size()) - 2);
+}
+
+TEST(Protocols, ConfinedStrengthRisesWithPressure) {
+  double last = 0.0;
+  for (double p : {0.0, 20e6}) {
+    CaseSpec cs = homogeneous(TestKind::confined_compression);
+    cs.confining_pressure = p;
+    cs.confining_ramp_time = 3e-4;
+    cs.confining_hold_time = 1e-4;
+    cs.stop_post_peak_fraction = 0.8;
+    const RunResult r = run_case(cs, RunOptions{});
+    ASSERT_FALSE(r.blew_up) << r.diagnosis;
+    EXPECT_GT(r.peak_stress, last + 0.5 * p) << "sigma_3 = " << p * 1e-6 << " MPa";
+    // The work of the confining loads is in the balance.
+    EXPECT_LT(r.balance_error, 0.02) << "sigma_3 = " << p * 1e-6 << " MPa";
+    last = r.peak_stress;
+  }
+}
+
+TEST(Protocols, SfutReleasesAtTheFractionAndFreesTheRightFace) {
+  CaseSpec cs = homogeneous(TestKind::sfut);
+  cs.sfut.reference_ucs = 100e6;
+  cs.sfut.release_fraction = 0.8;
+  cs.stop_strain = 0.0;  // set below, just past the release
+  // Run once to the strain limit past the release: the stress rises roughly linearly, so
+  // 80 MPa comes near 80 MPa / (laterally held modulus).
+  cs.stop_strain = 0.006;
+  const std::string dir = ::testing::TempDir() + "gbdvib_sfut_release";
+  RunOptions opt;
+  opt.out_dir = dir;
+  const RunResult r = run_case(cs, opt);
+  ASSERT_FALSE(r.blew_up) << r.diagnosis;
+  ASSERT_TRUE(r.released) << "the stress never reached 80 MPa: peak " << r.peak_stress * 1e-6 << " MPa";
+  EXPECT_GE(r.release_stress, 80e6);
+  EXPECT_LT(std::abs(r.release_stress / 80e6 - 1.0), 0.02) << r.release_stress * 1e-6 << " MPa";
+  // After the release the right face moves in x; the left face stays where it was.
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
+  const Constraints bc = make_platens(mesh, cs);
+  const StateSnapshot st = read_state(dir + "/final_state.h5");
+  const std::set<int> platen_nodes = [&] {
+    std::set<int> s(bc.top.begin(), bc.top.end());
+    s.insert(bc.bottom.begin(), bc.bottom.end());
+    return s;
+  }();
+  int moved = 0, inner = 0;
+  for (int n : bc.left) EXPECT_EQ(st.x[n], mesh.x[n]) << "left-face node " << n;
+  for (int n : bc.right) {
+    if (platen_nodes.count(n)) continue;
+    ++inner;
+    moved += st.x[n] > mesh.x[n] + 1e-9;  // bulging out of the free face
+  }
+  EXPECT_EQ(moved, inner);
+  // The strain energy at the release is recorded, and the phases follow each other.
+  EXPECT_GT(r.release_strain_energy, 0.0);
+  bool seen_unloading = false;
+  for (const SeriesRow& row : r.series) {
+    if (row.phase == Phase::unloading) seen_unloading = true;
+    if (seen_unloading) EXPECT_NE(row.phase, Phase::loading);
+  }
+  EXPECT_TRUE(seen_unloading);
+}
+
+TEST(Protocols, GraniteSfutBurstsAndClosesItsEnergyBalance) {
+  // The paper's SFUT on a small granite specimen (30 x 60 mm at 1 mm): a whole run through
+  // release, failure and flight. Reference UCS low enough to release early.
+  const CaseSpec cs = load_case(kPaper + "sfut.toml",
+                                {"geometry.height_mm=60", "geometry.thickness_mm=30", "loading.platen_velocity_m_s=0.2",
+                                 "sfut.reference_ucs_MPa=40", "sfut.after_failure_time_s=5e-4",
+                                 "output.progress=false", "output.sample_every=100"});
+  const RunResult r = run_case(cs, RunOptions{});
+  ASSERT_FALSE(r.blew_up) << r.diagnosis;
+  ASSERT_TRUE(r.released);
+  EXPECT_LT(r.balance_error, 0.02);
+  EXPECT_GT(r.series.back().broken_bonds, 0);
+  EXPECT_EQ(r.series.back().phase, Phase::flight) << r.stop_reason;
+}

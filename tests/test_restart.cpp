@@ -1,0 +1,124 @@
+// Checkpoint and restart: a run interrupted after step K and continued from its checkpoint
+// ends in the same bits (state digest) and writes the same time series bytes as a run that was
+// never stopped, for K before and after the first rupture; a checkpoint of another case is
+// refused.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "host/case_file.hpp"
+#include "host/checkpoint.hpp"
+#include "host/run.hpp"
+
+using namespace gbdvib;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCases = std::string(GBDVIB_SOURCE_DIR) + "/cases/";
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// A small granite UCS (15 x 30 mm at 1 mm): ruptures start early.
+CaseSpec small_granite(const std::vector<std::string>& more = {}) {
+  std::vector<std::string> sets{"geometry.height_mm=30", "geometry.thickness_mm=15", "mesh.size_mm=1",
+                                "loading.platen_velocity_m_s=0.2", "output.progress=false", "output.sample_every=50",
+                                "output.pictures=false", "output.snapshot_events=false", "stop.strain=0.012"};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return load_case(kCases + "ucs_granite.toml", sets);
+}
+
+std::string dir(const std::string& name) {
+  // One folder per process: ctest runs the tests of this file in parallel processes.
+  const std::string d = ::testing::TempDir() + "gbdvib_restart_" + std::to_string(::getpid()) + "_" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+class Restart : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const CaseSpec cs = small_granite();
+    RunOptions opt;
+    opt.out_dir = dir("reference");
+    reference_ = new RunResult(run_case(cs, opt));
+    reference_series_ = new std::string(slurp(opt.out_dir + "/timeseries.csv"));
+    // The first sample with a ruptured bond: checkpoints go on either side of it.
+    for (std::size_t k = 0; k < reference_->series.size(); ++k)
+      if (reference_->series[k].broken_bonds + reference_->series[k].broken_angles > 0) {
+        first_rupture_step_ = (long long)(k * 50);
+        break;
+      }
+  }
+  static void TearDownTestSuite() {
+    delete reference_;
+    delete reference_series_;
+  }
+
+  // Interrupt after step k, restart from the checkpoint, compare with the reference.
+  void check_restart_at(long long k, const std::string& name) {
+    const CaseSpec cs = small_granite();
+    RunOptions a;
+    a.out_dir = dir(name);
+    a.interrupt_at_step = k;
+    const RunResult first = run_case(cs, a);
+    ASSERT_NE(first.interrupted_by, 0);
+    ASSERT_EQ(first.steps, k);
+    ASSERT_TRUE(fs::exists(a.out_dir + "/checkpoint.h5"));
+    RunOptions b;
+    b.out_dir = a.out_dir;
+    b.restart = a.out_dir + "/checkpoint.h5";
+    const RunResult second = run_case(cs, b);
+    EXPECT_EQ(second.state_digest, reference_->state_digest);
+    EXPECT_EQ(second.steps, reference_->steps);
+    EXPECT_EQ(second.peak_stress, reference_->peak_stress);
+    EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == *reference_series_) << "time series differ";
+  }
+
+  static RunResult* reference_;
+  static std::string* reference_series_;
+  static long long first_rupture_step_;
+};
+RunResult* Restart::reference_ = nullptr;
+std::string* Restart::reference_series_ = nullptr;
+long long Restart::first_rupture_step_ = -1;
+
+TEST_F(Restart, ReferenceRupturesMidway) {
+  ASSERT_GT(first_rupture_step_, 20);  // a checkpoint fits before it (the grazing interface bonds go early)
+  ASSERT_LT(first_rupture_step_, reference_->steps - 1000);
+}
+
+TEST_F(Restart, BitwiseBeforeTheFirstRupture) { check_restart_at(first_rupture_step_ / 2 + 7, "before"); }
+
+TEST_F(Restart, BitwiseAfterTheFirstRupture) {
+  check_restart_at((first_rupture_step_ + reference_->steps) / 2 + 3, "after");
+}
+
+TEST_F(Restart, RefusesACheckpointOfAnotherCase) {
+  RunOptions a;
+  a.out_dir = dir("other");
+  a.interrupt_at_step = 500;
+  run_case(small_granite(), a);
+  RunOptions b;
+  b.out_dir = a.out_dir;
+  b.restart = a.out_dir + "/checkpoint.h5";
+  try {
+    run_case(small_granite({"grains.seed=2"}), b);
+    FAIL() << "a checkpoint of another microstructure was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("another case"), std::string::npos) << e.what();
+  }
+  // The stop criteria and output settings may differ: a restart can run longer.
+  EXPECT_NO_THROW(run_case(small_granite({"stop.strain=0.002"}), b));
+}
