@@ -42,7 +42,7 @@ const std::vector<Section> kSchema = {
     {"solver", {"safety_factor", "dt_s", "precision"}},
     {"output",
      {"sample_every", "progress", "snapshot_every_steps", "snapshot_every_strain",
-      "snapshot_events", "pictures", "checkpoint_every_steps"}},
+      "snapshot_every_time_s", "snapshot_events", "pictures", "checkpoint_every_steps"}},
 };
 
 constexpr std::size_t kMaxMinerals = 255;
@@ -327,6 +327,7 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   c.progress = r.boolean("progress", true);
   c.snapshot_every_steps = r.integer("snapshot_every_steps", 0, 0);
   c.snapshot_every_strain = r.number("snapshot_every_strain", 0.0, {0, 1, false, true}, "; 0: none");
+  c.snapshot_every_time = r.number("snapshot_every_time_s", 0.0, at_least(0), "s; 0: none");
   c.snapshot_events = r.boolean("snapshot_events", true);
   c.pictures = r.boolean("pictures", true);
   c.checkpoint_every_steps = r.integer("checkpoint_every_steps", 0, 0);

@@ -115,6 +115,7 @@ struct CaseSpec {
   bool progress = true;          // a progress line on the terminal
   long long snapshot_every_steps = 0;  // snapshots.h5 at this step interval (0: none)
   double snapshot_every_strain = 0.0;  // ... and at this axial strain interval (0: none)
+  double snapshot_every_time = 0.0;    // ... and at this simulated-time interval (s; 0: none)
   bool snapshot_events = true;         // snapshots at the events: peak, release, failure, end
   bool pictures = true;                // failure-pattern PNGs at the events
   long long checkpoint_every_steps = 0;  // checkpoint.h5 at this step interval (0: none)

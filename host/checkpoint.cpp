@@ -41,11 +41,12 @@ std::vector<double> pack_loop(const LoopState& s) {
   return {double(s.step), s.t, s.disp, double(int(s.phase)), s.t_load0, s.peak, s.strain_at_peak,
           double(s.near_release), double(s.released), double(s.release_step), s.release_time,
           s.release_stress, s.release_strain, s.release_U, double(s.post_peak_event), double(s.failed),
-          s.failure_time, s.next_snapshot_strain, s.next_frame_time, double(s.bb), double(s.ba)};
+          s.failure_time, s.next_snapshot_strain, s.next_frame_time, double(s.bb), double(s.ba),
+          s.next_snapshot_time};
 }
 
 void unpack_loop(const std::vector<double>& v, LoopState& s) {
-  if (v.size() != 21) throw std::runtime_error("checkpoint: the loop state has the wrong size");
+  if (v.size() != 22) throw std::runtime_error("checkpoint: the loop state has the wrong size");
   s.step = (long long)v[0];
   s.t = v[1];
   s.disp = v[2];
@@ -67,34 +68,24 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
   s.next_frame_time = v[18];
   s.bb = (long long)v[19];
   s.ba = (long long)v[20];
+  s.next_snapshot_time = v[21];
 }
 
+// A dataset of the checkpoint; a missing one means the file is not a checkpoint.
 template <class T>
-std::vector<T> read_ds(hid_t file, const std::string& path, const char* name) {
-  const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
-  if (ds < 0) throw std::runtime_error(path + ": not a gbdvib checkpoint (no dataset " + name + ")");
-  const hid_t space = H5Dget_space(ds);
-  const int rank = H5Sget_simple_extent_ndims(space);
-  hsize_t dims[2] = {0, 1};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  std::vector<T> v(dims[0] * (rank == 2 ? dims[1] : 1));
-  const herr_t r = v.empty() ? 0 : H5Dread(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(space);
-  H5Dclose(ds);
-  if (r < 0) throw std::runtime_error(path + ": cannot read " + name);
-  return v;
+std::vector<T> read_ds(const H5Reader& r, const char* name) {
+  if (!r.exists(name)) throw std::runtime_error(r.path() + ": not a gbdvib checkpoint (no dataset " + name + ")");
+  return r.dataset<T>(name);
 }
 
-std::string read_string_attr(hid_t file, const char* name) {
-  if (H5Aexists(file, name) <= 0) return "";
-  const hid_t a = H5Aopen(file, name, H5P_DEFAULT);
-  const hid_t t = H5Aget_type(a);
-  std::string s(H5Tget_size(t), '\0');
-  H5Aread(a, t, s.data());
-  H5Tclose(t);
-  H5Aclose(a);
-  s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
-  return s;
+// A string attribute of the file; "" when it has none (or one that is not a string).
+std::string read_string_attr(const H5Reader& r, const char* name) {
+  if (!r.has_attribute(r.file(), name)) return "";
+  try {
+    return r.string_attribute(r.file(), name);
+  } catch (const std::runtime_error&) {
+    return "";
+  }
 }
 
 }  // namespace
@@ -169,44 +160,36 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
 void read_checkpoint(const std::string& path, const std::string& case_digest, EngineCheckpoint& e,
                      LoopState& s) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error(path + ": cannot open the checkpoint (not an HDF5 file?)");
-  try {
-    if (read_string_attr(f, "format") != "gbdvib checkpoint 1")
-      throw std::runtime_error(path + ": not a gbdvib checkpoint");
-    const std::string d = read_string_attr(f, "case_digest");
-    if (d != case_digest)
-      throw std::runtime_error(path + ": the checkpoint is of another case (case digest " + d + ", this case " +
-                               case_digest + "): restart with the case file and --set options it was written with");
-    unpack_loop(read_ds<double>(f, path, "loop"), s);
-    const std::vector<double> rows = read_ds<double>(f, path, "series");
-    s.series.clear();
-    for (std::size_t k = 0; k + kRowFields <= rows.size(); k += kRowFields) s.series.push_back(unpack_row(&rows[k]));
-    StateSnapshot& st = e.state;
-    st.x = read_ds<double>(f, path, "x");
-    st.y = read_ds<double>(f, path, "y");
-    st.vx = read_ds<double>(f, path, "vx");
-    st.vy = read_ds<double>(f, path, "vy");
-    st.broken = read_ds<std::uint32_t>(f, path, "broken");
-    st.shear_force = read_ds<double>(f, path, "shear_force");
-    e.damp_diss = read_ds<double>(f, path, "damp_diss");
-    e.work_ext = read_ds<double>(f, path, "work_ext");
-    e.work_load = read_ds<double>(f, path, "work_load");
-    e.released = read_ds<double>(f, path, "released");
-    e.friction = read_ds<double>(f, path, "friction");
-    e.held_mask = read_ds<std::uint8_t>(f, path, "held_mask");
-    const std::vector<double> eng = read_ds<double>(f, path, "engine");
-    if (eng.size() != 5) throw std::runtime_error(path + ": bad engine record");
-    st.step = (long long)eng[0];
-    st.time = eng[1];
-    e.damping = eng[2];
-    e.load_scale = eng[3];
-    e.crack_faces = eng[4] != 0;
-  } catch (...) {
-    H5Fclose(f);
-    throw;
-  }
-  H5Fclose(f);
+  const H5Reader f(path, "checkpoint (not an HDF5 file?)");
+  if (read_string_attr(f, "format") != "gbdvib checkpoint 1") throw std::runtime_error(path + ": not a gbdvib checkpoint");
+  const std::string d = read_string_attr(f, "case_digest");
+  if (d != case_digest)
+    throw std::runtime_error(path + ": the checkpoint is of another case (case digest " + d + ", this case " +
+                             case_digest + "): restart with the case file and --set options it was written with");
+  unpack_loop(read_ds<double>(f, "loop"), s);
+  const std::vector<double> rows = read_ds<double>(f, "series");
+  s.series.clear();
+  for (std::size_t k = 0; k + kRowFields <= rows.size(); k += kRowFields) s.series.push_back(unpack_row(&rows[k]));
+  StateSnapshot& st = e.state;
+  st.x = read_ds<double>(f, "x");
+  st.y = read_ds<double>(f, "y");
+  st.vx = read_ds<double>(f, "vx");
+  st.vy = read_ds<double>(f, "vy");
+  st.broken = read_ds<std::uint32_t>(f, "broken");
+  st.shear_force = read_ds<double>(f, "shear_force");
+  e.damp_diss = read_ds<double>(f, "damp_diss");
+  e.work_ext = read_ds<double>(f, "work_ext");
+  e.work_load = read_ds<double>(f, "work_load");
+  e.released = read_ds<double>(f, "released");
+  e.friction = read_ds<double>(f, "friction");
+  e.held_mask = read_ds<std::uint8_t>(f, "held_mask");
+  const std::vector<double> eng = read_ds<double>(f, "engine");
+  if (eng.size() != 5) throw std::runtime_error(path + ": bad engine record");
+  st.step = (long long)eng[0];
+  st.time = eng[1];
+  e.damping = eng[2];
+  e.load_scale = eng[3];
+  e.crack_faces = eng[4] != 0;
 }
 
 }  // namespace gbdvib

@@ -24,7 +24,7 @@ struct LoopState {
   bool post_peak_event = false;  // the "post_peak" snapshot was taken
   bool failed = false;
   double failure_time = 0;
-  double next_snapshot_strain = 0, next_frame_time = 0;
+  double next_snapshot_strain = 0, next_snapshot_time = 0, next_frame_time = 0;
   long long bb = 0, ba = 0;
   std::vector<SeriesRow> series;
 };

@@ -149,7 +149,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   SeriesWriter series(out("timeseries.csv"));
   for (const SeriesRow& r : ls.series) series.row(r);
   const bool want_snapshots = files && (cs.snapshot_every_steps > 0 || cs.snapshot_every_strain > 0 ||
-                                        cs.snapshot_events || sfut);
+                                        cs.snapshot_every_time > 0 || cs.snapshot_events || sfut);
   std::unique_ptr<SnapshotWriter> snaps;
   if (want_snapshots)
     snaps = std::make_unique<SnapshotWriter>(out("snapshots.h5"), out("snapshots.xdmf"), model,
@@ -275,8 +275,12 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       }
       if (release_now) event("release");
       const bool past_peak = ls.bb + ls.ba > 0 && row.strain > ls.strain_at_peak;
-      if (!ls.post_peak_event && past_peak && row.stress < 0.97 * ls.peak) {
-        ls.post_peak_event = true;  // the first sample 3 % below the peak: the peak's pattern
+      // The first sample 3 % below the peak, once 0.5 % of the cells hold a rupture: the
+      // pattern at the peak. (A few grazing interface bonds fail at a small stress, and the
+      // early loading wave would pass for a peak without the second condition.)
+      if (!ls.post_peak_event && past_peak && row.stress < 0.97 * ls.peak &&
+          double(row.broken_cells) >= 0.005 * double(res.cells)) {
+        ls.post_peak_event = true;
         event("post_peak");
       }
       if (cs.snapshot_every_strain > 0 && row.strain >= ls.next_snapshot_strain) {
@@ -311,8 +315,12 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       }
     }
     // Between steps: snapshots and checkpoints at their intervals, a signal.
-    if (cs.snapshot_every_steps > 0 && ls.step % cs.snapshot_every_steps == 0) event("interval");
-    else if (sfut && ls.released && ls.t >= ls.next_frame_time && cs.snapshot_every_steps == 0) {
+    if ((cs.snapshot_every_steps > 0 && ls.step % cs.snapshot_every_steps == 0) ||
+        (cs.snapshot_every_time > 0 && ls.t >= ls.next_snapshot_time)) {
+      event("interval");
+      if (cs.snapshot_every_time > 0)
+        while (ls.next_snapshot_time <= ls.t) ls.next_snapshot_time += cs.snapshot_every_time;
+    } else if (sfut && ls.released && ls.t >= ls.next_frame_time && cs.snapshot_every_steps == 0) {
       event("interval");  // the unloading phase's frames, for the animation
       ls.next_frame_time += frame_dt;
     }

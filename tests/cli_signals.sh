@@ -6,12 +6,7 @@
 set -u
 exe=$1
 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-ok() { echo "ok: $1"; pass=$((pass + 1)); }
-bad() { echo "FAILED: $1"; fail=$((fail + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/cli_common.sh"
 export OMP_PROC_BIND=spread OMP_PLACES=threads OMP_NUM_THREADS=1
 case_file=$src/cases/ucs_granite.toml
 small=(--set geometry.height_mm=30 --set geometry.thickness_mm=15 --set mesh.size_mm=1
@@ -75,7 +70,7 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f.attrs["format"].decode() if isinstance(f.attrs["format"], bytes) else f.attrs["format"]
     for name in f:
         f[name][()]
-    assert f["x"].shape == f["vx"].shape and f["loop"].shape == (21,)
+    assert f["x"].shape == f["vx"].shape and f["loop"].shape == (22,)
 PY
   then readable=$((readable + 1)); fi
 done

@@ -67,13 +67,19 @@ TEST(Protocols, SfutHoldsBothFacesAndReleasesTheRightOne) {
   int freed = 0;
   for (std::size_t k = 0; k < bc.held.size(); ++k) {
     const int n = bc.held[k];
-    if (left.count(n) || right.count(n)) EXPECT_TRUE(bc.mask[k] & 1u) << "lateral node " << n << " not held in x";
-    if (left.count(n)) EXPECT_EQ(after[k], bc.mask[k]);
+    if (left.count(n) || right.count(n)) {
+      EXPECT_TRUE(bc.mask[k] & 1u) << "lateral node " << n << " not held in x";
+    }
+    if (left.count(n)) {
+      EXPECT_EQ(after[k], bc.mask[k]);
+    }
     if (right.count(n) && !platen_nodes.count(n)) {
       EXPECT_EQ(after[k], 0u) << "right-face node " << n << " still held";
       ++freed;
     }
-    if (right.count(n) && platen_nodes.count(n)) EXPECT_EQ(after[k], 3u);  // a rough platen's corner
+    if (right.count(n) && platen_nodes.count(n)) {
+      EXPECT_EQ(after[k], 3u);  // a rough platen's corner
+    }
   }
   EXPECT_EQ(freed, int(bc.right.size()) - 2);
 }
@@ -133,7 +139,9 @@ TEST(Protocols, SfutReleasesAtTheFractionAndFreesTheRightFace) {
   bool seen_unloading = false;
   for (const SeriesRow& row : r.series) {
     if (row.phase == Phase::unloading) seen_unloading = true;
-    if (seen_unloading) EXPECT_NE(row.phase, Phase::loading);
+    if (seen_unloading) {
+      EXPECT_NE(row.phase, Phase::loading);
+    }
   }
   EXPECT_TRUE(seen_unloading);
 }

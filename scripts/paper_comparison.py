@@ -1,0 +1,205 @@
+#!/usr/bin/python3
+"""Writes docs/paper-comparison.md: the paper's figures beside ours, from the study outputs of
+cases/paper/studies/ (out/study/<name>/study_summary.csv, hoek_brown.json).
+
+Usage: scripts/paper_comparison.py [STUDY_ROOT] [OUTPUT_MD]
+       (defaults: out/study and docs/paper-comparison.md)
+A study that has not been run is listed with the command that runs it. Nothing here is tuned:
+the numbers are what the runs computed.
+"""
+import csv
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+from datetime import date
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def load_summary(root, name):
+    path = os.path.join(root, name, "study_summary.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def num(row, key):
+    v = row.get(key, "")
+    try:
+        return float(v)
+    except ValueError:
+        return math.nan
+
+
+def pm(row, fig, scale=1.0, digits=3):
+    m, s, n = num(row, fig + "_mean") * scale, num(row, fig + "_std") * scale, num(row, "n")
+    if math.isnan(m):
+        return "–"
+    if math.isnan(s):
+        return f"{m:.{digits}g} (n = {int(n)})"
+    return f"{m:.{digits}g} ± {s:.2g} (n = {int(n)})"
+
+
+def command(study):
+    return f"`build/gbdvib study cases/paper/studies/{study}.toml`"
+
+
+def not_run(lines, study):
+    lines.append(f"Not run yet on this machine: {command(study)}, then `scripts/paper_comparison.py`.\n")
+
+
+def machine():
+    model = ""
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+        for line in out.splitlines():
+            if line.startswith("Model name:"):
+                model = line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return f"{model or platform.processor()}, {os.cpu_count()} cores"
+
+
+def lab_tests(root, lines):
+    lines.append("## Direct tension and uniaxial compression (sections 3.2–3.3)\n")
+    rows = load_summary(root, "paper_lab_tests")
+    if rows is None:
+        return not_run(lines, "lab_tests")
+    by = {r["combination"].split("_")[0]: r for r in rows}
+    t, u = by.get("tension"), by.get("ucs")
+    lines.append(f"Ours: {command('lab_tests')} (H 100 mm, T 50 mm, 1 mm mesh, platen 0.2 m/s, seeds 1–3; mean ± sample standard deviation over the seeds).\n")
+    lines.append("| quantity | paper (simulated) | experiment | ours |")
+    lines.append("|---|---|---|---|")
+    if t:
+        lines.append(f"| tensile strength σ_t (MPa) | 10.51 | 10.1 | {pm(t, 'peak_stress_MPa')} |")
+        lines.append(f"| Young's modulus E, tension (GPa) | 33.75 | 35.5 | {pm(t, 'youngs_modulus_GPa')} |")
+    if u:
+        lines.append(f"| UCS (MPa) | 189.03 | 184.70 | {pm(u, 'peak_stress_MPa')} |")
+        lines.append(f"| Young's modulus E, compression (GPa) | – | – | {pm(u, 'youngs_modulus_GPa')} |")
+        lines.append(f"| UCS / σ_t | 18.0 | 18.3 | {num(u, 'peak_stress_MPa_mean') / num(t, 'peak_stress_MPa_mean'):.3g} |" if t else "")
+    lines.append("")
+    lines.append("E is the least-squares slope between 10 % and 50 % of the peak (summary.json names the method).\n")
+
+
+def confined(root, lines):
+    lines.append("## Confined compression and Hoek–Brown (section 3.4)\n")
+    rows = load_summary(root, "paper_confined_series")
+    if rows is None:
+        return not_run(lines, "confined_series")
+    lines.append(f"Ours: {command('confined_series')} (plane strain, σ3 on the lateral faces ramped over 1 ms and held 0.5 ms before the platen moves; seeds 1–2).\n")
+    lines.append("| σ3 (MPa) | peak σ1, ours (MPa) | E (GPa) |")
+    lines.append("|---|---|---|")
+    for r in sorted(rows, key=lambda r: num(r, "loading.confining_pressure_MPa")):
+        lines.append(f"| {num(r, 'loading.confining_pressure_MPa'):g} | {pm(r, 'peak_stress_MPa')} | {pm(r, 'youngs_modulus_GPa')} |")
+    lines.append("")
+    hb_path = os.path.join(root, "paper_confined_series", "hoek_brown.json")
+    if os.path.exists(hb_path):
+        with open(hb_path) as f:
+            fit = json.load(f)["fits"][0]
+        lines.append("| Hoek–Brown fit | paper (fit of the experiments) | ours (fit of the mean peaks) |")
+        lines.append("|---|---|---|")
+        lines.append(f"| σc (MPa) | 184.7 | {fit['sigma_c_MPa']:.4g} |")
+        lines.append(f"| m_i | 23.2 | {fit['m_i']:.3g} |")
+        lines.append(f"| RMS residual in σ1 (MPa) | – | {fit['rms_residual_MPa']:.3g} |")
+        lines.append("")
+
+
+TRENDS = [
+    ("sfut_height_ratio", "paper_sfut_height_ratio", "geometry.height_mm", "H (mm) at T 30 mm",
+     "lower H/T (5 → 2) turns tensile splitting into shear failure: the tensile/shear crack ratio should fall as H falls",
+     "tensile_shear_ratio", "falls with H"),
+    ("sfut_grain_size", "paper_sfut_grain_size", "grains.mean_size_mm", "D_g (mm)",
+     "coarser grains (2.0 → 3.5 mm) make the burst more violent: the ejected mass and kinetic energy should rise with D_g",
+     "ejected_kinetic_energy_J_per_m", "rises with D_g"),
+    ("sfut_heterogeneity", "paper_sfut_heterogeneity", "grains.heterogeneity", "heterogeneity",
+     "stronger heterogeneity makes the burst more violent and the failure area larger",
+     "ejected_kinetic_energy_J_per_m", "rises with heterogeneity"),
+    ("sfut_grain_direction", "paper_sfut_grain_direction", "grains.direction", "grain direction",
+     "vertically elongated grains make the burst stronger than horizontal ones",
+     "ejected_kinetic_energy_J_per_m", "vertical > horizontal"),
+]
+
+FIGS = [("ejected_fragments", "ejected fragments", 1), ("ejected_mass_kg_per_m", "ejected mass (kg/m)", 1),
+        ("ejected_kinetic_energy_J_per_m", "ejected KE (J/m)", 1),
+        ("max_ejected_kinetic_energy_J_per_m", "max ejected KE over time (J/m)", 1),
+        ("ejected_kinetic_energy_ratio", "ejected KE / strain energy at release", 1),
+        ("tensile_shear_ratio", "tensile/shear cracks", 1), ("failure_area_fraction", "failure area fraction", 1),
+        ("peak_stress_MPa", "peak stress (MPa)", 1)]
+
+
+def verdict(rows, key, fig, expect):
+    pts = []
+    for r in rows:
+        x = r.get(key, "")
+        pts.append((x, num(r, fig + "_mean"), num(r, fig + "_std")))
+    if len(pts) < 2 or any(math.isnan(p[1]) for p in pts):
+        return "too few runs to say"
+    try:
+        pts.sort(key=lambda p: float(p[0]))
+        numeric = True
+    except ValueError:
+        numeric = False
+    if not numeric:  # vertical vs horizontal
+        d = {p[0].strip('"'): p for p in pts}
+        if "vertical" in d and "horizontal" in d:
+            v, h = d["vertical"], d["horizontal"]
+            spread = max(0.0 if math.isnan(v[2]) else v[2], 0.0 if math.isnan(h[2]) else h[2])
+            rel = "vertical > horizontal" if v[1] > h[1] else "vertical ≤ horizontal"
+            sure = "beyond" if abs(v[1] - h[1]) > spread else "within"
+            return f"ours: {rel} ({v[1]:.3g} against {h[1]:.3g}, the difference {sure} the seed spread); the paper: {expect}"
+        return "–"
+    ys = [p[1] for p in pts]
+    rising = all(b >= a for a, b in zip(ys, ys[1:]))
+    falling = all(b <= a for a, b in zip(ys, ys[1:]))
+    spread = max((0.0 if math.isnan(p[2]) else p[2]) for p in pts)
+    shape = "rises monotonically" if rising else "falls monotonically" if falling else "is not monotone"
+    sure = "beyond" if abs(ys[-1] - ys[0]) > spread else "within"
+    return (f"ours: {fig} {shape} with {key} (from {ys[0]:.3g} to {ys[-1]:.3g}; the end-to-end change is {sure} "
+            f"the largest seed spread, {spread:.2g}); the paper: {expect}")
+
+
+def trends(root, lines):
+    lines.append("## The rock burst: SFUT trends (section 4)\n")
+    lines.append("The SFUT of cases/paper/sfut.toml: H 150 mm, T 60 mm (T 30 mm in the H/T study), 1 mm mesh, "
+                 "platen 0.2 m/s, release of the right face at 80 % of our quick UCS (45.8 MPa, seed 1), damping 0.7 "
+                 "before and 0.05 after the release, 2 ms of flight after failure; a fragment is ejected when it is "
+                 "detached from the main body and its centre of mass moves out of the free face faster than 1 m/s. "
+                 "Two microstructures (seeds 1–2) per value.\n")
+    for study, name, key, label, paper, fig, expect in TRENDS:
+        lines.append(f"### {label}\n")
+        lines.append(f"The paper: {paper}.\n")
+        rows = load_summary(root, name)
+        if rows is None:
+            not_run(lines, study)
+            continue
+        lines.append(f"Ours: {command(study)}.\n")
+        lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
+        lines.append("|---|" + "---|" * len(FIGS))
+        for r in rows:
+            lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in FIGS) + " |")
+        lines.append("")
+        lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
+    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
+    lines = ["# The paper's figures beside ours", "",
+             "Written by `scripts/paper_comparison.py` from the study outputs in `out/study/` "
+             f"({date.today().isoformat()}, {machine()}). Each of our figures names the command that produced it; "
+             "the spread is the sample standard deviation over the seeds. Where ours disagrees with the paper, "
+             "the table shows it: no parameter was tuned toward the paper's figures.", ""]
+    lab_tests(root, lines)
+    confined(root, lines)
+    trends(root, lines)
+    with open(out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"paper_comparison: wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
