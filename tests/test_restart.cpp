@@ -122,3 +122,28 @@ TEST_F(Restart, RefusesACheckpointOfAnotherCase) {
   // The stop criteria and output settings may differ: a restart can run longer.
   EXPECT_NO_THROW(run_case(small_granite({"stop.strain=0.002"}), b));
 }
+
+// The SFUT through its release, failure and flight: a restart from after the release (a
+// changed held mask and damping live in the checkpoint) ends in the same bits.
+TEST(RestartSfut, BitwiseAfterTheRelease) {
+  const CaseSpec cs = load_case(kCases + "paper/sfut.toml",
+                                {"geometry.height_mm=60", "geometry.thickness_mm=30", "sfut.reference_ucs_MPa=40",
+                                 "sfut.after_failure_time_s=5e-4", "output.progress=false", "output.sample_every=100",
+                                 "output.pictures=false", "output.snapshot_events=false"});
+  RunOptions ref;
+  ref.out_dir = dir("sfut_reference");
+  const RunResult r = run_case(cs, ref);
+  ASSERT_TRUE(r.released);
+  ASSERT_GT(r.steps, r.release_step + 2000);
+  RunOptions a;
+  a.out_dir = dir("sfut");
+  a.interrupt_at_step = r.release_step + 1000 + 13;
+  ASSERT_NE(run_case(cs, a).interrupted_by, 0);
+  RunOptions b;
+  b.out_dir = a.out_dir;
+  b.restart = a.out_dir + "/checkpoint.h5";
+  const RunResult c = run_case(cs, b);
+  EXPECT_EQ(c.state_digest, r.state_digest);
+  EXPECT_EQ(c.release_step, r.release_step);
+  EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
+}
