@@ -47,6 +47,7 @@ add_library(gbdvib_core
   host/grain_stats.cpp
   host/grain_model.cpp
   host/grains_output.cpp
+  host/text_file.cpp
   host/picture.cpp
   host/snapshots.cpp
   host/failure_picture.cpp

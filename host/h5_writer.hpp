@@ -164,12 +164,13 @@ class H5Writer {
 // scalar attributes. Every failure throws naming the file and the object.
 class H5Reader {
  public:
-  explicit H5Reader(const std::string& path) : path_(path) {
+  // `what` names the file in the message when it cannot be opened ("path: cannot open the <what>").
+  explicit H5Reader(const std::string& path, const char* what = "HDF5 file") : path_(path) {
     const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
     H5Pclose(fapl);
-    if (file_ < 0) throw std::runtime_error(path + ": cannot open the HDF5 file");
+    if (file_ < 0) throw std::runtime_error(path + ": cannot open the " + what);
   }
   ~H5Reader() {
     if (file_ >= 0) H5Fclose(file_);

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +15,7 @@
 #include "h5_writer.hpp"
 #include "kernels/cell_forces.hpp"
 #include "kernels/cell_topology.hpp"
+#include "text_file.hpp"
 
 namespace gbdvib {
 namespace {
@@ -30,40 +30,6 @@ std::size_t num_bonds(const HostModel& m) {
   std::size_t n = 0;
   for (const CellBlockHost* b : m.blocks()) n += b->ncell * std::size_t(b->bonds_per_cell());
   return n;
-}
-
-// Writes `text` to path.tmp and renames it into place: a reader never sees half a file.
-void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(path + ": cannot create the file");
-    f << text;
-    f.flush();
-    if (!f) {
-      f.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the file");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the file into place");
-  }
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
 }
 
 // Opens the snapshot file for writing. A program reading it (h5py, `gbdvib pictures`) holds

@@ -6,24 +6,6 @@
 #include <stdexcept>
 
 namespace gbdvib {
-namespace {
-
-template <class T>
-std::vector<T> read_ds(hid_t file, const char* name) {
-  const hid_t ds = H5Dopen2(file, name, H5P_DEFAULT);
-  if (ds < 0) throw std::runtime_error(std::string("HDF5: no dataset ") + name);
-  const hid_t space = H5Dget_space(ds);
-  hsize_t n = 0;
-  H5Sget_simple_extent_dims(space, &n, nullptr);
-  std::vector<T> v(n);
-  if (n) H5Dread(ds, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Sclose(space);
-  H5Dclose(ds);
-  return v;
-}
-
-}  // namespace
-
 void write_state(const std::string& path, const HostModel& model, const StateSnapshot& s) {
   const std::string tmp = path + ".tmp";
   try {
@@ -58,18 +40,16 @@ void write_state(const std::string& path, const HostModel& model, const StateSna
 }
 
 StateSnapshot read_state(const std::string& path) {
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error(path + ": cannot open the state file");
+  const H5Reader f(path, "state file");
   StateSnapshot s;
-  s.step = (long long)read_ds<double>(f, "step").at(0);
-  s.time = read_ds<double>(f, "time").at(0);
-  s.x = read_ds<double>(f, "x");
-  s.y = read_ds<double>(f, "y");
-  s.vx = read_ds<double>(f, "vx");
-  s.vy = read_ds<double>(f, "vy");
-  s.broken = read_ds<std::uint32_t>(f, "broken");
-  s.shear_force = read_ds<double>(f, "shear_force");
-  H5Fclose(f);
+  s.step = (long long)f.dataset<double>("step").at(0);
+  s.time = f.dataset<double>("time").at(0);
+  s.x = f.dataset<double>("x");
+  s.y = f.dataset<double>("y");
+  s.vx = f.dataset<double>("vx");
+  s.vy = f.dataset<double>("vy");
+  s.broken = f.dataset<std::uint32_t>("broken");
+  s.shear_force = f.dataset<double>("shear_force");
   return s;
 }
 

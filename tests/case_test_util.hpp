@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "host/case_file.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using gbdvib::CaseError;
@@ -21,22 +22,7 @@ const std::string kFile = "cases/x.toml";
 
 // A fresh folder for the mesh files the tests write, made once per test program and removed
 // at its exit.
-inline const fs::path& temp_dir() {
-  struct Dir {
-    fs::path path;
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static const Dir dir{[] {
-    // mkdtemp replaces the six trailing X of its template with a unique suffix
-    std::string tmpl = (fs::temp_directory_path() / "gbdvib_case_file_").string() + std::string(6, 'X');
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    return fs::path(tmpl);
-  }()};
-  return dir.path;
-}
+inline const fs::path& temp_dir() { return gbdvib::testing::program_temp_dir("gbdvib_case_file_"); }
 
 inline CaseSpec parse(const std::string& text, const std::vector<std::string>& sets = {}) {
   return parse_case(text, kFile, sets, temp_dir().string());

@@ -4,12 +4,7 @@
 set -u
 exe=$1
 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-ok() { echo "ok: $1"; pass=$((pass + 1)); }
-bad() { echo "FAILED: $1"; fail=$((fail + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/cli_common.sh"
 export OMP_PROC_BIND=spread OMP_PLACES=threads
 small=(--set geometry.height_mm=20 --set geometry.thickness_mm=10 --set mesh.size_mm=1
   --set stop.strain=0.004 --set output.progress=false)

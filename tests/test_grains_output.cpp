@@ -21,8 +21,10 @@
 #include "host/grain_stats.hpp"
 #include "host/grains_output.hpp"
 #include "host/picture.hpp"
+#include "temp_dir.hpp"
 
 using namespace gbdvib;
+using gbdvib::testing::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
@@ -43,26 +45,6 @@ CaseSpec small_case(CellShape shape = CellShape::triangle) {
   cs.grains.seed = 5;
   return cs;
 }
-
-// A fresh folder per test, removed afterwards.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path = fs::temp_directory_path() / ("gbdvib_test_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& f) const { return (path / f).string(); }
-  bool has_tmp_files() const {
-    for (const auto& e : fs::recursive_directory_iterator(path))
-      if (e.path().extension() == ".tmp") return true;
-    return false;
-  }
-};
 
 // ---- HDF5 reading (C API) ----
 

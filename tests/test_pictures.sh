@@ -5,12 +5,7 @@
 set -u
 exe=$1
 fixture=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-pass=0 fail=0
-ok() { echo "ok: $1"; pass=$((pass + 1)); }
-bad() { echo "FAILED: $1"; fail=$((fail + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/cli_common.sh"
 png() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
 
 "$fixture" "$work/run" >/dev/null || { echo "FAILED: the fixture"; exit 1; }

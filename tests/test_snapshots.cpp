@@ -16,26 +16,13 @@
 #include "kernels/cell_forces.hpp"
 #include "kernels/cell_topology.hpp"
 #include "snapshot_fixture.hpp"
+#include "temp_dir.hpp"
 
 using namespace gbdvib;
 using namespace gbdvib::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    path = fs::temp_directory_path() / ("gbdvib_test_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& f) const { return (path / f).string(); }
-};
 
 const SnapshotFixture& fixture() {
   static const SnapshotFixture f = make_snapshot_fixture();

@@ -15,6 +15,7 @@
 
 #include "host/case_file.hpp"
 #include "host/study.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace gbdvib;
@@ -22,22 +23,7 @@ using namespace gbdvib;
 namespace {
 
 // A fresh folder per test program, removed at its exit.
-const fs::path& temp_dir() {
-  struct Dir {
-    fs::path path;
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(path, ec);
-    }
-  };
-  static const Dir dir{[] {
-    // mkdtemp replaces the six trailing X of its template with a unique suffix
-    std::string tmpl = (fs::temp_directory_path() / "gbdvib_study_").string() + std::string(6, 'X');
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    return fs::path(tmpl);
-  }()};
-  return dir.path;
-}
+const fs::path& temp_dir() { return gbdvib::testing::program_temp_dir("gbdvib_study_"); }
 
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
