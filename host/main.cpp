@@ -1,5 +1,5 @@
-// The command line: gbdvib run | check | grains | study. Exit codes: 0 done, 1 failure, 2 bad input,
-// 3 stopped by the numerical blow-up guard.
+// The command line: gbdvib run | check | grains | pictures | study. Exit codes: 0 done, 1 failure,
+// 2 bad input, 3 stopped by the numerical blow-up guard, 130 / 143 interrupted by SIGINT / SIGTERM.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <cstdio>
