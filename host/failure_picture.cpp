@@ -98,6 +98,18 @@ Layout layout(const HostModel& m, const ViewBox& view, int width_px) {
   return L;
 }
 
+// Nodes i and j more than 3 times their reference distance apart: torn, a gap.
+bool torn_pair(const HostModel& m, const StateSnapshot& st, int i, int j) {
+  const double l0 = std::hypot(m.x[j] - m.x[i], m.y[j] - m.y[i]);
+  return std::hypot(st.x[j] - st.x[i], st.y[j] - st.y[i]) > 3.0 * l0;
+}
+
+bool torn(const HostModel& m, const StateSnapshot& st, const int* nd, int N) {
+  for (int a = 0; a < N; ++a)
+    if (torn_pair(m, st, nd[a], nd[(a + 1) % N])) return true;
+  return false;
+}
+
 ViewBox view_of(const HostModel& m, const StateSnapshot& st, const FailurePictureOptions& o) {
   return o.view.empty() ? failure_view(m, st, o.magnification) : o.view;
 }
@@ -214,6 +226,9 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
     for (const CellBlockHost* b : m.blocks())
       for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
         if (key[cell] != k) continue;
+        // A cell torn apart (an edge more than 3 times its reference length) is a gap between
+        // fragments, not material: drawn, it would stretch across the picture.
+        if (torn(m, st, &b->nodes[c * b->N], b->N)) continue;
         for (int a = 0; a < b->N; ++a) px[a] = d.x(b->nodes[c * b->N + a]), py[a] = d.y(b->nodes[c * b->N + a]);
         cv.polygon(px, py, std::size_t(b->N));
       }
@@ -221,7 +236,7 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
     cv.fill();
   }
 
-  // cracks: ruptured bonds as the bond's segment, ruptured angles (intra-granular shear) as the
+  // cracks: ruptured bonds as the bond's segment (up to 3 l0 long), ruptured angles (intra-granular shear) as the
   // segment joining the midpoints of the angle's two bonds, one path per class. The angles go
   // first and thinner: a cell holds up to 12 of them, and they would hide the bonds' cracks.
   double len = 0;
@@ -248,6 +263,7 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
             if (!(mask >> (nb + a) & 1u)) continue;
             int ac, ai, ak;
             angle_nodes(b->N, a, ac, ai, ak);
+            if (torn_pair(m, st, nd[ac], nd[ai]) || torn_pair(m, st, nd[ac], nd[ak])) continue;
             cv.move_to(0.5 * (d.x(nd[ac]) + d.x(nd[ai])), 0.5 * (d.y(nd[ac]) + d.y(nd[ai])));
             cv.line_to(0.5 * (d.x(nd[ac]) + d.x(nd[ak])), 0.5 * (d.y(nd[ac]) + d.y(nd[ak])));
           }
@@ -259,6 +275,9 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
           const int cls = !inter ? crack_intra_tensile : shear ? crack_inter_shear : crack_inter_tensile;
           if (cls != k) continue;
           const int i = nd[bond_i(b->N, e)], j = nd[bond_j(b->N, e)];
+          // Faces torn more than 3 l0 apart are a gap, not a crack trace: a line to a fragment
+          // flying off would cross the picture.
+          if (torn_pair(m, st, i, j)) continue;
           cv.move_to(d.x(i), d.y(i));
           cv.line_to(d.x(j), d.y(j));
         }

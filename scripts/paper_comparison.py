@@ -111,16 +111,16 @@ def confined(root, lines):
 TRENDS = [
     ("sfut_height_ratio", "paper_sfut_height_ratio", "geometry.height_mm", "H (mm) at T 30 mm",
      "lower H/T (5 → 2) turns tensile splitting into shear failure: the tensile/shear crack ratio should fall as H falls",
-     "tensile_shear_ratio", "falls with H"),
+     "tensile_shear_ratio", +1),
     ("sfut_grain_size", "paper_sfut_grain_size", "grains.mean_size_mm", "D_g (mm)",
      "coarser grains (2.0 → 3.5 mm) make the burst more violent: the ejected mass and kinetic energy should rise with D_g",
-     "ejected_kinetic_energy_J_per_m", "rises with D_g"),
+     "max_ejected_kinetic_energy_J_per_m", +1),
     ("sfut_heterogeneity", "paper_sfut_heterogeneity", "grains.heterogeneity", "heterogeneity",
      "stronger heterogeneity makes the burst more violent and the failure area larger",
-     "ejected_kinetic_energy_J_per_m", "rises with heterogeneity"),
+     "max_ejected_kinetic_energy_J_per_m", +1),
     ("sfut_grain_direction", "paper_sfut_grain_direction", "grains.direction", "grain direction",
      "vertically elongated grains make the burst stronger than horizontal ones",
-     "ejected_kinetic_energy_J_per_m", "vertical > horizontal"),
+     "max_ejected_kinetic_energy_J_per_m", +1),
 ]
 
 FIGS = [("ejected_fragments", "ejected fragments", 1), ("ejected_mass_kg_per_m", "ejected mass (kg/m)", 1),
@@ -132,34 +132,37 @@ FIGS = [("ejected_fragments", "ejected fragments", 1), ("ejected_mass_kg_per_m",
 
 
 def verdict(rows, key, fig, expect):
+    """expect: +1 when the paper's trend has `fig` rising with the parameter (for the grain
+    direction: vertical above horizontal)."""
     pts = []
     for r in rows:
-        x = r.get(key, "")
-        pts.append((x, num(r, fig + "_mean"), num(r, fig + "_std")))
+        if num(r, "n") > 0:
+            pts.append((r.get(key, "").strip('"'), num(r, fig + "_mean"), num(r, fig + "_std")))
     if len(pts) < 2 or any(math.isnan(p[1]) for p in pts):
-        return "too few runs to say"
+        return f"too few finished runs to say ({len(pts)} values)"
+    spread = max((0.0 if math.isnan(p[2]) else p[2]) for p in pts)
     try:
         pts.sort(key=lambda p: float(p[0]))
-        numeric = True
-    except ValueError:
-        numeric = False
-    if not numeric:  # vertical vs horizontal
-        d = {p[0].strip('"'): p for p in pts}
-        if "vertical" in d and "horizontal" in d:
-            v, h = d["vertical"], d["horizontal"]
-            spread = max(0.0 if math.isnan(v[2]) else v[2], 0.0 if math.isnan(h[2]) else h[2])
-            rel = "vertical > horizontal" if v[1] > h[1] else "vertical ≤ horizontal"
-            sure = "beyond" if abs(v[1] - h[1]) > spread else "within"
-            return f"ours: {rel} ({v[1]:.3g} against {h[1]:.3g}, the difference {sure} the seed spread); the paper: {expect}"
-        return "–"
+        lo, hi = pts[0], pts[-1]
+        what = f"{fig} goes from {lo[1]:.3g} at {key} = {lo[0]} to {hi[1]:.3g} at {hi[0]}"
+    except ValueError:  # the grain direction: vertical against horizontal
+        d = {p[0]: p for p in pts}
+        if "vertical" not in d or "horizontal" not in d:
+            return "too few finished runs to say"
+        lo, hi = d["horizontal"], d["vertical"]
+        what = f"{fig} is {hi[1]:.3g} with vertical grains against {lo[1]:.3g} with horizontal ones"
     ys = [p[1] for p in pts]
-    rising = all(b >= a for a, b in zip(ys, ys[1:]))
-    falling = all(b <= a for a, b in zip(ys, ys[1:]))
-    spread = max((0.0 if math.isnan(p[2]) else p[2]) for p in pts)
-    shape = "rises monotonically" if rising else "falls monotonically" if falling else "is not monotone"
-    sure = "beyond" if abs(ys[-1] - ys[0]) > spread else "within"
-    return (f"ours: {fig} {shape} with {key} (from {ys[0]:.3g} to {ys[-1]:.3g}; the end-to-end change is {sure} "
-            f"the largest seed spread, {spread:.2g}); the paper: {expect}")
+    monotone = all(b >= a for a, b in zip(ys, ys[1:])) or all(b <= a for a, b in zip(ys, ys[1:]))
+    sign = 1 if hi[1] > lo[1] else -1 if hi[1] < lo[1] else 0
+    beyond = abs(hi[1] - lo[1]) > spread
+    if sign == 0 or not beyond:
+        call = "no trend beyond the seed spread: not reproduced"
+    elif sign == expect:
+        call = "the paper's direction" + ("" if monotone else " end to end, but not monotone") + ": reproduced"
+    else:
+        call = "the opposite of the paper's direction: not reproduced"
+    n = " ".join(f"{int(num(r, 'n'))}" for r in rows)
+    return f"{what} (largest seed spread {spread:.2g}; runs per value: {n}) — {call}"
 
 
 def trends(root, lines):
