@@ -199,6 +199,26 @@ def main():
     lab_tests(root, lines)
     confined(root, lines)
     trends(root, lines)
+    lines += [
+        "## Where ours differs, and what we think causes it", "",
+        "- **Strength in compression.** Our UCS is about a quarter of the paper's while σ_t is close to it, so "
+        "UCS/σ_t is near 4 instead of 18. In compression the ruptured angles (intra-granular shear, by ε_θ) "
+        "outnumber every other crack class several times over, from well before the peak: the angle criterion "
+        "|θ − θ0| > ε_θ, with the paper's ε_θ of the same size as ε_r, softens and fails the cells long before "
+        "the bonds do. The confined series rises with σ3 about 2.7 MPa per MPa, which gives the low σc and m_i of "
+        "our Hoek–Brown fit.",
+        "- **Modulus.** Ours is about 18 GPa against the paper's 33.75: the SW-DVIB formula's E is a bond "
+        "parameter and our measured plane-strain modulus comes out about twice the inputs (docs/model.md), "
+        "yet still below the paper's figure.",
+        "- **Early inter-granular cracks.** Interface bonds whose cell a boundary only grazes get a tiny contact "
+        "area A_c and fail at a small stress (docs/model.md).",
+        "- **The trends.** Over two microstructures per value none of the paper's four SFUT trends comes out "
+        "beyond the seed spread in the paper's direction; weak heterogeneity (seeds near a grid) even gives the "
+        "stronger specimen and the more violent burst here. The quick 1 mm mesh gives grains of only a few "
+        "cells and the studies use two seeds: the paper's 0.25 mm and more seeds are the next runs to make "
+        "before reading more into the trends.",
+        "",
+    ]
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"paper_comparison: wrote {out}")
