@@ -21,9 +21,13 @@
 #include "host/protocol.hpp"
 #include "host/stable_dt.hpp"
 #include "kernels/engine.hpp"
+#include "bench_util.hpp"
+#include "triad.hpp"
 
 using namespace gbdvib;
-using Clock = std::chrono::steady_clock;
+using gbdvib::bench::Clock;
+using gbdvib::bench::since;
+using gbdvib::bench::triad_gb_s;
 
 namespace {
 
@@ -34,24 +38,6 @@ struct Args {
   CellShape shape = CellShape::triangle;
   double mu = 0.2;  // 0.25 makes every λ zero: the angle kernel is skipped
 };
-
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// STREAM-like triad a = b + s·c on 3 × 256 MiB: the bandwidth a memory-bound kernel can reach.
-double triad_gb_s() {
-  const int n = 32 * 1024 * 1024;
-  Kokkos::View<double*> a("a", n), b("b", n), c("c", n);
-  Kokkos::deep_copy(b, 1.0);
-  Kokkos::deep_copy(c, 2.0);
-  double best = 1e30;
-  for (int r = 0; r < 5; ++r) {
-    const auto t0 = Clock::now();
-    Kokkos::parallel_for("triad", n, KOKKOS_LAMBDA(const int i) { a(i) = b(i) + 0.5 * c(i); });
-    Kokkos::fence();
-    best = std::min(best, since(t0));
-  }
-  return 3.0 * 8.0 * n / best * 1e-9;
-}
 
 int child(const Args& args) {
   Kokkos::ScopeGuard guard;
@@ -122,28 +108,19 @@ int main(int argc, char** argv) {
               args.mu == 0.25 ? ": no angle kernel" : "", args.steps);
   struct Row { int threads; std::string prec; double cells, nodes, steps, wall, t_cell, t_node, bw; };
   std::vector<Row> rows;
-  std::stringstream list(args.threads);
-  for (std::string tok; std::getline(list, tok, ',');) {
-    const int n = std::atoi(tok.c_str());
-    if (n <= 0) continue;
-    std::string cmd = "OMP_NUM_THREADS=" + std::to_string(n) +
-                      " OMP_PROC_BIND=spread OMP_PLACES=threads '" + std::string(argv[0]) + "' --child --size-mm " +
-                      std::to_string(args.size_mm) + " --steps " + std::to_string(args.steps) +
-                      (args.shape == CellShape::quad ? " --shape quad" : "") + " --mu " + std::to_string(args.mu);
-    std::FILE* p = popen(cmd.c_str(), "r");
-    if (!p) { std::perror("popen"); return 1; }
-    char line[512];
-    while (std::fgets(line, sizeof line, p)) {
-      Row r;
-      char prec[16];
-      if (std::sscanf(line, "RESULT %d %15s %lf %lf %lf %lf %lf %lf %lf", &r.threads, prec, &r.cells, &r.nodes,
-                      &r.steps, &r.wall, &r.t_cell, &r.t_node, &r.bw) == 9) {
-        r.prec = prec;
-        rows.push_back(r);
-      }
+  const std::string child_args = "--size-mm " + std::to_string(args.size_mm) + " --steps " +
+                                 std::to_string(args.steps) +
+                                 (args.shape == CellShape::quad ? " --shape quad" : "") + " --mu " + std::to_string(args.mu);
+  const bool ok = bench::run_children(argv[0], bench::int_list(args.threads), child_args, [&](int, const std::string& line) {
+    Row r;
+    char prec[16];
+    if (std::sscanf(line.c_str(), "RESULT %d %15s %lf %lf %lf %lf %lf %lf %lf", &r.threads, prec, &r.cells, &r.nodes,
+                    &r.steps, &r.wall, &r.t_cell, &r.t_node, &r.bw) == 9) {
+      r.prec = prec;
+      rows.push_back(r);
     }
-    if (pclose(p) != 0) { std::fprintf(stderr, "bench_step: the %d-thread child failed\n", n); return 1; }
-  }
+  });
+  if (!ok) return 1;
   if (rows.empty()) return 1;
   const double base = rows[0].cells * rows[0].steps / rows[0].wall;
   // Bytes moved per cell-step, double, triangles (each array element counted once per step;

@@ -55,3 +55,7 @@ add_test(NAME cli.pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_picture
   $<TARGET_FILE:make_snapshot_fixture>)
 # The plot scripts (scripts/plot_curves.py, plot_study.py) on made-up tables.
 add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py ${CMAKE_SOURCE_DIR})
+# Issue 6: every skip on equals every skip off, bitwise; the defaults' UCS error stays within
+# what docs/performance.md claims.
+gbdvib_test(test_skips_bitwise)
+gbdvib_test(test_defaults_accuracy)

@@ -1,0 +1,447 @@
+#!/usr/bin/python3
+"""Writes docs/performance.md from the benches' tables in bench/results/ (CSV and *_meta.json),
+after drawing its images (scripts/perf_plots.py): run time against error, stability, kernel
+throughput against the bandwidth bound, what each skip buys. Every figure on the page comes
+from those files; rerun the benches (the page lists the commands), then this script.
+
+    /usr/bin/python3 scripts/perf_page.py [--results bench/results] [--page docs/performance.md]
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import perf_plots  # noqa: E402
+
+SUMMARY = []  # one line per key finding, gathered by the sections, printed at the top
+
+QUANTITIES = [("UCS", "UCS", "MPa"), ("E", "Young's modulus E", "GPa"), ("sigma_t", "tensile strength σ_t", "MPa"),
+              ("sfut_peak", "SFUT peak stress", "MPa"), ("sfut_ejected_ke", "SFUT ejected kinetic energy", "J/m")]
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def read_json(path):
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def fnum(v, fmt="{:.3g}"):
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        return str(v)
+    if not math.isfinite(x):
+        return "n/a"
+    return fmt.format(x)
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def lscpu():
+    try:
+        text = subprocess.run(["lscpu"], capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return {}
+    info = {}
+    for line in text.splitlines():
+        if ":" in line:
+            k, v = line.split(":", 1)
+            info[k.strip()] = v.strip()
+    return info
+
+
+def machine_section(results):
+    info = lscpu()
+    lines = ["## Machine, dates, load, commands", ""]
+    lines.append(f"Every figure on this page was measured on one machine: **{info.get('Model name', 'unknown')}**, "
+                 f"{info.get('CPU(s)', '?')} logical CPUs ({info.get('Core(s) per socket', '?')} cores per socket, "
+                 f"{info.get('Thread(s) per core', '?')} thread(s) per core, {info.get('Socket(s)', '?')} socket(s)), "
+                 "a virtual machine shared with other work. Load averages (1, 5, 15 min) were read at the start and "
+                 "the end of each bench; above about 0.7 on these 2 cores, wall times are inflated by other "
+                 "processes, so the tables say the load next to them. Cell-steps (cells × steps) are the "
+                 "load-independent measure of the work done.")
+    lines.append("")
+    rows = []
+    for name in ["accuracy_ucs", "accuracy_tension", "accuracy_sfut", "stability", "kernels", "skips"]:
+        m = read_json(os.path.join(results, f"{name}_meta.json"))
+        if m:
+            rows.append([f"`{m.get('command', '')}`", m.get("date", ""), m.get("threads", ""),
+                         m.get("load_average_start", ""), m.get("load_average_end", "")])
+        else:
+            rows.append([f"bench_{name}", "not run", "", "", ""])
+    lines.append(table(["bench (as run)", "date", "threads", "load at start", "load at end"], rows))
+    lines += ["", "To regenerate everything (several hours on this machine, most of it the 0.25 mm UCS runs; "
+              "bench_accuracy keeps every run in bench/results/accuracy_runs.tsv, keyed by a digest of the resolved "
+              "case, and reuses it: delete that file after changing the code, or an interrupted sweep resumes):",
+              "", "```sh",
+              "cd /work/main   # the checkout",
+              "cmake -S . -B build-perf -G Ninja -DCMAKE_BUILD_TYPE=Release -DKokkos_ROOT=$PWD/.deps/kokkos",
+              "cmake --build build-perf",
+              "export OMP_PROC_BIND=spread OMP_PLACES=threads",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_accuracy --tests ucs        # bench/results/accuracy_{UCS,E}.csv",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_accuracy --tests tension    # accuracy_sigma_t.csv",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_accuracy --tests sfut --knobs mesh,velocity,precision,damping,at_default_mesh",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_stability                   # stability.csv",
+              "build-perf/bench/bench_kernels                                       # kernels.csv (1 and 2 threads)",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 3   # skips.csv",
+              "/usr/bin/python3 scripts/perf_page.py                                       # docs/images/perf_*.png and this page",
+              "```", ""]
+    return lines
+
+
+def short_stop(reason):
+    for start, short in [("stress fell below", "post-peak drop"), ("failure, then", "failure, then flight"),
+                         ("the specimen failed before the release", "failed before the release"),
+                         ("strain limit", "strain limit"), ("time limit", "time limit"), ("step limit", "step limit")]:
+        if reason.startswith(start):
+            return short
+    return reason
+
+
+def best_within(rows, limit):
+    ok = []
+    for r in rows:
+        try:
+            e, t = abs(float(r["error_pct"])), float(r["wall_time_s"])
+        except ValueError:
+            continue
+        if math.isfinite(e) and e <= limit:
+            ok.append((t, r))
+    return min(ok, key=lambda x: x[0])[1] if ok else None
+
+
+def describe(r):
+    return f"{r['knob'].split('@')[0]} = {r['value']}"
+
+
+def ci_claim(q, at_def):
+    """What tests/test_defaults_accuracy.cpp holds the defaults to, beside what the bench measured."""
+    names = {"UCS": "kClaimedUcsErrorPct", "E": "kClaimedModulusErrorPct"}
+    if q not in names:
+        return None
+    path = os.path.join(ROOT, "tests", "test_defaults_accuracy.cpp")
+    limit = slow = None
+    if os.path.exists(path):
+        for line in open(path):
+            if names[q] + " =" in line:
+                limit = float(line.split("=")[1].strip().rstrip(";"))
+            if "kSlowVelocity =" in line:
+                slow = float(line.split("=")[1].split(";")[0].strip())
+    if limit is None or slow is None:
+        return None
+    vel = [r for r in at_def if r["knob"].startswith("velocity_m_s")]
+    d = [r for r in vel if r["default"] == "1"]
+    ref = [r for r in vel if abs(float(r["value"]) - slow) < 1e-12]
+    measured = ""
+    if d and ref:
+        e = 100 * (float(d[0]["quantity"]) / float(ref[0]["quantity"]) - 1)
+        measured = f"; measured here: {e:+.1f} %"
+    return (f"CI: `tests/test_defaults_accuracy.cpp` holds the case defaults at the default mesh to |error| ≤ "
+            f"{limit:g} % against the same case at {slow:g} m/s{measured}")
+
+
+def accuracy_section(results):
+    studies = {}
+    for test in ["ucs", "tension", "sfut"]:
+        m = read_json(os.path.join(results, f"accuracy_{test}_meta.json"))
+        if m:
+            studies[test] = m
+    lines = ["## Run time against error", ""]
+    lines.append(
+        "`bench_accuracy` runs the paper's granite (cases/granite.toml) through the paper's cases "
+        "(cases/paper/ucs.toml, tension.toml, sfut.toml) on **smaller specimens than the paper's** — a 2-core "
+        "machine cannot sweep 100 × 50 mm at 0.25 mm many times: **40 × 20 mm** (H × T) for UCS, E and "
+        "direct tension, **60 × 30 mm** for the SFUT, whose release at 80 % of a reference UCS uses the value "
+        "given below. Everything else is the case file's, changed by `--set` overrides one knob at a time. "
+        "Each quantity's error is against a reference run (the finest mesh and slowest loading); a second set "
+        "of rows varies the same knobs at the case's default mesh (1 mm) against the slowest loading at that "
+        "mesh, which separates the loading and time-step errors from the mesh's. Wall time is the whole run "
+        "(meshing, grains, model, time loop) on the thread count in the table above.")
+    lines.append("")
+    srows = []
+    for test, s in studies.items():
+        srows.append([test, s.get("case", ""), f"`{s.get('overrides', '').strip()}`",
+                      f"{fnum(s.get('default_mesh_mm'))} mm, {fnum(s.get('default_velocity_m_s'))} m/s, "
+                      f"s {fnum(s.get('default_safety_factor'))}, {s.get('default_precision', '')}, "
+                      f"α {fnum(s.get('default_damping'))}",
+                      fnum(s.get("reference_mesh_mm")), fnum(s.get("reference_velocity_m_s")),
+                      fnum(s.get("reference_cells"), "{:.0f}"), fnum(s.get("reference_wall_s"), "{:.1f}")])
+    if srows:
+        lines.append(table(["test", "case", "overrides", "case defaults (mesh, platen velocity, safety factor, "
+                            "precision, damping)", "reference mesh (mm)", "reference platen velocity (m/s)",
+                            "reference cells", "reference wall time (s)"], srows))
+        lines.append("")
+        lines.append("The rows 'at the default mesh' (knob@1mm) are against that mesh's slowest loading, half the "
+                     "reference velocity.")
+        lines.append("")
+    for q, name, unit in QUANTITIES:
+        rows = read_csv(os.path.join(results, f"accuracy_{q}.csv"))
+        lines.append(f"### {name} ({unit})")
+        lines.append("")
+        if not rows:
+            lines += ["Not measured in this run of the bench.", ""]
+            continue
+        ref = [r for r in rows if r["knob"] == "reference"]
+        if ref:
+            lines.append(f"Reference ({ref[0]['value']}): **{fnum(ref[0]['quantity'], '{:.4g}')} {unit}**, "
+                         f"{fnum(ref[0]['wall_time_s'], '{:.1f}')} s.")
+            lines.append("")
+        vs_ref = [r for r in rows if r["against"] == "reference" and r["knob"] != "reference"]
+        at_def = [r for r in rows if r["against"] != "reference" and not r["knob"].startswith("reference")]
+        defaults = [r for r in vs_ref if r["knob"] == "mesh_mm" and r["default"] == "1"]
+        facts = []
+        if defaults:
+            d = defaults[0]
+            facts.append(f"the case defaults (mesh {d['value']} mm, every other knob at its default) are "
+                         f"{fnum(d['error_pct'], '{:+.1f}')} % off the reference, in {fnum(d['wall_time_s'], '{:.1f}')} s")
+        for limit in (5, 1):
+            b = best_within(vs_ref, limit)
+            facts.append(f"the quickest setting within {limit} % of the reference is "
+                         + (f"{describe(b)} ({fnum(b['error_pct'], '{:+.2f}')} %, {fnum(b['wall_time_s'], '{:.1f}')} s)"
+                            if b else "none of those measured"))
+        for limit in (5, 1):
+            b = best_within(at_def, limit)
+            if at_def:
+                facts.append(f"at the default mesh, the quickest setting within {limit} % of its slowest loading is "
+                             + (f"{describe(b)} ({fnum(b['error_pct'], '{:+.2f}')} %, "
+                                f"{fnum(b['wall_time_s'], '{:.1f}')} s)" if b else "none of those measured"))
+        claim = ci_claim(q, at_def)
+        if claim:
+            facts.append(claim)
+        if defaults and ref:
+            b5, b1 = best_within(vs_ref, 5), best_within(vs_ref, 1)
+            SUMMARY.append(
+                f"**{name}**: the case defaults are {fnum(defaults[0]['error_pct'], '{:+.1f}')} % off the reference "
+                f"({fnum(defaults[0]['wall_time_s'], '{:.1f}')} s against {fnum(ref[0]['wall_time_s'], '{:.0f}')} s); "
+                "quickest within 5 %: " + (f"{describe(b5)} ({fnum(b5['wall_time_s'], '{:.0f}')} s)" if b5 else "none")
+                + "; within 1 %: " + (f"{describe(b1)} ({fnum(b1['wall_time_s'], '{:.0f}')} s)" if b1 else "none") + ".")
+        lines += ["- " + f for f in facts]
+        lines.append("")
+        trs = []
+        for r in rows:
+            trs.append([r["knob"], r["value"] + (" (default)" if r["default"] == "1" else ""),
+                        fnum(r["wall_time_s"], "{:.2f}"), fnum(r["quantity"], "{:.4g}"), fnum(r["error_pct"], "{:+.2f}"),
+                        "reference" if r["against"] == "reference" else "slowest here",
+                        fnum(r["cell_steps"], "{:.3g}"), fnum(r["load_1min"], "{:.2f}"), short_stop(r["stop_reason"])])
+        lines.append(table(["knob", "value", "wall time (s)", f"{q} ({unit})", "error (%)", "against",
+                            "cell-steps", "load (1 min)", "stopped by"], trs))
+        lines += ["", f"![{name}: run time against error](images/perf_pareto_{q}.png)", ""]
+    return lines
+
+
+def stability_section(results):
+    rows = read_csv(os.path.join(results, "stability.csv"))
+    lines = ["## Numerical stability under stress", ""]
+    if not rows:
+        return lines + ["`bench_stability` has not been run.", ""]
+    lines.append(
+        "`bench_stability`: (a) the largest stable time-step safety factor s_max (dt = s · 2/ω_Gershgorin), by "
+        "bisection on `solver.safety_factor` to 0.002 (stable: no blow-up over 4000 steps of UCS loading, 20 × "
+        "10 mm at 0.5 mm), for each mineral alone and the granite with its grain boundaries, with the case's "
+        "damping α = 0.7 and undamped; the undamped free-body theory is ω_Gershgorin/ω_max (ω_max from power "
+        "iteration); (b) 10^6 undamped steps of free vibration from a pre-strain; (c) meshes read from .msh "
+        "files; (d) a free body rotated, spinning and flying. Equivalent strain: √(2U/(E·area)) of the strain "
+        "energy U.")
+    lines.append("")
+    trs = [[r["part"], r["case"], r["measured"], r["unit"], r["expected"], r["verdict"], r["note"]] for r in rows]
+    lines.append(table(["part", "case", "measured", "unit", "expected", "verdict", "note"], trs))
+    lines.append("")
+    damped, pairs = [], []
+    by_case = {}
+    for r in rows:
+        if r["part"] in ("a", "c") and r["unit"] == "s_max":
+            base, _, alpha = r["case"].rpartition(", damping ")
+            try:
+                by_case.setdefault(base, {})[alpha] = float(r["measured"])
+            except ValueError:
+                pass
+    for base, v in by_case.items():
+        damped += [(x, f"{base}, damping {a}") for a, x in v.items() if a != "0"]
+        for a, x in v.items():
+            if a != "0" and "0" in v:
+                pairs.append((v["0"] / x, float(a)))
+    fails = [r for r in rows if r["verdict"] != "ok"]
+    SUMMARY.append(f"**Stability**: {len(rows) - len(fails)} of {len(rows)} checks as expected"
+                   + (" (not: " + "; ".join(r["case"] for r in fails) + ")" if fails else "") + ".")
+    if damped:
+        lo = min(damped)
+        SUMMARY.append(f"**Time step**: the lowest stable safety factor measured with damping 0.7 is {lo[0]:.3f} "
+                       f"({lo[1]}); the default 0.9 is {100 * (lo[0] - 0.9) / lo[0]:.1f} % below it.")
+        lines.append(f"- The lowest measured limit with damping is s_max = {lo[0]:.3f} ({lo[1]}): the default 0.9 "
+                     f"sits {100 * (lo[0] - 0.9) / lo[0]:.1f} % below it.")
+    if pairs:
+        rs = [p[0] for p in pairs]
+        alpha = pairs[0][1]
+        lines.append(f"- Undamped over damped limits: {min(rs):.3f} to {max(rs):.3f}, against √(1 + α) = "
+                     f"{math.sqrt(1 + alpha):.3f} for α = {alpha:g}. Local damping F_d = −α|F| sign(v) adds to the "
+                     "force in the mode that goes unstable first (neighbouring nodes in antiphase, where sign(F) = "
+                     "−sign(v) at every step): the effective stiffness is (1 + α) K there, and the stable step "
+                     "shrinks by √(1 + α). The Gershgorin bound knows nothing of damping, so with α = 0.7 the "
+                     "default 0.9 keeps a margin of a few per cent to 10 %, not the margin the bound suggests.")
+    lines.append("")
+    return lines
+
+
+def kernels_section(results):
+    rows = read_csv(os.path.join(results, "kernels.csv"))
+    lines = ["## Kernels against their bound", ""]
+    if not rows:
+        return lines + ["`bench_kernels` has not been run.", ""]
+    lines.append(
+        "`bench_kernels`: the SFUT specimen 150 × 60 mm of feldspar (triangles, double, rough platens, damping "
+        "0.7), at three mesh sizes spanning 10× in cells, one child process per thread count. Kernels: the cell "
+        "kernel (`Engine::compute_forces`), the node update (`advance`), and the extra cost of a sampled step "
+        "(`advance_sampled` − `advance`: the cell kernel in energy mode and every reduction); 'step, sample every "
+        "200' is the full step with that extra spread over the default sampling interval. Bytes per cell are the "
+        "compulsory traffic counted from kernels/cell_forces.hpp and kernels/node_update.hpp (each array "
+        "element once per step; node data once per node, so scaled by nodes/cells; write-allocate not counted); "
+        "flops are counted from the same code, a square root and a division as one each. The cell kernel, per "
+        "triangle: 3 node ids, the rupture mask, per bond l0, A, e0 (x, y) and its material byte, per angle λ "
+        "and its material byte, 6 force slots written (198 B + 16 B per node); 168 flops. The node update, per "
+        "free node: its id, CSR pointer, per slot (~6) the slot id and 2 forces, mass, x, y, vx, vy and the "
+        "damping account read and written (~220 B); ~38 flops.")
+    lines.append("")
+    trs = []
+    for r in rows:
+        trs.append([r["threads"], fnum(r["mesh_mm"]), fnum(r["cells"], "{:.0f}"), r["kernel"],
+                    fnum(r["cell_steps_per_s"], "{:.3g}"), fnum(r["ns_per_cell"], "{:.1f}"),
+                    fnum(r["bytes_per_cell"], "{:.0f}"), fnum(r["flops_per_cell"], "{:.0f}"),
+                    fnum(r["GB_per_s"], "{:.2f}"), fnum(r["pct_of_triad"], "{:.1f}"), fnum(r["GFLOP_per_s"], "{:.2f}")])
+    lines.append(table(["threads", "mesh (mm)", "cells", "kernel", "cell-steps/s", "ns per cell", "bytes per cell",
+                        "flops per cell", "GB/s", "% of triad", "GFLOP/s"], trs))
+    lines.append("")
+    seen = {}
+    for r in rows:
+        seen.setdefault(r["threads"], r)
+    for thr, r in sorted(seen.items()):
+        lines.append(f"- {thr} thread(s): triad bandwidth **{fnum(r['triad_GB_per_s'], '{:.1f}')} GB/s**; FMA "
+                     f"throughput {fnum(r['fma_scalar_GFLOP_per_s'], '{:.2f}')} GFLOP/s with one dependent chain per "
+                     f"work item, {fnum(r['fma_vector_GFLOP_per_s'], '{:.2f}')} GFLOP/s with 64 independent chains "
+                     "(vectorized as the compiler can: the peak, near enough); "
+                     f"load at start {r['load_start']}, at end {r['load_end']}.")
+    # flatness of cost per cell over the sizes
+    for thr in sorted({r["threads"] for r in rows}):
+        for k in ["full step", "cell kernel", "node update"]:
+            v = [float(r["ns_per_cell"]) for r in rows if r["threads"] == thr and r["kernel"] == k]
+            c = [float(r["cells"]) for r in rows if r["threads"] == thr and r["kernel"] == k]
+            if len(v) > 1:
+                lines.append(f"- {k}, {thr} thread(s): {min(v):.1f} to {max(v):.1f} ns per cell over "
+                             f"{min(c):.0f} to {max(c):.0f} cells (max/min {max(v) / min(v):.2f}).")
+    big = max(float(r["cells"]) for r in rows)
+    full = {r["threads"]: float(r["cell_steps_per_s"]) for r in rows
+            if r["kernel"] == "step, sample every 200" and float(r["cells"]) == big}
+    if full:
+        SUMMARY.append("**Throughput** at " + f"{big:.0f} cells: " + ", ".join(
+            f"{v:.3g} cell-steps/s on {t} thread(s)" for t, v in sorted(full.items())) + ".")
+    for thr in sorted({r["threads"] for r in rows}):
+        for k in ["cell kernel", "node update"]:
+            rr = [r for r in rows if r["threads"] == thr and r["kernel"] == k and float(r["cells"]) == big]
+            if not rr:
+                continue
+            r = rr[0]
+            pct, gfl = float(r["pct_of_triad"]), float(r["GFLOP_per_s"])
+            f1, f8 = float(r["fma_scalar_GFLOP_per_s"]), float(r["fma_vector_GFLOP_per_s"])
+            where = ("near the bandwidth bound: memory-bound" if pct > 60 else
+                     "well below the bandwidth bound: bound by its arithmetic and latencies, not by memory"
+                     if pct < 35 else "between the two bounds")
+            lines.append(f"- Where it stands, {k}, {thr} thread(s), {big:.0f} cells: {pct:.0f} % of the triad "
+                         f"bandwidth and {gfl:.2f} GFLOP/s ({100 * gfl / f1:.0f} % of one FMA chain per item, "
+                         f"{100 * gfl / f8:.0f} % of the 64-chain peak): {where}.")
+    lines += ["", "![cost per cell of each kernel](images/perf_kernels.png)", ""]
+    return lines
+
+
+def skips_section(results):
+    rows = read_csv(os.path.join(results, "skips.csv"))
+    lines = ["## What each skip buys", ""]
+    if rows:
+        lines.append(
+            "`bench_skips`: each run with the skip on and off, interleaved, the best time of each kept; "
+            "'identical' compares the final state digests and, for the sampling skip, every field of the rows "
+            "both runs write (a run with every sample has every row). The sampling comparison ends both runs "
+            "by a step count, since end criteria are checked at samples only. The held-node comparison runs "
+            "the Engine directly: the platens' constraints as built against every node listed as held (the "
+            "free ones with an empty mask), which moves all nodes through the held-node kernel and its branch.")
+        lines.append("")
+        trs = [[r["scene"], r["skipped"], r["cells"], r["steps"], fnum(r["on_s"], "{:.3f}"),
+                fnum(r["off_s"], "{:.3f}"), fnum(r["gain"], "{:.2f}") + "×", r["identical"], r["note"]] for r in rows]
+        lines.append(table(["scene", "skipped", "cells", "steps", "on (s)", "off (s)", "gain", "identical", "note"],
+                           trs))
+        lines.append("")
+        SUMMARY.append("**Skips** (gain, identical bits): " + "; ".join(
+            f"{r['skipped']} in {r['scene']}: {fnum(r['gain'], '{:.2f}')}×, {r['identical']}" for r in rows) + ".")
+        lines.append(f"Load average {rows[0]['load_start']} at the start, {rows[0]['load_end']} at the end; "
+                     f"best of {rows[0]['repeats']}.")
+        lines.append("")
+    else:
+        lines += ["`bench_skips` has not been run.", ""]
+    lines += [
+        "- **Not switchable, not measured:** no damping arithmetic in the free-node kernel when α = 0 (a template "
+        "parameter chosen per step from α; there is no option to run the damped instance at α = 0).",
+        "- **Not built:** compacted broken-bond lists (DESIGN.md's 'broken bonds compacted out of the active "
+        "lists'). Broken bonds stay in their cells and are skipped by their bit in the cell's rupture mask; the "
+        "engine has no compaction, so there is nothing to measure.",
+        "- `tests/test_skips_bitwise.cpp` checks in CTest that every skip on gives the same bits as every skip "
+        "off (state digest and every time-series field) on a granite UCS, a granite SFUT and a homogeneous case "
+        "with every λ = 0.", ""]
+    return lines
+
+
+def gpu_section():
+    return [
+        "## GPU", "",
+        "**Not run.** No GPU was available in the session that produced this page, so there are no GPU figures. "
+        "To measure them on a machine with a CUDA GPU, build Kokkos with CUDA and OpenMP (the CMake file refuses "
+        "a Kokkos without OpenMP) and run the same benches there:", "",
+        "```sh",
+        "cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DGBDVIB_NATIVE=OFF \\",
+        "  -DKokkos_ROOT=/path/to/kokkos-cuda-openmp -DCMAKE_CXX_COMPILER=/path/to/kokkos-cuda-openmp/bin/nvcc_wrapper",
+        "cmake --build build-cuda --target bench_kernels bench_step bench_accuracy bench_skips",
+        "build-cuda/bench/bench_kernels --threads 1 --out bench/results/gpu   # kernels and triad on the device",
+        "build-cuda/bench/bench_step --threads 1                              # full step, double and float",
+        "build-cuda/bench/bench_skips --out bench/results/gpu",
+        "build-cuda/bench/bench_accuracy --tests ucs --knobs mesh,precision --out bench/results/gpu",
+        "```", "",
+        "(`--threads 1` only sets OMP_NUM_THREADS for the host side; the kernels run on the GPU.)", ""]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--results", default=os.path.join(ROOT, "bench", "results"))
+    ap.add_argument("--page", default=os.path.join(ROOT, "docs", "performance.md"))
+    ap.add_argument("--images", default=os.path.join(ROOT, "docs", "images"))
+    a = ap.parse_args()
+    sys.argv = [sys.argv[0], "--results", a.results, "--images", a.images]
+    perf_plots.main()
+    lines = ["# Performance: run time against error, stability, kernels, skips", "",
+             "Written by `scripts/perf_page.py` from the benches' outputs in `bench/results/` (do not edit by hand: "
+             "rerun the benches and the script). Tracker issue 6: fast and accurate, measured.", ""]
+    body = machine_section(a.results) + accuracy_section(a.results) + stability_section(a.results)
+    body += kernels_section(a.results) + skips_section(a.results) + gpu_section()
+    lines += ["## Summary", ""] + ["- " + x for x in SUMMARY]
+    lines += ["- **GPU**: not run (no GPU in this session); the commands are at the end.", ""]
+    lines += body
+    with open(a.page, "w") as f:
+        f.write("\n".join(lines))
+    print(a.page)
+
+
+if __name__ == "__main__":
+    main()
