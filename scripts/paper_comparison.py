@@ -188,6 +188,26 @@ def trends(root, lines):
         lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
 
 
+def mesh_dependence(lines):
+    """The UCS against mesh and loading rate from bench_accuracy's raw runs (bench/results)."""
+    path = os.path.join(ROOT, "bench", "results", "accuracy_runs.tsv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(f, delimiter="\t") if r.get("test") == "ucs"]
+    if not rows:
+        return
+    lines.append("## How far the quick settings are from converged (granite UCS, 40 × 20 mm)\n")
+    lines.append("From `build/bench/bench_accuracy` (bench/results/accuracy_runs.tsv; the paper's granite, "
+                 "cases/paper/ucs.toml on a 40 × 20 mm specimen, seed 1; defaults 0.2 m/s, safety factor 0.9):\n")
+    lines.append("| overrides | cells | UCS (MPa) | E (GPa) | wall (s, 1 thread, loaded VM) |")
+    lines.append("|---|---|---|---|---|")
+    for r in rows:
+        lines.append(f"| {r['overrides'] or '(defaults)'} | {r['cells']} | {float(r['peak_stress_MPa']):.1f} | "
+                     f"{float(r['youngs_modulus_GPa']):.2f} | {float(r['wall_time_s']):.0f} |")
+    lines.append("")
+
+
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
@@ -199,10 +219,15 @@ def main():
     lab_tests(root, lines)
     confined(root, lines)
     trends(root, lines)
+    mesh_dependence(lines)
     lines += [
         "## Where ours differs, and what we think causes it", "",
-        "- **Strength in compression.** Our UCS is about a quarter of the paper's while σ_t is close to it, so "
-        "UCS/σ_t is near 4 instead of 18. In compression the ruptured angles (intra-granular shear, by ε_θ) "
+        "- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s. The table before this "
+        "section shows that the granite UCS is far from converged at 1 mm: the quick figures are not the model's "
+        "answer at the paper's 0.25 mm, and the comparison of strengths should be read with that in mind.",
+        "- **Strength in compression.** At the quick mesh our UCS is about a quarter of the paper's while σ_t is "
+        "close to it, so UCS/σ_t is near 4 instead of 18; at 0.25 mm on the 40 × 20 mm specimen the UCS rises to "
+        "about 130 MPa, two thirds of the paper's 189, so much of the gap is resolution. In compression the ruptured angles (intra-granular shear, by ε_θ) "
         "outnumber every other crack class several times over, from well before the peak: the angle criterion "
         "|θ − θ0| > ε_θ, with the paper's ε_θ of the same size as ε_r, softens and fails the cells long before "
         "the bonds do. The confined series rises with σ3 about 2.7 MPa per MPa, which gives the low σc and m_i of "
