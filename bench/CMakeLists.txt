@@ -3,7 +3,7 @@ target_link_libraries(bench_step PRIVATE gbdvib_core)
 add_executable(bench_skips bench_skips.cpp)
 target_link_libraries(bench_skips PRIVATE gbdvib_core)
 # Issue 6: run time against error, stability, kernel throughput against the bandwidth bound.
-foreach(b bench_accuracy bench_stability bench_kernels)
+foreach(b bench_accuracy bench_ensemble bench_stability bench_kernels)
   add_executable(${b} ${b}.cpp)
   target_link_libraries(${b} PRIVATE gbdvib_core)
 endforeach()

@@ -27,11 +27,19 @@
 #include <vector>
 
 #include "bench_util.hpp"
+#include "run_store.hpp"
 #include "host/case_file.hpp"
 #include "host/run.hpp"
 
 using namespace gbdvib;
 namespace bu = gbdvib::bench;
+using bu::Measured;
+using bu::RunStore;
+using bu::split;
+using bu::has;
+using bu::num;
+using bu::digest;
+using bu::figure;
 
 namespace {
 
@@ -43,93 +51,6 @@ struct Args {
   double sfut_ucs_mpa = 60;  // MPa: release at 48 MPa, below the strength of every mesh here
   std::string out = std::string(GBDVIB_SOURCE_DIR) + "/bench/results";
 };
-
-std::vector<std::string> split(const std::string& s, char sep = ',') {
-  std::vector<std::string> v;
-  std::string cur;
-  for (char c : s + sep) {
-    if (c == sep) {
-      v.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return v;
-}
-bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
-// What one run gave: its cost and the figures the quantities read.
-struct Measured {
-  double wall_s = 0, load = 0;
-  long long cells = 0, steps = 0;
-  bool blew_up = false;
-  std::string stop_reason;
-  double peak_MPa = NAN, E_GPa = NAN, ejected_ke = NAN;  // MPa, GPa, J per m
-};
-
-// accuracy_runs.tsv: key, test, overrides, wall s, load, cells, steps, blew up, stop reason,
-// peak (MPa), E (GPa), ejected kinetic energy (J per m).
-class RunStore {
- public:
-  explicit RunStore(std::string path) : path_(std::move(path)) {
-    std::ifstream in(path_);
-    for (std::string line; std::getline(in, line);) {
-      const auto f = split(line, '\t');
-      if (f.size() != 12 || f[0] == "key") continue;
-      Measured m;
-      m.wall_s = std::atof(f[3].c_str());
-      m.load = std::atof(f[4].c_str());
-      m.cells = std::atoll(f[5].c_str());
-      m.steps = std::atoll(f[6].c_str());
-      m.blew_up = f[7] == "1";
-      m.stop_reason = f[8];
-      m.peak_MPa = std::strtod(f[9].c_str(), nullptr);
-      m.E_GPa = std::strtod(f[10].c_str(), nullptr);
-      m.ejected_ke = std::strtod(f[11].c_str(), nullptr);
-      runs_[f[0]] = m;
-    }
-  }
-  const Measured* find(const std::string& key) const {
-    const auto it = runs_.find(key);
-    return it == runs_.end() ? nullptr : &it->second;
-  }
-  const Measured& add(const std::string& key, const std::string& test, const std::string& sets, const Measured& m) {
-    const bool fresh = !std::ifstream(path_).good();
-    std::ofstream out(path_, std::ios::app);
-    if (fresh)
-      out << "key\ttest\toverrides\twall_time_s\tload_1min\tcells\tsteps\tblew_up\tstop_reason\tpeak_stress_MPa\t"
-             "youngs_modulus_GPa\tejected_kinetic_energy_J_per_m\n";
-    char nums[160];
-    std::snprintf(nums, sizeof nums, "%.9g\t%.9g\t%.9g", m.peak_MPa, m.E_GPa, m.ejected_ke);
-    out << key << "\t" << test << "\t" << sets << "\t" << m.wall_s << "\t" << m.load << "\t" << m.cells << "\t"
-        << m.steps << "\t" << (m.blew_up ? 1 : 0) << "\t" << m.stop_reason << "\t" << nums << "\n";
-    return runs_[key] = m;
-  }
-
- private:
-  std::string path_;
-  std::map<std::string, Measured> runs_;
-};
-
-std::string digest(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", (unsigned long long)h);
-  return b;
-}
-
-double figure(const RunResult& r, const char* name) {
-  for (const Figure& f : r.figures)
-    if (f.name == name) return f.value;
-  return NAN;
-}
 
 // One configuration: the knob it varies, its value as printed, the --set overrides, whether
 // the value is the case file's, and the variant whose result its error is taken against.

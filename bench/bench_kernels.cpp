@@ -1,8 +1,8 @@
 // Throughput of each kernel against its bound: cell-steps/s of the full step and of the cell
 // kernel (Engine::compute_forces), the node update (advance) and the sampled reductions
 // (advance_sampled − advance), at 1 and 2 threads (one child process per thread count), on
-// the SFUT specimen 150 × 60 mm at three mesh sizes spanning 10× in cells (~33k, ~110k,
-// ~333k triangles), so that the cost per cell can be seen to stay flat. Beside them: the bytes
+// the SFUT specimen 150 × 60 mm at three mesh sizes spanning 10× in cells (~38k, ~126k,
+// ~380k Delaunay triangles), so that the cost per cell can be seen to stay flat. Beside them: the bytes
 // and flops per cell counted from kernels/cell_forces.hpp and kernels/node_update.hpp
 // (triangles, double, angles on, intact cells, no interfaces or crack faces: the scene of the
 // run), the measured memory bandwidth (bench/triad.hpp) and FMA throughput, and where each
@@ -57,8 +57,8 @@ struct Counts {
 };
 
 // FMA throughput (GFLOP/s, 2 flops per FMA): `lanes` independent chains per work item, which
-// the compiler vectorizes as it can; 64 chains keep every FMA pipe busy (the machine's peak,
-// near enough), 1 chain waits on the FMA latency at every step.
+// the compiler vectorizes as it can (here it does not: scalar FMAs, like the cell kernel's);
+// 64 chains keep every FMA pipe busy (the scalar peak), 1 chain waits on the FMA latency.
 template <int lanes>
 double fma_gflops() {
   const int n = 1 << 14, iters = 2048 * 8 / lanes + 64;
@@ -196,8 +196,8 @@ int main(int argc, char** argv) {
 
   bu::Csv csv(out + "/kernels.csv",
               {"threads", "mesh_mm", "cells", "nodes", "kernel", "s_per_step", "cell_steps_per_s", "ns_per_cell",
-               "bytes_per_cell", "flops_per_cell", "GB_per_s", "GFLOP_per_s", "triad_GB_per_s", "fma_scalar_GFLOP_per_s",
-               "fma_vector_GFLOP_per_s", "pct_of_triad", "load_start", "load_end"});
+               "bytes_per_cell", "flops_per_cell", "GB_per_s", "GFLOP_per_s", "triad_GB_per_s", "fma_1chain_GFLOP_per_s",
+               "fma_64chains_GFLOP_per_s", "pct_of_triad", "load_start", "load_end"});
   std::printf("%-3s %-7s %8s %-22s %12s %9s %8s %8s %8s %8s %7s\n", "thr", "mesh mm", "cells", "kernel", "cell-steps/s",
               "ns/cell", "B/cell", "flop/c", "GB/s", "GFLOP/s", "%triad");
   for (const Result& r : rs) {

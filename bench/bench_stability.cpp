@@ -201,12 +201,17 @@ void part_b(long long steps) {
         add("b", c + ": drift, mean 2nd half - mean 1st half", fmt("%.3g", d.drift), "of E(0)",
             "< 1e-3 (within the bounded error: no secular drift)", d.drift < 1e-3, note);
       } else {
-        // Float rounds the bond vectors of moving nodes differently at every step: kicks that
-        // random-walk into internal energy, an equivalent strain of about u·√N.
+        // Float: the kernel forms the stretch and the bond rotations in double and rounds only
+        // them (kernels/cell_forces.hpp), so their round-off is relative to the deformation.
+        // Rounding the bond vectors to float first would re-randomize an error of u·l0 every
+        // step: kicks that random-walk into internal energy, (u √N / ε_rms)² of E(0) (`walk`;
+        // measured 0.165 feldspar, 0.301 biotite before). Now bounded like double.
         const double walk = std::pow(u * std::sqrt(double(steps)) / d.strain_rms, 2);
         add("b", c + ": energy gained by the end", fmt("%.3g", d.gain), "of E(0)",
-            "~ (u sqrt(N)/eps_rms)^2 = " + fmt("%.2g", walk) + " (rounding walk), within 4x",
-            d.gain > 0 && d.gain < 4 * walk && d.gain > walk / 4, note);
+            "|gain| < 1e-3 (bounded as in double; a rounding walk would give " + fmt("%.2g", walk) + ")",
+            std::abs(d.gain) < 1e-3, note);
+        add("b", c + ": drift, mean 2nd half - mean 1st half", fmt("%.3g", d.drift), "of E(0)",
+            "< 1e-3 (within the bounded error: no secular drift)", d.drift < 1e-3, note);
       }
     }
   }
@@ -340,9 +345,10 @@ void part_d() {
         e->compute_forces();
         worst = std::max(worst, eq_strain(e->advance_sampled(1.0).strain_energy, mat.E, area));
       }
-      const double lim = p == Precision::f64 ? 1e-9 : 1e-5;
+      // float: l0 and e0 are stored in float, a fixed mismatch of about u = 6e-8 in strain
+      const double lim = p == Precision::f64 ? 1e-9 : 1e-6;
       add("d", std::string("rotated 0.3-6 rad, moved 1.1 m, ") + pn + ": strain", fmt("%.3g", worst), "equiv. strain",
-          p == Precision::f64 ? "< 1e-9 (double round-off)" : "< 1e-5 (float round-off of the angles)", worst < lim);
+          p == Precision::f64 ? "< 1e-9 (double round-off)" : "< 1e-6 (float l0, e0: ~u)", worst < lim);
     }
     // dynamic, undamped: spinning at ω and flying at V, each alone and both together
     for (const auto& [omega, V] : {std::pair<double, double>{300.0, 50.0}, {0.0, 50.0}, {300.0, 0.0}}) {
@@ -379,9 +385,12 @@ void part_d() {
       }
       const double R = std::hypot(cx, cy), t = steps * o.dt;
       // Double: the physical stretch of a spinning body (≤ ρω²R²/E, R its largest radius, with
-      // the overshoot of starting unstretched), none in pure flight. Float: a moving body's bond
-      // vectors round differently every step, kicks of relative size u = 2^-24 that random-walk
-      // into internal energy: an equivalent strain of about u·√N after N steps.
+      // the overshoot of starting unstretched), none in pure flight. Float: the same plus the
+      // fixed mismatch of the float l0, e0 (about u = 2^-24 in strain). The stretch and the
+      // rotations are formed in double (kernels/cell_forces.hpp); were the moving bond vectors
+      // rounded to float first, kicks of relative size u, re-randomized every step, would
+      // random-walk into internal energy, an equivalent strain of about u·√N after N steps
+      // (`walk`; measured 3.25e-5 flying, 3.69e-5 spinning before).
       const double centrifugal = mat.rho * omega * omega * R * R / mat.E;
       const double walk = std::ldexp(1.0, -24) * std::sqrt(double(steps));
       std::string what;
@@ -400,9 +409,13 @@ void part_d() {
         add("d", what + ": energy deviation", fmt("%.3g", kdev), "of E(0)", "< 1e-6 (undamped, no ruptures)",
             kdev < 1e-6 && broken == 0);
       } else {
+        const double bound = (omega > 0 ? centrifugal : 0.0) + 1e-6;
         add("d", what + ": strain", fmt("%.3g", worst), "equiv. strain",
-            "~ u sqrt(N) = " + fmt("%.2g", walk) + " (float rounding walk), < 4x", worst < 4 * walk && broken == 0,
-            note + "; about " + fmt("%.2g", 100 * worst / mat.eps_r) + " % of eps_r: spurious heating in float");
+            (omega > 0 ? "<= rho w^2 R^2/E + 1e-6 = " + fmt("%.2g", bound) : std::string("< 1e-6")) +
+                " (float l0: ~u; a rounding walk would give " + fmt("%.2g", walk) + ")",
+            worst <= bound && broken == 0, note + "; about " + fmt("%.2g", 100 * worst / mat.eps_r) + " % of eps_r");
+        add("d", what + ": energy deviation", fmt("%.3g", kdev), "of E(0)", "< 1e-6 (undamped, no ruptures)",
+            kdev < 1e-6 && broken == 0);
       }
     }
   }

@@ -1,5 +1,5 @@
 // Throughput of the full time step (cell kernel + node kernels) on the paper's SFUT specimen,
-// 150 × 60 mm at 0.25 mm (about 333k triangles), for 1 and 2 threads and double/float, printed
+// 150 × 60 mm at 0.25 mm (about 380k Delaunay triangles), for 1 and 2 threads and double/float, printed
 // as cell-steps/s with ratios against the 1-thread double run, beside the machine's measured
 // memory bandwidth (a triad). Kokkos fixes its thread count at start, so the parent process
 // runs one child per thread count and gathers their lines into one table.

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 const std::vector<Section> kSchema = {
     {"case", {"name"}},
     {"geometry", {"height_mm", "thickness_mm"}},
-    {"mesh", {"size_mm", "element", "file", "file_unit_m"}},
+    {"mesh", {"size_mm", "element", "algorithm", "file", "file_unit_m"}},
     {"material", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta"}},
     {"minerals", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta", "fraction"}, true},
     {"grains", {"mean_size_mm", "seed", "heterogeneity", "aspect", "direction"}},
@@ -258,6 +258,10 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   c.mesh_size = mm(size);
   c.shape =
       r.choice("element", {"triangle", "quad"}, 0) == 0 ? CellShape::triangle : CellShape::quad;
+  // Delaunay: no preferred bond direction; frontal: the equilateral lattice of gmsh's
+  // frontal-Delaunay, whose orientation flips with the size (host/mesh.hpp).
+  c.mesh_algorithm =
+      r.choice("algorithm", {"delaunay", "frontal"}, 0) == 0 ? MeshAlgorithm::delaunay : MeshAlgorithm::frontal;
   const std::string file = r.string("file", "");
   if (!file.empty()) {
     // From the folder of the file that gave it; absolute, so that the resolved case reads the

@@ -60,6 +60,7 @@ struct CaseSpec {
   // mesh
   double mesh_size = 2e-3;  // target element size (m)
   CellShape shape = CellShape::triangle;
+  MeshAlgorithm mesh_algorithm = MeshAlgorithm::delaunay;  // gmsh's, for a meshed rectangle
   std::string mesh_file;    // a gmsh .msh to read instead of meshing; empty: mesh the rectangle
   double mesh_file_unit = 1e-3;  // metres per unit of the .msh coordinates
 

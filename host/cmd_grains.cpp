@@ -90,7 +90,8 @@ int cmd_grains(const std::string& case_path, const std::vector<std::string>& set
   if (out_dir.empty()) out_dir = "out/" + cs.name;
 
   auto t = Clock::now();
-  const Mesh mesh = cs.mesh_file.empty() ? mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape)
+  const Mesh mesh = cs.mesh_file.empty()
+                        ? mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape, cs.mesh_algorithm)
                                          : read_msh(cs.mesh_file, cs.mesh_file_unit);
   const double t_mesh = seconds_since(t);
   t = Clock::now();

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -262,7 +263,7 @@ bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
 
-Mesh mesh_rectangle(double width, double height, double size, CellShape shape) {
+Mesh mesh_rectangle(double width, double height, double size, CellShape shape, MeshAlgorithm algorithm) {
   if (!positive_finite(width) || !positive_finite(height) || !positive_finite(size))
     throw std::runtime_error("mesh_rectangle: width, height and size must be positive, got " +
                              std::to_string(width) + ", " + std::to_string(height) + ", " +
@@ -297,7 +298,9 @@ Mesh mesh_rectangle(double width, double height, double size, CellShape shape) {
     const int loop = gmsh::model::geo::addCurveLoop({l1, l2, l3, l4});
     gmsh::model::geo::addPlaneSurface({loop});
     gmsh::model::geo::synchronize();
-    gmsh::option::setNumber("Mesh.Algorithm", 6);  // frontal-Delaunay (8 crashes in 4.8)
+    // Delaunay (5) or frontal-Delaunay (6); 8 crashes in 4.8. See MeshAlgorithm for why
+    // Delaunay is the default.
+    gmsh::option::setNumber("Mesh.Algorithm", algorithm == MeshAlgorithm::delaunay ? 5 : 6);
     gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);  // one thread: same mesh every run
     if (quads) {
       gmsh::option::setNumber("Mesh.RecombineAll", 1);
@@ -324,6 +327,27 @@ Mesh mesh_rectangle(double width, double height, double size, CellShape shape) {
   if (!quads && m.num_quad() > 0)
     throw std::runtime_error(where + ": gmsh made quadrilaterals in a triangle mesh");
   return m;
+}
+
+double orientation_order(const Mesh& m) {
+  std::set<std::pair<int, int>> edges;
+  auto collect = [&](const std::vector<int>& cells, int n) {
+    for (std::size_t c = 0; c < cells.size() / n; ++c)
+      for (int a = 0; a < n; ++a) {
+        const int i = cells[c * n + a], j = cells[c * n + (a + 1) % n];
+        edges.insert({std::min(i, j), std::max(i, j)});
+      }
+  };
+  collect(m.tri, 3);
+  collect(m.quad, 4);
+  const double k = m.num_quad() > m.num_tri() ? 4.0 : 6.0;
+  double re = 0, im = 0;
+  for (const auto& e : edges) {
+    const double t = std::atan2(m.y[e.second] - m.y[e.first], m.x[e.second] - m.x[e.first]);
+    re += std::cos(k * t);
+    im += std::sin(k * t);
+  }
+  return edges.empty() ? 0.0 : std::hypot(re, im) / double(edges.size());
 }
 
 Mesh read_msh(const std::string& path, double unit_to_m) {

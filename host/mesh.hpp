@@ -9,6 +9,14 @@ namespace gbdvib {
 
 enum class CellShape { triangle, quad };
 
+// gmsh's 2D algorithm for a meshed rectangle. Frontal-Delaunay (6) grows a near-perfect
+// equilateral lattice from the sides (bond-orientation order |<exp 6iθ>| 0.8-0.99), whose rows
+// turn between horizontal and vertical as the size changes: bonds then run along or across the
+// load, and the UCS of the same granite came out 46 MPa at 0.5 mm against 92-128 at 1 and
+// 0.25 mm (docs/performance.md). Delaunay (5) gives an unstructured mesh without a preferred
+// direction (order < 0.05), minimum angles above 30°, for about 14 % more cells at a size.
+enum class MeshAlgorithm { delaunay, frontal };
+
 struct Mesh {
   std::vector<double> x, y;     // node coordinates (m)
   std::vector<int> tri;         // 3 node indices per triangle, counter-clockwise
@@ -19,10 +27,15 @@ struct Mesh {
   std::size_t num_cells() const { return num_tri() + num_quad(); }
 };
 
-// A width × height rectangle with its lower left corner at the origin, meshed by gmsh
-// (algorithm 6) at the target element size; quads by full-quad recombination or transfinite
-// meshing. Throws std::runtime_error on failure. Sizes in m.
-Mesh mesh_rectangle(double width, double height, double size, CellShape shape);
+// A width × height rectangle with its lower left corner at the origin, meshed by gmsh at the
+// target element size (Delaunay unless told otherwise); quads by full-quad recombination.
+// Throws std::runtime_error on failure. Sizes in m.
+Mesh mesh_rectangle(double width, double height, double size, CellShape shape,
+                    MeshAlgorithm algorithm = MeshAlgorithm::delaunay);
+
+// Bond-orientation order of a mesh: |mean of exp(i·k·θ)| over its distinct edges, with k = 6
+// for triangles (a triangular lattice gives 1) and 4 for quads; near 0 for an isotropic mesh.
+double orientation_order(const Mesh& m);
 
 // Reads the 2D elements (3-node triangles, 4-node quadrilaterals) of a gmsh .msh file.
 // Coordinates are taken in the file's unit times `unit_to_m` (1e-3 for a mesh drawn in mm).

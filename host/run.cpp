@@ -106,12 +106,13 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const auto t_start = Clock::now();
   RunResult res;
   const Mesh mesh = cs.mesh_file.empty()
-                        ? mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape)
+                        ? mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape, cs.mesh_algorithm)
                         : read_msh(cs.mesh_file, cs.mesh_file_unit);
   const GrainModel gm = build_case_model(cs, mesh);
   const HostModel& model = gm.model;
   const Constraints bc = make_platens(mesh, cs);
   res.cells = model.num_cells();
+  res.mesh_orientation_order = orientation_order(mesh);
   res.nodes = model.num_nodes();
   const bool joint = cs.grain_boundary.normal_contact == NormalContact::joint;
   res.dt_bound = stable_dt(model, 1.0, joint ? cs.grain_boundary.k_n : 0.0);

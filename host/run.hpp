@@ -48,6 +48,7 @@ struct RunResult {
   long long steps = 0;
   double dt = 0, dt_bound = 0;  // s: the step used; 2/ω_max from the Gershgorin bound
   std::size_t cells = 0, nodes = 0;
+  double mesh_orientation_order = 0;  // host/mesh.hpp orientation_order: 0 isotropic, 1 a lattice
   double loop_wall_s = 0, wall_s = 0;
   double balance_error = 0;     // |W − (U + K + D + R)| / W at the end
   bool angle_kernel = true;

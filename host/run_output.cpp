@@ -86,6 +86,9 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::fprintf(f, "},\n");
   std::fprintf(f, "  \"cells\": %zu,\n  \"triangles\": %zu,\n  \"quads\": %zu,\n", r.cells, num_tri, num_quad);
   std::fprintf(f, "  \"nodes\": %zu,\n", r.nodes);
+  std::fprintf(f, "  \"mesh_algorithm\": \"%s\",\n  \"mesh_orientation_order\": %.4f,\n",
+               cs.mesh_file.empty() ? (cs.mesh_algorithm == MeshAlgorithm::delaunay ? "delaunay" : "frontal") : "file",
+               r.mesh_orientation_order);
   std::fprintf(f, "  \"steps\": %lld,\n", r.steps);
   std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", last.time);
   std::fprintf(f, "  \"dt_s\": %.9g,\n  \"dt_bound_s\": %.9g,\n", r.dt, r.dt_bound);

@@ -73,23 +73,35 @@ struct CellForces {
     // Pass 1, bonds: length, stretch, rupture (ε_r, or the contact criterion for an interface
     // bond), the central force f_n/r, and the bond's rotation Δφ from its reference direction
     // (for the angles). A ruptured bond may carry a crack-face force instead.
-    Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], dphi[NB], G[NB];
+    //
+    // The geometric primitives, the stretch s = r − l0 and the rotations Δφ (and so the angle
+    // changes θ − θ0 formed from them), are evaluated in double from the double positions and
+    // rounded to Real only as results: both are small differences of large quantities (r ≈ l0;
+    // Δφ of a bond of a rotating cell is the cell's rotation), and rounding the bond vector to
+    // float first would give them an absolute error of u·l0 (u = 2^−24), re-randomized every
+    // step as the nodes move: force kicks that random-walk energy into an undamped body
+    // (bench_stability (b), (d)). So rounded, their error is relative to the deformation. The
+    // forces, moments and their sums, proportional to the deformation, stay in Real. With
+    // Real = double this is the same arithmetic as before, bit for bit.
+    Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], G[NB];
+    double dphi[NB];
     for (int b = 0; b < NB; ++b) {
       const int i = Topo::bi(b), j = Topo::bj(b);
-      // Differences of nearby positions are formed in double, then rounded once to Real.
-      vxb[b] = Real(px[j] - px[i]);
-      vyb[b] = Real(py[j] - py[i]);
-      const Real r2 = km::fma(vxb[b], vxb[b], vyb[b] * vyb[b]);
-      inv_r[b] = Real(1) / km::sqrt(r2);
+      const double dx = px[j] - px[i], dy = py[j] - py[i];
+      vxb[b] = Real(dx);
+      vyb[b] = Real(dy);
+      const double r2 = km::fma(dx, dx, dy * dy);
+      const double inv_rd = 1.0 / km::sqrt(r2);
+      inv_r[b] = Real(inv_rd);
       f_over_r[b] = Real(0);
       ft[b] = Real(0);
       G[b] = Real(0);
       const int k = c * NB + b;
-      if (WithAngles) dphi[b] = bond_rotation(vxb[b], vyb[b], inv_r[b], cb.e0x(k), cb.e0y(k));
-      const Real r = r2 * inv_r[b], L0 = cb.l0(k), A = cb.A(k);
-      const Real stretch = r - L0;
+      if (WithAngles) dphi[b] = bond_rotation(dx, dy, inv_rd, double(cb.e0x(k)), double(cb.e0y(k)));
+      const Real L0 = cb.l0(k), A = cb.A(k);
+      const Real stretch = Real(r2 * inv_rd - double(L0));
       if (old_mask & (1u << b)) {
-        if (WithCrackFaces) crack_face(k, b, r, L0, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
+        if (WithCrackFaces) crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
       }
       const Real half_A_s2 = Real(0.5) * A * stretch * stretch;
@@ -124,7 +136,7 @@ struct CellForces {
     // rupture by ε_θ, and the moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x,
     // the moments gather per bond into G_b = Σ ±m, applied once per bond in pass 3.
     if (WithAngles) {
-      constexpr Real pi = Real(3.14159265358979323846);
+      constexpr double pi = 3.14159265358979323846;
       const std::uint32_t bond_mask = old_mask | newly_bonds;
       for (int a = 0; a < NA; ++a) {
         const std::uint32_t abit = 1u << (NB + a);
@@ -133,9 +145,10 @@ struct CellForces {
         const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
         const std::uint32_t bbits = (1u << b1) | (1u << b2);
         if (old_mask & bbits) continue;  // inactive since one of its bonds ruptured
-        Real d = dphi[b2] - dphi[b1];
-        if (d > pi) d -= 2 * pi;
-        if (d < -pi) d += 2 * pi;
+        double dd = dphi[b2] - dphi[b1];
+        if (dd > pi) dd -= 2 * pi;
+        if (dd < -pi) dd += 2 * pi;
+        const Real d = Real(dd);
         const int k = c * NA + a;
         const Real lam = cb.lambda(k);
         if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
@@ -186,15 +199,17 @@ struct CellForces {
     }
   }
 
-  // The crack face of ruptured bond b (global index k): repulsion when closed, and the shear
-  // spring on the sliding increment (v_j − v_i)·t dt, t = perp(e), capped by friction. Sets the
-  // central force over r and the tangential force (on node i, along t); in EnergyOnly mode adds
-  // the stored energy (closure and shear spring) instead. Separated faces carry nothing.
-  KOKKOS_INLINE_FUNCTION void crack_face(int k, int b, Real r, Real L0, Real A, const int* nd,
-                                         Real& f_over_r, Real& ft, double& energy, double& friction,
-                                         Real vx_b, Real vy_b, Real inv_r) const {
+  // The crack face of ruptured bond b (global index k), of gap s = r − l0 (formed in double, as
+  // the stretch): repulsion when closed, and the shear spring on the sliding increment
+  // (v_j − v_i)·t dt, t = perp(e), capped by friction. Sets the central force over r and the
+  // tangential force (on node i, along t); in EnergyOnly mode adds the stored energy (closure
+  // and shear spring) instead. Separated faces carry nothing.
+  KOKKOS_INLINE_FUNCTION void crack_face(int k, int b, Real s, Real A, const int* nd, Real& f_over_r, Real& ft,
+                                         double& energy, double& friction, Real vx_b, Real vy_b,
+                                         Real inv_r) const {
     const Real Ac = cb.Ac(k);
-    const Real fn = crack_normal_force(r, L0, A, Ac, cp);
+    // (s, 0) for (r, l0): the contact law's r ≥ l0 and r − l0 are s ≥ 0 and s exactly
+    const Real fn = crack_normal_force(s, Real(0), A, Ac, cp);
     Real fs = cb.fs(k);
     if (fn == Real(0)) {  // separated: the faces lose their shear history
       if (!EnergyOnly && fs != Real(0)) cb.fs(k) = Real(0);
@@ -202,7 +217,7 @@ struct CellForces {
     }
     const Real kn = cp.joint_normal ? cp.k_n * Ac : A;
     if (EnergyOnly) {
-      energy += Real(0.5) * kn * (r - L0) * (r - L0) + Real(0.5) * fs * fs / (cp.k_s * Ac);
+      energy += Real(0.5) * kn * s * s + Real(0.5) * fs * fs / (cp.k_s * Ac);
       return;
     }
     const int i = nd[Topo::bi(b)], j = nd[Topo::bj(b)];

@@ -8,6 +8,8 @@ A study that has not been run is listed with the command that runs it. Nothing h
 the numbers are what the runs computed.
 """
 import csv
+import glob
+import json
 import json
 import math
 import os
@@ -44,6 +46,33 @@ def pm(row, fig, scale=1.0, digits=3):
     return f"{m:.{digits}g} ± {s:.2g} (n = {int(n)})"
 
 
+def mesh_of(root, name):
+    """The mesh algorithm a study's runs used, from their summary.json (runs from before the key
+    existed were all on gmsh's frontal-Delaunay lattice)."""
+    algs = set()
+    ucs = set()
+    for path in glob.glob(os.path.join(root, name, "runs", "*", "summary.json")):
+        try:
+            with open(path) as f:
+                d = json.load(f)
+        except (OSError, ValueError):
+            continue
+        algs.add(d.get("mesh_algorithm", "frontal"))
+        v = (d.get("resolved_case") or {}).get("sfut", {}).get("reference_ucs_MPa")
+        if isinstance(v, (int, float)):
+            ucs.add(float(v))
+    return algs, ucs
+
+
+def mesh_line(root, name):
+    algs, _ = mesh_of(root, name)
+    if algs == {"delaunay"}:
+        return "Mesh: Delaunay (the default, no preferred bond direction)."
+    return ("Mesh: **gmsh's frontal-Delaunay lattice** (these runs are from before the Delaunay default; on the "
+            "lattice the strengths follow its orientation by up to a factor 2, docs/performance.md): rerun this "
+            "study before reading its figures.")
+
+
 def command(study):
     return f"`build/gbdvib study cases/paper/studies/{study}.toml`"
 
@@ -71,7 +100,7 @@ def lab_tests(root, lines):
         return not_run(lines, "lab_tests")
     by = {r["combination"].split("_")[0]: r for r in rows}
     t, u = by.get("tension"), by.get("ucs")
-    lines.append(f"Ours: {command('lab_tests')} (H 100 mm, T 50 mm, 1 mm mesh, platen 0.2 m/s, seeds 1–3; mean ± sample standard deviation over the seeds).\n")
+    lines.append(f"Ours: {command('lab_tests')} (H 100 mm, T 50 mm, 1 mm mesh, platen 0.2 m/s, seeds 1–3; mean ± sample standard deviation over the seeds). {mesh_line(root, 'paper_lab_tests')}\n")
     lines.append("| quantity | paper (simulated) | experiment | ours |")
     lines.append("|---|---|---|---|")
     if t:
@@ -90,7 +119,7 @@ def confined(root, lines):
     rows = load_summary(root, "paper_confined_series")
     if rows is None:
         return not_run(lines, "confined_series")
-    lines.append(f"Ours: {command('confined_series')} (plane strain, σ3 on the lateral faces ramped over 1 ms and held 0.5 ms before the platen moves; seeds 1–2).\n")
+    lines.append(f"Ours: {command('confined_series')} (plane strain, σ3 on the lateral faces ramped over 1 ms and held 0.5 ms before the platen moves; seeds 1–2). {mesh_line(root, 'paper_confined_series')}\n")
     lines.append("| σ3 (MPa) | peak σ1, ours (MPa) | E (GPa) |")
     lines.append("|---|---|---|")
     for r in sorted(rows, key=lambda r: num(r, "loading.confining_pressure_MPa")):
@@ -168,7 +197,8 @@ def verdict(rows, key, fig, expect):
 def trends(root, lines):
     lines.append("## The rock burst: SFUT trends (section 4)\n")
     lines.append("The SFUT of cases/paper/sfut.toml: H 150 mm, T 60 mm (T 30 mm in the H/T study), 1 mm mesh, "
-                 "platen 0.2 m/s, release of the right face at 80 % of our quick UCS (45.8 MPa, seed 1), damping 0.7 "
+                 "platen 0.2 m/s, release of the right face at 80 % of our quick UCS (cases/paper/ucs.toml at 1 mm, seed 1; "
+                 "the value each study ran with is given with it), damping 0.7 "
                  "before and 0.05 after the release, 2 ms of flight after failure; a fragment is ejected when it is "
                  "detached from the main body and its centre of mass moves out of the free face faster than 1 m/s. "
                  "Two microstructures (seeds 1–2) per value.\n")
@@ -179,7 +209,9 @@ def trends(root, lines):
         if rows is None:
             not_run(lines, study)
             continue
-        lines.append(f"Ours: {command(study)}.\n")
+        ucs = sorted(mesh_of(root, name)[1])
+        lines.append(f"Ours: {command(study)} (release at 80 % of " + (", ".join(f"{u:g}" for u in ucs) or "?")
+                     + f" MPa). {mesh_line(root, name)}\n")
         lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
         lines.append("|---|" + "---|" * len(FIGS))
         for r in rows:
@@ -188,24 +220,32 @@ def trends(root, lines):
         lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
 
 
-def mesh_dependence(lines):
-    """The UCS against mesh and loading rate from bench_accuracy's raw runs (bench/results)."""
-    path = os.path.join(ROOT, "bench", "results", "accuracy_runs.tsv")
+def ensemble_rows(path, quantity="UCS"):
     if not os.path.exists(path):
-        return
+        return []
     with open(path) as f:
-        rows = [r for r in csv.DictReader(f, delimiter="\t") if r.get("test") == "ucs"]
-    if not rows:
-        return
-    lines.append("## How far the quick settings are from converged (granite UCS, 40 × 20 mm)\n")
-    lines.append("From `build/bench/bench_accuracy` (bench/results/accuracy_runs.tsv; the paper's granite, "
-                 "cases/paper/ucs.toml on a 40 × 20 mm specimen, seed 1; defaults 0.2 m/s, safety factor 0.9):\n")
-    lines.append("| overrides | cells | UCS (MPa) | E (GPa) | wall (s, 1 thread, loaded VM) |")
+        return [r for r in csv.DictReader(f) if r.get("quantity") == quantity]
+
+
+def mesh_dependence(lines):
+    """The UCS against the mesh over grain seeds, from bench_ensemble (bench/results)."""
+    rows = ensemble_rows(os.path.join(ROOT, "bench", "results", "accuracy_ensemble.csv"))
+    lattice = ensemble_rows(os.path.join(ROOT, "bench", "results", "frontal_lattice", "accuracy_ensemble.csv"))
+    if not rows and not lattice:
+        return None
+    lines.append("## The UCS against the mesh (granite, 40 × 20 mm, over grain seeds)\n")
+    lines.append("From `build/bench/bench_ensemble` (bench/results/accuracy_ensemble.csv; cases/paper/ucs.toml on a "
+                 "40 × 20 mm specimen; mean ± sample standard deviation over the seeds; docs/performance.md has the "
+                 "rest):\n")
+    lines.append("| mesh | mesh size (mm) | platen velocity (m/s) | seeds | UCS (MPa) |")
     lines.append("|---|---|---|---|---|")
-    for r in rows:
-        lines.append(f"| {r['overrides'] or '(defaults)'} | {r['cells']} | {float(r['peak_stress_MPa']):.1f} | "
-                     f"{float(r['youngs_modulus_GPa']):.2f} | {float(r['wall_time_s']):.0f} |")
+    for tag, rs in (("Delaunay (default)", rows), ("frontal lattice (old)", lattice)):
+        for r in rs:
+            lines.append(f"| {tag} | {r['mesh_mm']} | {r['velocity_m_s']} | {r['n']} | "
+                         f"{float(r['mean']):.1f} ± {float(r['std']):.1f} |")
     lines.append("")
+    at = {r["mesh_mm"]: float(r["mean"]) for r in rows if abs(float(r["velocity_m_s"]) - 0.2) < 1e-12}
+    return at
 
 
 def main():
@@ -219,15 +259,21 @@ def main():
     lab_tests(root, lines)
     confined(root, lines)
     trends(root, lines)
-    mesh_dependence(lines)
+    at = mesh_dependence(lines) or {}
+    res = ""
+    if "1" in at and "0.25" in at:
+        res = (f" On the 40 × 20 mm specimen the mean UCS at 0.2 m/s is {at['1']:.0f} MPa at 1 mm and {at['0.25']:.0f} "
+               f"MPa at the paper's 0.25 mm ({100 * (at['1'] / at['0.25'] - 1):+.0f} %), rising with every halving of "
+               "the mesh: the interface cells (every cell a grain boundary cuts) are the weak phase, and their share "
+               "of the specimen goes with the mesh size over the grain size.")
     lines += [
         "## Where ours differs, and what we think causes it", "",
-        "- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s. The table before this "
-        "section shows that the granite UCS is far from converged at 1 mm: the quick figures are not the model's "
-        "answer at the paper's 0.25 mm, and the comparison of strengths should be read with that in mind.",
-        "- **Strength in compression.** At the quick mesh our UCS is about a quarter of the paper's while σ_t is "
-        "close to it, so UCS/σ_t is near 4 instead of 18; at 0.25 mm on the 40 × 20 mm specimen the UCS rises to "
-        "about 130 MPa, two thirds of the paper's 189, so much of the gap is resolution. In compression the ruptured angles (intra-granular shear, by ε_θ) "
+        "- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s." + res + " The quick "
+        "figures are not the model's answer at the paper's 0.25 mm; compare strengths with that in mind.",
+        "- **Mesh.** Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose orientation alone moved the "
+        "UCS by a factor of two between mesh sizes (the table above); they are to be rerun on the Delaunay mesh.",
+        "- **Strength in compression.** Our UCS is well below the paper's 189 MPa while σ_t is close to it, so "
+        "UCS/σ_t is near 5 instead of 18, and part of the gap is resolution. In compression the ruptured angles (intra-granular shear, by ε_θ) "
         "outnumber every other crack class several times over, from well before the peak: the angle criterion "
         "|θ − θ0| > ε_θ, with the paper's ε_θ of the same size as ε_r, softens and fails the cells long before "
         "the bonds do. The confined series rises with σ3 about 2.7 MPa per MPa, which gives the low σc and m_i of "

@@ -79,7 +79,8 @@ def machine_section(results):
                  "load-independent measure of the work done.")
     lines.append("")
     rows = []
-    for name in ["accuracy_ucs", "accuracy_tension", "accuracy_sfut", "stability", "kernels", "skips"]:
+    for name in ["accuracy_ensemble", "accuracy_ucs", "accuracy_tension", "accuracy_sfut", "stability", "kernels",
+                 "skips"]:
         m = read_json(os.path.join(results, f"{name}_meta.json"))
         if m:
             rows.append([f"`{m.get('command', '')}`", m.get("date", ""), m.get("threads", ""),
@@ -87,20 +88,28 @@ def machine_section(results):
         else:
             rows.append([f"bench_{name}", "not run", "", "", ""])
     lines.append(table(["bench (as run)", "date", "threads", "load at start", "load at end"], rows))
-    lines += ["", "To regenerate everything (several hours on this machine, most of it the 0.25 mm UCS runs; "
-              "bench_accuracy keeps every run in bench/results/accuracy_runs.tsv, keyed by a digest of the resolved "
-              "case, and reuses it: delete that file after changing the code, or an interrupted sweep resumes):",
+    lines += ["", "To regenerate everything (hours on this machine, most of it the 0.25 mm UCS runs; "
+              "bench_accuracy and bench_ensemble keep every run in bench/results/accuracy_runs.tsv, keyed by a digest "
+              "of the resolved case, and reuse it: delete that file after changing the code, or an interrupted sweep "
+              "resumes):",
               "", "```sh",
               "cd /work/main   # the checkout",
               "cmake -S . -B build-perf -G Ninja -DCMAKE_BUILD_TYPE=Release -DKokkos_ROOT=$PWD/.deps/kokkos",
               "cmake --build build-perf",
               "export OMP_PROC_BIND=spread OMP_PLACES=threads",
-              "OMP_NUM_THREADS=1 build-perf/bench/bench_accuracy --tests ucs        # bench/results/accuracy_{UCS,E}.csv",
-              "OMP_NUM_THREADS=1 build-perf/bench/bench_accuracy --tests tension    # accuracy_sigma_t.csv",
-              "OMP_NUM_THREADS=1 build-perf/bench/bench_accuracy --tests sfut --knobs mesh,velocity,precision,damping,at_default_mesh",
+              "# the ensemble over seeds (accuracy_ensemble.csv), two processes on the two cores (K = 0 and 1):",
+              "B=build-perf/bench/bench_ensemble; export OMP_NUM_THREADS=1",
+              "$B --tests ucs --meshes 0.25 --velocities 0.2,0.1 --seeds 1,2,3 --shard K/2",
+              "$B --tests ucs,tension --meshes 2,1,0.5 --velocities 0.2,0.1,0.05 --shard K/2",
+              "$B --tests tension --meshes 0.25 --velocities 0.2,0.1,0.05 --shard K/2",
+              "$B --tables-only --meshes 2,1,0.5,0.25 --velocities 0.2,0.1,0.05",
+              "# one knob at a time, seed 1 (accuracy_{UCS,E,sigma_t,sfut_peak,sfut_ejected_ke}.csv):",
+              "build-perf/bench/bench_accuracy --tests ucs --ref-mesh 0.5 --ref-velocity 0.025",
+              "build-perf/bench/bench_accuracy --tests tension --ref-mesh 0.5 --ref-velocity 0.025",
+              "build-perf/bench/bench_accuracy --tests sfut --knobs mesh,velocity,at_default_mesh --sfut-ref-mesh 0.5 --sfut-ref-velocity 0.05",
               "OMP_NUM_THREADS=1 build-perf/bench/bench_stability                   # stability.csv",
               "build-perf/bench/bench_kernels                                       # kernels.csv (1 and 2 threads)",
-              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 3   # skips.csv",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 5   # skips.csv",
               "/usr/bin/python3 scripts/perf_page.py                                       # docs/images/perf_*.png and this page",
               "```", ""]
     return lines
@@ -116,15 +125,33 @@ def short_stop(reason):
 
 
 def best_within(rows, limit):
+    """The row of least work (cell-steps: wall times were taken under different loads) within limit %."""
     ok = []
     for r in rows:
         try:
-            e, t = abs(float(r["error_pct"])), float(r["wall_time_s"])
+            e, w = abs(float(r["error_pct"])), float(r["cell_steps"])
         except ValueError:
             continue
         if math.isfinite(e) and e <= limit:
-            ok.append((t, r))
+            ok.append((w, r))
     return min(ok, key=lambda x: x[0])[1] if ok else None
+
+
+def scatter(rows):
+    """Spread from perturbations that should not matter: at the reference mesh, the largest
+    |q/q_default - 1| over the safety-factor and precision rows against the knob defaults."""
+    d = [r for r in rows if r["knob"] == "velocity_m_s" and r["default"] == "1"]
+    if not d:
+        return None
+    q0 = float(d[0]["quantity"])
+    out = []
+    for r in rows:
+        if r["knob"] in ("safety_factor", "precision") and r["default"] != "1":
+            try:
+                out.append((abs(float(r["quantity"]) / q0 - 1) * 100, describe(r)))
+            except (ValueError, ZeroDivisionError):
+                pass
+    return max(out) if out else None
 
 
 def describe(r):
@@ -157,6 +184,216 @@ def ci_claim(q, at_def):
             f"{limit:g} % against the same case at {slow:g} m/s{measured}")
 
 
+def sfut_notes(q, rows, meta):
+    """What the SFUT rows can and cannot say: runs that failed at the release, runs with nothing ejected."""
+    notes = []
+    ucs = None
+    for tok in meta.get("overrides", "").split():
+        if tok.startswith("sfut.reference_ucs_MPa="):
+            ucs = float(tok.split("=")[1])
+    if q == "sfut_peak" and ucs:
+        release = 0.8 * ucs
+        def mesh_of(r):
+            if "@" in r["knob"]:
+                return r["knob"].split("@")[1].replace("mm", "")
+            if r["knob"] == "mesh_mm":
+                return r["value"]
+            return fnum(meta.get("reference_mesh_mm"))
+        at = [r for r in rows if abs(float(r["quantity"]) / release - 1) < 0.005]
+        if at:
+            meshes = sorted({mesh_of(r) for r in at}, key=float)
+            notes.append(f"{len(at)} of {len(rows)} runs peak at the release stress itself ({release:g} MPa = 80 % of "
+                         f"the given reference UCS {ucs:g} MPa): they fail at the release, and their peak says nothing "
+                         f"about the knob (the runs at mesh {', '.join(meshes)} mm)")
+    if q == "sfut_ejected_ke":
+        zero = [r for r in rows if float(r["quantity"]) == 0.0]
+        pos = [float(r["quantity"]) for r in rows if float(r["quantity"]) > 0]
+        if zero:
+            notes.append(f"{len(zero)} of {len(rows)} runs eject nothing (no fragment faster than the ejection speed)")
+        if len(pos) > 1:
+            notes.append(f"where something is ejected, the kinetic energy ranges from {min(pos):.3g} to {max(pos):.3g} J/m "
+                         f"(a factor {max(pos) / min(pos):.0f}) over the settings measured: "
+                         "a single run's ejected kinetic energy is not a usable figure at any setting measured here; "
+                         "it needs many seeds")
+    return notes
+
+
+def test_claims():
+    """The bounds tests/test_defaults_accuracy.cpp holds the defaults to (%), by quantity."""
+    path = os.path.join(ROOT, "tests", "test_defaults_accuracy.cpp")
+    out = {}
+    if os.path.exists(path):
+        for line in open(path):
+            for q, name in (("UCS", "kClaimedUcsErrorPct"), ("E", "kClaimedModulusErrorPct")):
+                if line.strip().startswith("constexpr double " + name + " ="):
+                    try:
+                        out[q] = float(line.split("=")[1].split(";")[0])
+                    except ValueError:
+                        pass
+    return out
+
+
+def paired_loading_errors(rs, mesh, fast, slow):
+    """Per seed, the error of the run at `fast` m/s against the same seed at `slow` m/s (%), at one
+    mesh; the per-seed values of the ensemble table are in seed order."""
+    def vals(v):
+        g = [r for r in rs if r["mesh_mm"] == mesh and abs(float(r["velocity_m_s"]) - v) < 1e-12]
+        return [float(x) for x in g[0]["values"].split(";")] if g and g[0]["values"] else []
+    a, b = vals(fast), vals(slow)
+    if not a or len(a) != len(b):
+        return []
+    return [100 * (x / y - 1) for x, y in zip(a, b)]
+
+
+def lattice_runs_025(results):
+    """The frontal lattice's UCS at 0.25 mm, 0.2 m/s, per seed, from its runs file (seed 1 is the
+    case's own seed and has no grains.seed override)."""
+    path = os.path.join(results, "frontal_lattice", "accuracy_runs.tsv")
+    out = {}
+    if not os.path.exists(path):
+        return out
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f, delimiter="\t"):
+            if r["test"] != "ucs":
+                continue
+            o = r["overrides"].split()
+            if "mesh.size_mm=0.25" not in o:
+                continue
+            rest = [t for t in o if t != "mesh.size_mm=0.25"]
+            seed = "1"
+            if rest and rest[0] == "loading.platen_velocity_m_s=0.2" and len(rest) == 2 and rest[1].startswith("grains.seed="):
+                seed = rest[1].split("=")[1]
+            elif rest:
+                continue
+            out[seed] = float(r["peak_stress_MPa"])
+    return out
+
+
+def ensemble_section(results):
+    rows = read_csv(os.path.join(results, "accuracy_ensemble.csv"))
+    meta = read_json(os.path.join(results, "accuracy_ensemble_meta.json")) or {}
+    lattice = read_csv(os.path.join(results, "frontal_lattice", "accuracy_ensemble.csv"))
+    lines = ["## Mesh convergence over grain seeds", ""]
+    lines.append(
+        "One granite specimen's strength depends on where its grains fall as much as on the mesh: on the "
+        "40 × 20 mm UCS specimen, four grain seeds at one setting spread the UCS by 10–15 %. A single run per "
+        "setting (the one-knob tables below) cannot tell a mesh error from that spread, so `bench_ensemble` runs "
+        "the same case over several seeds (`grains.seed`) at each mesh size and platen velocity and compares the "
+        "ensemble means. The error of a mean is against the reference mean (finest mesh, slowest velocity measured "
+        "there); its ± is the standard error of the difference of the two means. Cost is in cell-steps (cells × "
+        "steps, the load-independent measure of work) and the mean wall time of a run on one thread at the load "
+        "given. The loading error goes with the strain rate v/H: the case files' 0.2 m/s on this 40 mm specimen is "
+        "5 /s, 2.5× the rate of cases/paper/ucs.toml on its own 100 mm (2 /s, nearest to the 0.1 m/s rows here), so "
+        "the rows marked 'case defaults' overstate the paper cases' loading error.")
+    lines.append("")
+    if meta:
+        lines.append(f"Runs: `{meta.get('command', 'bench_ensemble')}` and the calls listed in the commands above; "
+                     f"specimen overrides `{meta.get('overrides', '')}`; last table written {meta.get('date', '')}, "
+                     f"load average {meta.get('load_average_start', '')} → {meta.get('load_average_end', '')}.")
+        lines.append("")
+    # The lattice: why the default mesh is Delaunay.
+    lat = [r for r in lattice if r["quantity"] == "UCS"]
+    if lat:
+        lines.append("### The frontal-Delaunay lattice (the mesh before this page's runs)")
+        lines.append("")
+        l025 = lattice_runs_025(results)
+        extra = ""
+        if l025:
+            extra = (" At 0.25 mm and 0.2 m/s its single runs gave " + ", ".join(
+                f"{v:.1f} MPa (seed {k})" for k, v in sorted(l025.items())) + ".")
+        lines.append(
+            "gmsh's frontal-Delaunay algorithm (6), which the code used before, meshes a rectangle as a near-perfect "
+            "equilateral lattice, and the lattice's rows turn with the mesh size. On the 20 × 40 mm specimen its "
+            "bond-orientation order |⟨e^{6iθ}⟩| is 0.26, 0.82, 0.79 and 0.95 at 2, 1, 0.5 and 0.25 mm, with one bond "
+            "family vertical (along the load) at 1 and 0.25 mm and horizontal (across it) at 0.5 mm (measured with "
+            "host/mesh.hpp's orientation_order). Cracks follow cell edges, so the UCS followed the lattice, not the "
+            "mesh size:" + extra)
+        lines.append("")
+        lines.append(table(["mesh (mm)", "v (m/s)", "n seeds", "UCS mean (MPa)", "std (MPa)"],
+                           [[r["mesh_mm"], r["velocity_m_s"], r["n"], fnum(r["mean"], "{:.1f}"),
+                             fnum(r["std"], "{:.1f}")] for r in lat]))
+        lines.append("")
+        lines.append(
+            "A factor of two in strength from the lattice's orientation is larger than any other knob on this page. "
+            "The default is now gmsh's Delaunay algorithm (`mesh.algorithm = \"delaunay\"`; `\"frontal\"` keeps "
+            "the lattice): orientation order below 0.05 at every size (tests/test_mesh.cpp), angles above 30°, about "
+            "14 % more cells and an 18–23 % smaller stable step at the same size. `summary.json` gives the "
+            "`mesh_orientation_order` of each run. Every table below is on the Delaunay mesh; the lattice's tables "
+            "are kept in `bench/results/frontal_lattice/`.")
+        lines.append("")
+        SUMMARY.append(
+            "**Mesh artefact found and removed**: gmsh's frontal-Delaunay lattice (the old mesh) put the UCS at "
+            + ", ".join(f"{fnum(r['mean'], '{:.0f}')} MPa at {r['mesh_mm']} mm" for r in lat
+                        if r["velocity_m_s"] == lat[-1]["velocity_m_s"])
+            + f" (v {lat[-1]['velocity_m_s']} m/s, 4 seeds), following the lattice's orientation; the default mesh "
+            "is now Delaunay, without a preferred direction.")
+    if not rows:
+        return lines + ["`bench_ensemble` has not been run on the current mesh.", ""]
+    quantities = []
+    for r in rows:
+        k = (r["test"], r["quantity"], r["unit"])
+        if k not in quantities:
+            quantities.append(k)
+    for test, q, unit in quantities:
+        rs = [r for r in rows if r["test"] == test and r["quantity"] == q]
+        ref = [r for r in rs if r["is_reference"] == "1"]
+        name = dict((a, b) for a, b, _ in QUANTITIES).get(q, q)
+        lines.append(f"### {name} ({unit}), {test}, over seeds")
+        lines.append("")
+        if ref:
+            lines.append(f"Reference: mesh {ref[0]['mesh_mm']} mm, v {ref[0]['velocity_m_s']} m/s, mean "
+                         f"**{fnum(ref[0]['mean'], '{:.4g}')} {unit}** ± {fnum(ref[0]['sem'], '{:.2g}')} (standard error, "
+                         f"n {ref[0]['n']}).")
+            lines.append("")
+        trs = []
+        for r in rs:
+            tag = " (case defaults)" if r["is_default"] == "1" else (" (reference)" if r["is_reference"] == "1" else "")
+            trs.append([r["mesh_mm"] + tag, r["velocity_m_s"], r["n"], fnum(r["mean"], "{:.4g}"), fnum(r["std"], "{:.2g}"),
+                        fnum(r["error_pct"], "{:+.1f}") + " ± " + fnum(r["error_sem_pct"], "{:.1f}"),
+                        fnum(r["cell_steps_mean"], "{:.3g}"), fnum(r["wall_mean_s"], "{:.1f}"),
+                        fnum(r["load_max"], "{:.1f}"), r["values"].replace(";", ", ")])
+        lines.append(table(["mesh (mm)", "v (m/s)", "n", f"mean ({unit})", f"std ({unit})", "error of the mean (%)",
+                            "cell-steps per run", "wall per run (s)", "load (max)", f"per seed ({unit})"], trs))
+        lines.append("")
+        facts = []
+        cands = [r for r in rs if r["is_reference"] != "1" and r["error_pct"] not in ("", "nan")]
+        for limit in (5, 1):
+            ok = [r for r in cands if abs(float(r["error_pct"])) <= limit]
+            if ok:
+                b = min(ok, key=lambda r: float(r["cell_steps_mean"]))
+                facts.append(f"the least work with the mean within {limit} % of the reference: mesh {b['mesh_mm']} mm at "
+                             f"{b['velocity_m_s']} m/s ({fnum(b['error_pct'], '{:+.1f}')} ± "
+                             f"{fnum(b['error_sem_pct'], '{:.1f}')} %, {fnum(b['cell_steps_mean'], '{:.2g}')} cell-steps, "
+                             f"{fnum(b['wall_mean_s'], '{:.0f}')} s a run)")
+            else:
+                facts.append(f"no setting measured has its mean within {limit} % of the reference")
+        d = [r for r in rs if r["is_default"] == "1"]
+        if d:
+            facts.append(f"the case defaults (mesh {d[0]['mesh_mm']} mm, {d[0]['velocity_m_s']} m/s): "
+                         f"{fnum(d[0]['error_pct'], '{:+.1f}')} ± {fnum(d[0]['error_sem_pct'], '{:.1f}')} %; one run's "
+                         f"spread over seeds there is {fnum(100 * float(d[0]['std']) / float(d[0]['mean']), '{:.1f}')} % "
+                         "(std / mean)")
+        claims = test_claims()
+        if d and q in claims:
+            pe = paired_loading_errors(rs, d[0]["mesh_mm"], float(d[0]["velocity_m_s"]),
+                                       min(float(r["velocity_m_s"]) for r in rs if r["mesh_mm"] == d[0]["mesh_mm"]))
+            if pe:
+                worst = max(abs(x) for x in pe)
+                facts.append(f"loading error of one run at the case defaults (the same seed 4x slower, at the default "
+                             f"mesh): " + ", ".join(f"{x:+.1f}" for x in pe) + f" % over the seeds, at most "
+                             f"{worst:.1f} %; `tests/test_defaults_accuracy.cpp` holds seed 1 at the case's own strain "
+                             f"rate to {claims[q]:g} %" + (" (**below the measured worst: the claim is too tight**)"
+                                                           if claims[q] < worst else ""))
+        lines += ["- " + f for f in facts] + [""]
+        if d and ref:
+            SUMMARY.append(f"**{name}** ({test}, mean over seeds): the case defaults (mesh {d[0]['mesh_mm']} mm, "
+                           f"{d[0]['velocity_m_s']} m/s) are {fnum(d[0]['error_pct'], '{:+.1f}')} ± "
+                           f"{fnum(d[0]['error_sem_pct'], '{:.1f}')} % off the reference (mesh {ref[0]['mesh_mm']} mm, "
+                           f"{ref[0]['velocity_m_s']} m/s); " + "; ".join(facts[:2]) + ".")
+    lines += ["![Mesh convergence over grain seeds](images/perf_ensemble.png)", ""]
+    return lines
+
+
 def accuracy_section(results):
     studies = {}
     for test in ["ucs", "tension", "sfut"]:
@@ -173,7 +410,10 @@ def accuracy_section(results):
         "Each quantity's error is against a reference run (the finest mesh and slowest loading); a second set "
         "of rows varies the same knobs at the case's default mesh (1 mm) against the slowest loading at that "
         "mesh, which separates the loading and time-step errors from the mesh's. Wall time is the whole run "
-        "(meshing, grains, model, time loop) on the thread count in the table above.")
+        "(meshing, grains, model, time loop) on the thread count in the table above. These are single runs of "
+        "the case's grain seed (1): differences below the seed spread of the ensemble above are not resolved, and "
+        "the mesh's own error is the ensemble's to say. The reference here is 0.5 mm (0.25 mm for the UCS is in "
+        "the ensemble).")
     lines.append("")
     srows = []
     for test, s in studies.items():
@@ -211,27 +451,42 @@ def accuracy_section(results):
             d = defaults[0]
             facts.append(f"the case defaults (mesh {d['value']} mm, every other knob at its default) are "
                          f"{fnum(d['error_pct'], '{:+.1f}')} % off the reference, in {fnum(d['wall_time_s'], '{:.1f}')} s")
+        meshes = [r for r in vs_ref if r["knob"] == "mesh_mm"]
+        if meshes:
+            facts.append("the mesh alone (every other knob at its default): " + ", ".join(
+                f"{r['value']} mm {fnum(r['error_pct'], '{:+.1f}')} %" for r in meshes))
+
+        def cost(b):
+            return (f"{describe(b)} ({fnum(b['error_pct'], '{:+.2f}')} %, {fnum(b['cell_steps'], '{:.2g}')} "
+                    f"cell-steps, {fnum(b['wall_time_s'], '{:.1f}')} s)")
         for limit in (5, 1):
             b = best_within(vs_ref, limit)
-            facts.append(f"the quickest setting within {limit} % of the reference is "
-                         + (f"{describe(b)} ({fnum(b['error_pct'], '{:+.2f}')} %, {fnum(b['wall_time_s'], '{:.1f}')} s)"
-                            if b else "none of those measured"))
+            facts.append(f"the least work within {limit} % of the reference: " + (cost(b) if b else
+                                                                                  "none of those measured"))
         for limit in (5, 1):
             b = best_within(at_def, limit)
             if at_def:
-                facts.append(f"at the default mesh, the quickest setting within {limit} % of its slowest loading is "
-                             + (f"{describe(b)} ({fnum(b['error_pct'], '{:+.2f}')} %, "
-                                f"{fnum(b['wall_time_s'], '{:.1f}')} s)" if b else "none of those measured"))
+                facts.append(f"at the default mesh, the least work within {limit} % of its slowest loading: "
+                             + (cost(b) if b else "none of those measured"))
+        if q.startswith("sfut"):
+            facts += sfut_notes(q, rows, studies.get("sfut", {}))
+        sc = scatter(rows)
+        if sc:
+            facts.append(f"scatter: runs that differ from the defaults at the reference mesh only by a perturbation "
+                         f"that should not matter (another safety factor, float) move {name} by up to {sc[0]:.1f} % "
+                         f"({sc[1]}): fracture is chaotic, and a single run resolves no difference below that")
         claim = ci_claim(q, at_def)
         if claim:
             facts.append(claim)
         if defaults and ref:
             b5, b1 = best_within(vs_ref, 5), best_within(vs_ref, 1)
+            sc = scatter(rows)
             SUMMARY.append(
                 f"**{name}**: the case defaults are {fnum(defaults[0]['error_pct'], '{:+.1f}')} % off the reference "
                 f"({fnum(defaults[0]['wall_time_s'], '{:.1f}')} s against {fnum(ref[0]['wall_time_s'], '{:.0f}')} s); "
-                "quickest within 5 %: " + (f"{describe(b5)} ({fnum(b5['wall_time_s'], '{:.0f}')} s)" if b5 else "none")
-                + "; within 1 %: " + (f"{describe(b1)} ({fnum(b1['wall_time_s'], '{:.0f}')} s)" if b1 else "none") + ".")
+                "least work within 5 %: " + (f"{describe(b5)} ({fnum(b5['wall_time_s'], '{:.0f}')} s)" if b5 else "none")
+                + "; within 1 %: " + (f"{describe(b1)} ({fnum(b1['wall_time_s'], '{:.0f}')} s)" if b1 else "none")
+                + (f"; scatter from perturbations up to {sc[0]:.1f} %" if sc else "") + ".")
         lines += ["- " + f for f in facts]
         lines.append("")
         trs = []
@@ -277,6 +532,15 @@ def stability_section(results):
         for a, x in v.items():
             if a != "0" and "0" in v:
                 pairs.append((v["0"] / x, float(a)))
+    und = []
+    for base, v in by_case.items():
+        if "0" in v:
+            for r in rows:
+                if r["case"] == f"{base}, damping 0" and "omega_Gershgorin/omega_max = " in r["note"]:
+                    und.append(100 * (v["0"] / float(r["note"].split("= ")[1]) - 1))
+    if und:
+        lines.append(f"- The undamped limits lie {min(und):+.0f} to {max(und):+.0f} % from ω_Gershgorin/ω_max of the "
+                     "free body: the runs hold their platen nodes, ω_max is taken without them.")
     fails = [r for r in rows if r["verdict"] != "ok"]
     SUMMARY.append(f"**Stability**: {len(rows) - len(fails)} of {len(rows)} checks as expected"
                    + (" (not: " + "; ".join(r["case"] for r in fails) + ")" if fails else "") + ".")
@@ -318,6 +582,12 @@ def kernels_section(results):
         "free node: its id, CSR pointer, per slot (~6) the slot id and 2 forces, mass, x, y, vx, vy and the "
         "damping account read and written (~220 B); ~38 flops.")
     lines.append("")
+    if any(r["cells"] == "332640" for r in rows):
+        lines.append("These kernel figures were measured on gmsh's frontal-Delaunay lattice (332,640 triangles at "
+                     "0.25 mm), before the Delaunay mesh became the default (about 380,000 triangles at the same "
+                     "size, 14 % more cells). A kernel's cost per cell does not depend on the mesh's orientation; the "
+                     "cost of a run per simulated time does (more cells, and an 18–23 % smaller stable step).")
+        lines.append("")
     trs = []
     for r in rows:
         trs.append([r["threads"], fnum(r["mesh_mm"]), fnum(r["cells"], "{:.0f}"), r["kernel"],
@@ -332,9 +602,9 @@ def kernels_section(results):
         seen.setdefault(r["threads"], r)
     for thr, r in sorted(seen.items()):
         lines.append(f"- {thr} thread(s): triad bandwidth **{fnum(r['triad_GB_per_s'], '{:.1f}')} GB/s**; FMA "
-                     f"throughput {fnum(r['fma_scalar_GFLOP_per_s'], '{:.2f}')} GFLOP/s with one dependent chain per "
-                     f"work item, {fnum(r['fma_vector_GFLOP_per_s'], '{:.2f}')} GFLOP/s with 64 independent chains "
-                     "(vectorized as the compiler can: the peak, near enough); "
+                     f"throughput {fnum(r['fma_1chain_GFLOP_per_s'], '{:.2f}')} GFLOP/s with one dependent chain per "
+                     f"work item, {fnum(r['fma_64chains_GFLOP_per_s'], '{:.2f}')} GFLOP/s with 64 independent chains "
+                     "(compiled to scalar FMAs, as the cell kernel is: the scalar peak); "
                      f"load at start {r['load_start']}, at end {r['load_end']}.")
     # flatness of cost per cell over the sizes
     for thr in sorted({r["threads"] for r in rows}):
@@ -357,13 +627,16 @@ def kernels_section(results):
                 continue
             r = rr[0]
             pct, gfl = float(r["pct_of_triad"]), float(r["GFLOP_per_s"])
-            f1, f8 = float(r["fma_scalar_GFLOP_per_s"]), float(r["fma_vector_GFLOP_per_s"])
+            f1, f8 = float(r["fma_1chain_GFLOP_per_s"]), float(r["fma_64chains_GFLOP_per_s"])
+            why = {"cell kernel": "its scalar arithmetic (3 square roots, 3 divisions and a rotation polynomial "
+                                  "per triangle; in this build kernels/solver.cpp compiles to scalar arithmetic, no ymm/zmm FMA, "
+                                  "mul, add, sqrt or div in its object file)",
+                   "node update": "the latency of its indirect gather (about 6 force slots per node through the "
+                                  "CSR), not bandwidth"}[k]
             where = ("near the bandwidth bound: memory-bound" if pct > 60 else
-                     "well below the bandwidth bound: bound by its arithmetic and latencies, not by memory"
-                     if pct < 35 else "between the two bounds")
+                     f"well below the bandwidth bound: limited by {why}" if pct < 35 else "between the two bounds")
             lines.append(f"- Where it stands, {k}, {thr} thread(s), {big:.0f} cells: {pct:.0f} % of the triad "
-                         f"bandwidth and {gfl:.2f} GFLOP/s ({100 * gfl / f1:.0f} % of one FMA chain per item, "
-                         f"{100 * gfl / f8:.0f} % of the 64-chain peak): {where}.")
+                         f"bandwidth and {gfl:.2f} GFLOP/s, {100 * gfl / f8:.0f} % of the scalar FMA peak: {where}.")
     lines += ["", "![cost per cell of each kernel](images/perf_kernels.png)", ""]
     return lines
 
@@ -385,6 +658,23 @@ def skips_section(results):
         lines.append(table(["scene", "skipped", "cells", "steps", "on (s)", "off (s)", "gain", "identical", "note"],
                            trs))
         lines.append("")
+        same = {}
+        for r in rows:
+            if r["skipped"].startswith("contact criterion") or r["skipped"].startswith("crack faces"):
+                same.setdefault(r["scene"], []).append(float(r["on_s"]))
+        spread = [100 * (max(v) / min(v) - 1) for v in same.values() if len(v) > 1]
+        if spread:
+            floor = max(spread)
+            lines.append(f"Noise floor: the contact and crack-face rows of one scene run the same case with every "
+                         f"skip on; their best times differ by up to {floor:.1f} %, so gains within that are "
+                         "not resolved.")
+            small = [r for r in rows if abs(float(r["gain"]) - 1) * 100 <= floor]
+            if small:
+                lines.append("Within the noise floor: " + "; ".join(f"{r['skipped']} ({r['scene']})" for r in small)
+                             + ". What these skips leave out is a test per cell or per bond on a mask word that is "
+                             "zero in those scenes (no interface bit in a grain cell, no rupture bit before the "
+                             "first rupture), or a per-node mask branch: exact, and too cheap to measure here.")
+            lines.append("")
         SUMMARY.append("**Skips** (gain, identical bits): " + "; ".join(
             f"{r['skipped']} in {r['scene']}: {fnum(r['gain'], '{:.2f}')}×, {r['identical']}" for r in rows) + ".")
         lines.append(f"Load average {rows[0]['load_start']} at the start, {rows[0]['load_end']} at the end; "
@@ -433,7 +723,8 @@ def main():
     lines = ["# Performance: run time against error, stability, kernels, skips", "",
              "Written by `scripts/perf_page.py` from the benches' outputs in `bench/results/` (do not edit by hand: "
              "rerun the benches and the script). Tracker issue 6: fast and accurate, measured.", ""]
-    body = machine_section(a.results) + accuracy_section(a.results) + stability_section(a.results)
+    body = machine_section(a.results) + ensemble_section(a.results) + accuracy_section(a.results)
+    body += stability_section(a.results)
     body += kernels_section(a.results) + skips_section(a.results) + gpu_section()
     lines += ["## Summary", ""] + ["- " + x for x in SUMMARY]
     lines += ["- **GPU**: not run (no GPU in this session); the commands are at the end.", ""]

@@ -2,7 +2,8 @@
 """Plots of the performance page from bench/results/: for each quantity of bench_accuracy a
 Pareto plot of run time against error (left: every knob against the reference run, finest mesh
 and slowest loading; right: the knobs at the case's default mesh against the slowest loading at
-that mesh), case defaults marked; and the cost per cell of each kernel against the cell count
+that mesh), case defaults marked; the ensemble means over grain seeds against the mesh
+(bench_ensemble); and the cost per cell of each kernel against the cell count
 (bench_kernels). Writes docs/images/perf_*.png.
 
     /usr/bin/python3 scripts/perf_plots.py [--results bench/results] [--images docs/images]
@@ -89,7 +90,8 @@ def accuracy_plot(path, quantity, out):
             ax.axhline(lvl, color="gray", lw=0.6)
             ax.text(0.01, lvl, f"{lvl} %", fontsize=7, va="bottom", color="gray", transform=ax.get_yaxis_transform())
         if not pts:
-            ax.text(0.5, 0.5, "not measured", ha="center", transform=ax.transAxes, color="gray")
+            ax.text(0.5, 0.5, "no finite errors to draw\n(not measured, or a reference of 0)", ha="center",
+                    transform=ax.transAxes, color="gray")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("wall time (s)")
@@ -100,6 +102,49 @@ def accuracy_plot(path, quantity, out):
     axes[0].set_ylabel(f"|error| of {quantity} (%; {quantity} in {unit})")
     fig.suptitle(f"{LABELS.get(quantity, quantity)}: run time against error "
                  "(larger marker, black edge: the knob's default value)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def ensemble_plot(path, lattice_path, out):
+    """Mean ± sample std over grain seeds against the mesh size, a line per platen velocity, one
+    panel per quantity; the frontal-Delaunay lattice's means (bench/results/frontal_lattice/) in
+    gray, where they were measured."""
+    rows = read_csv(path)
+    lattice = read_csv(lattice_path) if os.path.exists(lattice_path) else []
+    panels = []
+    for r in rows:
+        k = (r["test"], r["quantity"], r["unit"])
+        if k not in panels:
+            panels.append(k)
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 4.4), squeeze=False)
+    for ax, (test, q, unit) in zip(axes[0], panels):
+        for src, style, tag in ((lattice, ":", "frontal lattice, "), (rows, "-", "")):
+            rs = [r for r in src if r["test"] == test and r["quantity"] == q]
+            vels = sorted({float(r["velocity_m_s"]) for r in rs}, reverse=True)
+            for v, color in zip(vels, ["tab:red", "tab:orange", "tab:blue", "tab:green"]):
+                vr = sorted([r for r in rs if float(r["velocity_m_s"]) == v], key=lambda r: -float(r["mesh_mm"]))
+                x = [float(r["mesh_mm"]) for r in vr]
+                y = [float(r["mean"]) for r in vr]
+                e = [float(r["std"]) if r["std"] not in ("", "nan") else 0.0 for r in vr]
+                e = [0.0 if not math.isfinite(t) else t for t in e]
+                ax.errorbar(x, y, yerr=e, fmt=style + "o", color="gray" if tag else color, capsize=3, ms=4,
+                            alpha=0.7 if tag else 1.0,
+                            label=f"{tag}v {v:g} m/s (n {'/'.join(sorted({r['n'] for r in vr}))})")
+        ax.set_xscale("log")
+        ticks = sorted({float(r["mesh_mm"]) for r in rows + lattice})
+        ax.set_xticks(ticks)
+        ax.set_xticklabels([f"{t:g}" for t in ticks])
+        ax.minorticks_off()
+        ax.invert_xaxis()
+        ax.set_xlabel("mesh size (mm), finer to the right")
+        ax.set_ylabel(f"{q} ({unit}): mean ± std over seeds")
+        ax.set_title(f"{test}: {LABELS.get(q, q)}", fontsize=9)
+        ax.grid(True, which="both", lw=0.3, alpha=0.5)
+        ax.legend(fontsize=7)
+    fig.suptitle("Mesh convergence over grain seeds, 40 x 20 mm granite (Delaunay mesh; gray: frontal lattice)",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -138,8 +183,15 @@ def main():
     made = []
     for path in sorted(glob.glob(os.path.join(a.results, "accuracy_*.csv"))):
         q = os.path.basename(path)[len("accuracy_"):-len(".csv")]
+        if q == "ensemble":
+            continue
         out = os.path.join(a.images, f"perf_pareto_{q}.png")
         accuracy_plot(path, q, out)
+        made.append(out)
+    ep = os.path.join(a.results, "accuracy_ensemble.csv")
+    if os.path.exists(ep):
+        out = os.path.join(a.images, "perf_ensemble.png")
+        ensemble_plot(ep, os.path.join(a.results, "frontal_lattice", "accuracy_ensemble.csv"), out)
         made.append(out)
     kp = os.path.join(a.results, "kernels.csv")
     if os.path.exists(kp):

@@ -28,7 +28,7 @@ for sig in INT TERM; do
   want=$([ $sig = INT ] && echo 130 || echo 143)
   "$exe" run "$case_file" "${small[@]}" --out "s$sig" >"s$sig.txt" 2>&1 &
   pid=$!
-  wait_rows "s$sig" 40 || bad "SIG$sig: the run wrote no rows"
+  wait_rows "s$sig" 15 || bad "SIG$sig: the run wrote no rows"
   kill -$sig $pid
   wait $pid
   rc=$?

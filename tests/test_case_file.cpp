@@ -22,7 +22,7 @@ TEST(CaseFileBad, UnknownSection) {
 }
 TEST(CaseFileBad, UnknownKey) {
   expect_one("[mesh]\nelemnt = \"quad\"\n",
-             {kFile + ": mesh.elemnt: unknown key; allowed in [mesh]: size_mm, element, file, "
+             {kFile + ": mesh.elemnt: unknown key; allowed in [mesh]: size_mm, element, algorithm, file, "
                       "file_unit_m"});
 }
 TEST(CaseFileBad, SectionNotATable) {
@@ -138,6 +138,8 @@ TEST(CaseFileBad, TestKind) {
 TEST(CaseFileBad, Element) {
   expect_one("[mesh]\nelement = \"hexagon\"\n",
              {kFile + ": mesh.element = \"hexagon\": must be one of \"triangle\", \"quad\""});
+  expect_one("[mesh]\nalgorithm = \"advancing\"\n",
+             {kFile + ": mesh.algorithm = \"advancing\": must be one of \"delaunay\", \"frontal\""});
 }
 TEST(CaseFileBad, Platens) {
   expect_one("[loading]\nplatens = \"sticky\"\n",
@@ -245,7 +247,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 50u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 51u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_FALSE(t.contains("grains"));
   EXPECT_FALSE(t.contains("minerals"));
   EXPECT_EQ(t["grain_boundary"]["mu"].value<std::string>(), "mean");

@@ -12,7 +12,7 @@ using namespace gbdvib::testing;
 namespace {
 
 struct Drift {
-  double secular;      // |mean E over the last tenth − mean E over the first tenth| / E(0)
+  double secular;      // |mean E over the second half − mean E over the first half| / E(0)
   double fluctuation;  // max |E(t) − E(0)| / E(0)
 };
 
@@ -39,8 +39,11 @@ Drift energy_drift(double mu, CellShape shape, long steps, double amp = 1e-4) {
       e->advance(1.0);
     }
   }
+  // Halves, not tenths: the bounded part of leapfrog's energy error beats slowly (λ < 0 has
+  // soft modes), and means over a tenth of the run see the beat as a drift (biotite on a
+  // Delaunay mesh: 1.6e-5, 3.1e-6, 1.1e-5, 1.3e-5 over 1, 2, 4, 8 × 10⁴ steps: no growth).
   const double e0 = energy.front();
-  const std::size_t k = energy.size() / 10;
+  const std::size_t k = energy.size() / 2;
   double first = 0, last = 0, fl = 0;
   for (std::size_t i = 0; i < k; ++i) {
     first += energy[i] / k;
@@ -62,7 +65,20 @@ void expect_conserved(double mu, CellShape shape) {
 }
 
 TEST(Dynamics, UndampedEnergyDriftTriangles) { expect_conserved(0.2, CellShape::triangle); }
-TEST(Dynamics, UndampedEnergyDriftBiotiteNegativeLambda) { expect_conserved(0.3, CellShape::triangle); }
+// λ < 0 (μ 0.3): the bounded error beats slowly, so a 10⁴-step window reads it as a "drift" of
+// ~1.4e-5 that does not grow: 1.6e-5, 3.1e-6, 1.1e-5, 1.3e-5 over 1, 2, 4 and 8 × 10⁴ steps on
+// this Delaunay mesh. What a non-conservative force would do is grow: a linear drift makes the
+// largest error over 4 × 10⁴ steps 4 × that over 10⁴; a bounded one leaves it about the same.
+TEST(Dynamics, UndampedEnergyDriftBiotiteNegativeLambda) {
+  const Drift d1 = energy_drift(0.3, CellShape::triangle, 10000);
+  const Drift d4 = energy_drift(0.3, CellShape::triangle, 40000);
+  std::printf("mu 0.30: over 1e4 steps drift %.3g, fluctuation %.3g; over 4e4 steps drift %.3g, fluctuation %.3g\n",
+              d1.secular, d1.fluctuation, d4.secular, d4.fluctuation);
+  EXPECT_LT(d1.secular, 2e-5);
+  EXPECT_LT(d4.secular, 2e-5);
+  EXPECT_LT(d1.fluctuation, 1e-4);
+  EXPECT_LT(d4.fluctuation, 1.5 * d1.fluctuation) << "the energy error grows with the run: a drift";
+}
 TEST(Dynamics, UndampedEnergyDriftQuads) { expect_conserved(0.15, CellShape::quad); }
 
 TEST(Dynamics, GershgorinBoundsTheTrueOmegaMax) {

@@ -1,6 +1,10 @@
 // The paper's granite (cases/granite.toml) in direct tension and uniaxial compression on a
-// small specimen at the quick mesh: both run to failure and show all four crack classes, and
-// in tension the inter-granular cracks come first and dominate (the paper, section 3.2).
+// small specimen at the quick mesh: both run to failure with intra- and inter-granular cracks
+// ("intra-granular and inter-granular cracks both have been observed", section 3.2), in
+// tension the inter-granular cracks come first and dominate, and compression shows all four
+// classes. (On an isotropic mesh a tension specimen's intra-granular cracks are angle
+// ruptures: no grain bond reaches ε_r before the interfaces have opened the main crack. The
+// frontal lattice, with bonds along the load, made a few intra-granular tensile ones.)
 #include <gtest/gtest.h>
 
 #include "host/case_file.hpp"
@@ -10,19 +14,18 @@ using namespace gbdvib;
 
 namespace {
 
-// Intra-granular tensile cracks are rare in tension (a few per thousand cracks): the tension
-// specimen is 50 × 25 mm so that some occur; compression breaks enough on 30 × 15 mm.
+// The tension specimen is 50 × 25 mm, the compression one 30 × 15 mm.
 RunResult run_small(const char* file, const char* height, const char* thickness) {
   const CaseSpec cs = load_case(std::string(GBDVIB_SOURCE_DIR) + "/cases/" + file,
                                 {height, thickness, "output.progress=false"});
   return run_case(cs, RunOptions{});
 }
 
-void expect_all_classes(const RunResult& r) {
+void expect_classes(const RunResult& r, bool all_four) {
   ASSERT_FALSE(r.blew_up) << r.diagnosis;
   EXPECT_EQ(r.stop_reason, "stress fell below stop.post_peak_fraction of the peak");
   const SeriesRow& end = r.series.back();
-  EXPECT_GT(end.intra_tensile, 0);
+  if (all_four) EXPECT_GT(end.intra_tensile, 0);
   EXPECT_GT(end.intra_shear, 0);
   EXPECT_GT(end.inter_tensile, 0);
   EXPECT_GT(end.inter_shear, 0);
@@ -38,7 +41,7 @@ void expect_all_classes(const RunResult& r) {
 
 TEST(Granite, DirectTensionInterGranularFirstAndDominant) {
   const RunResult r = run_small("tension_granite.toml", "geometry.height_mm=50", "geometry.thickness_mm=25");
-  expect_all_classes(r);
+  expect_classes(r, false);
   for (const SeriesRow& row : r.series) {
     const long long inter = row.inter_tensile + row.inter_shear, intra = row.intra_tensile + row.intra_shear;
     if (inter + intra == 0) continue;
@@ -52,7 +55,7 @@ TEST(Granite, DirectTensionInterGranularFirstAndDominant) {
 
 TEST(Granite, UniaxialCompressionToFailure) {
   const RunResult r = run_small("ucs_granite.toml", "geometry.height_mm=30", "geometry.thickness_mm=15");
-  expect_all_classes(r);
+  expect_classes(r, true);
   // compression breaks more than tension, with more intra-granular cracks (the paper, 3.3)
   const SeriesRow& end = r.series.back();
   EXPECT_GT(end.intra_tensile + end.intra_shear, end.inter_tensile + end.inter_shear);

@@ -311,6 +311,48 @@ TEST(MeshRectangle, RejectsBadArguments) {
                std::runtime_error);  // 2e12 cells
 }
 
+// The default (Delaunay) triangle mesh has no preferred bond direction at any size, while
+// gmsh's frontal-Delaunay lattice does, with rows that turn with the size: the specimen of
+// bench_accuracy (20 × 40 mm) at 1 and 0.5 mm, whose lattices run at 30° and 0°.
+TEST(MeshRectangle, DelaunayIsIsotropicFrontalIsALattice) {
+  for (const double size : {0.001, 0.0005}) {
+    const Mesh d = mesh_rectangle(0.02, 0.04, size, CellShape::triangle);
+    const Mesh f = mesh_rectangle(0.02, 0.04, size, CellShape::triangle, MeshAlgorithm::frontal);
+    EXPECT_LT(orientation_order(d), 0.1) << "Delaunay at " << size;
+    EXPECT_GT(orientation_order(f), 0.7) << "frontal at " << size;
+    // Quality of the Delaunay mesh: every angle above 25° (gmsh gives > 30° here).
+    double min_angle = 180;
+    for (std::size_t c = 0; c < d.num_tri(); ++c)
+      for (int a = 0; a < 3; ++a) {
+        const int i = d.tri[3 * c + a], j = d.tri[3 * c + (a + 1) % 3], k = d.tri[3 * c + (a + 2) % 3];
+        const double ux = d.x[j] - d.x[i], uy = d.y[j] - d.y[i], vx = d.x[k] - d.x[i], vy = d.y[k] - d.y[i];
+        min_angle = std::min(min_angle, std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI);
+      }
+    EXPECT_GT(min_angle, 25.0) << "Delaunay at " << size;
+  }
+}
+
+TEST(MeshRectangle, OrientationOrderOfKnownLattices) {
+  // Two equilateral triangles (edges at 0°, 60°, 120°): a perfect 6-fold lattice.
+  Mesh tri;
+  tri.x = {0, 1, 0.5, 1.5};
+  tri.y = {0, 0, std::sqrt(3.0) / 2, std::sqrt(3.0) / 2};
+  tri.tri = {0, 1, 2, 1, 3, 2};
+  EXPECT_NEAR(orientation_order(tri), 1.0, 1e-12);
+  // A unit square (edges at 0° and 90°): 4-fold order 1.
+  Mesh sq;
+  sq.x = {0, 1, 1, 0};
+  sq.y = {0, 0, 1, 1};
+  sq.quad = {0, 1, 2, 3};
+  EXPECT_NEAR(orientation_order(sq), 1.0, 1e-12);
+  // One right triangle: edges at 0°, 90° and 135°: |1 + e^{i540°} + e^{i810°}|/3 = |1 - 1 + i|/3.
+  Mesh rt;
+  rt.x = {0, 1, 0};
+  rt.y = {0, 0, 1};
+  rt.tri = {0, 1, 2};
+  EXPECT_NEAR(orientation_order(rt), 1.0 / 3.0, 1e-12);
+}
+
 // ---------------------------------------------------------------- hilbert_order
 
 TEST(HilbertOrder, ConsecutiveGridPointsAreNeighbours) {
