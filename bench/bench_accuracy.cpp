@@ -141,13 +141,7 @@ int main(int argc, char** argv) {
   Args args;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_accuracy: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    auto next = [&] { return bu::option_value("bench_accuracy", argc, argv, i); };
     if (a == "--tests") args.tests = split(next());
     else if (a == "--knobs") args.knobs = split(next());
     else if (a == "--ref-mesh") args.ref_mesh = std::atof(next().c_str());
@@ -201,19 +195,8 @@ int main(int argc, char** argv) {
       const CaseSpec cs = load_case(src + "/cases/" + st.file, sets);
       const std::string key = digest(cs.resolved_toml);
       if (const Measured* m = store.find(key)) return *m;
-      Measured m;
-      m.load = bu::load1();
-      const RunResult r = run_case(cs, RunOptions{});
+      const Measured m = bu::measure_run(cs, bu::load1);
       ++fresh_runs;
-      m.load = std::max(m.load, bu::load1());
-      m.wall_s = r.wall_s;
-      m.cells = (long long)r.cells;
-      m.steps = r.steps;
-      m.blew_up = r.blew_up;
-      m.stop_reason = r.blew_up ? "blow-up" : r.stop_reason;
-      m.peak_MPa = r.peak_stress * 1e-6;
-      m.E_GPa = r.youngs_modulus * 1e-9;
-      m.ejected_ke = figure(r, "ejected_kinetic_energy_J_per_m");
       std::string joined;
       for (const auto& s : v.sets) joined += (joined.empty() ? "" : " ") + s;
       std::printf("  ran %-20s %-24s %7lld cells %8lld steps %9.2f s  load %.2f  %s\n", v.knob.c_str(),

@@ -100,13 +100,7 @@ int main(int argc, char** argv) {
   Args args;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_ensemble: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
+    auto next = [&] { return bu::option_value("bench_ensemble", argc, argv, i); };
     if (a == "--tests") args.tests = bu::split(next());
     else if (a == "--meshes") args.meshes = parse_list<double>(next());
     else if (a == "--velocities") args.velocities = parse_list<double>(next());
@@ -174,18 +168,7 @@ int main(int argc, char** argv) {
       bu::RunStore store(runs_path);  // reread: another shard may have added runs
       if (store.find(p.key)) continue;
       const CaseSpec cs = load_case(src + "/cases/" + p.test->file, p.sets);
-      bu::Measured m;
-      m.load = bu::load1();
-      const RunResult r = run_case(cs, RunOptions{});
-      m.load = std::max(m.load, bu::load1());
-      m.wall_s = r.wall_s;
-      m.cells = (long long)r.cells;
-      m.steps = r.steps;
-      m.blew_up = r.blew_up;
-      m.stop_reason = r.blew_up ? "blow-up" : r.stop_reason;
-      m.peak_MPa = r.peak_stress * 1e-6;
-      m.E_GPa = r.youngs_modulus * 1e-9;
-      m.ejected_ke = bu::figure(r, "ejected_kinetic_energy_J_per_m");
+      const bu::Measured m = bu::measure_run(cs, bu::load1);
       std::string joined;
       for (std::size_t k = base.size(); k < p.sets.size(); ++k) joined += (joined.empty() ? "" : " ") + p.sets[k];
       store.add(p.key, p.test->name, joined, m);

@@ -243,16 +243,6 @@ void write_grid_msh(const std::string& path, const std::vector<double>& xs, cons
   f << "$EndElements\n";
 }
 
-double min_angle_deg(const Mesh& m) {
-  double amin = 180;
-  for (std::size_t c = 0; c < m.num_tri(); ++c)
-    for (int k = 0; k < 3; ++k) {
-      const int p = m.tri[3 * c + k], q = m.tri[3 * c + (k + 1) % 3], r = m.tri[3 * c + (k + 2) % 3];
-      const double ux = m.x[q] - m.x[p], uy = m.y[q] - m.y[p], wx = m.x[r] - m.x[p], wy = m.y[r] - m.y[p];
-      amin = std::min(amin, std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / M_PI);
-    }
-  return amin;
-}
 
 void part_c(long long steps, const std::string& dir) {
   std::printf("(c) bad meshes (feldspar UCS on 10 x 20 mm meshes read from .msh files)\n");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "host/case_spec.hpp"
 #include "host/run.hpp"
 
 namespace gbdvib::bench {
@@ -108,6 +110,32 @@ inline double figure(const RunResult& r, const char* name) {
   for (const Figure& f : r.figures)
     if (f.name == name) return f.value;
   return NAN;
+}
+
+// What one run of a case gave, measured for the run store.
+inline Measured measure_run(const CaseSpec& cs, double (*load1)()) {
+  Measured m;
+  m.load = load1();
+  const RunResult r = run_case(cs, RunOptions{});
+  m.load = std::max(m.load, load1());
+  m.wall_s = r.wall_s;
+  m.cells = (long long)r.cells;
+  m.steps = r.steps;
+  m.blew_up = r.blew_up;
+  m.stop_reason = r.blew_up ? "blow-up" : r.stop_reason;
+  m.peak_MPa = r.peak_stress * 1e-6;
+  m.E_GPa = r.youngs_modulus * 1e-9;
+  m.ejected_ke = figure(r, "ejected_kinetic_energy_J_per_m");
+  return m;
+}
+
+// The value after option argv[i] (advancing i), or exit 2 naming the program and the option.
+inline std::string option_value(const char* prog, int argc, char** argv, int& i) {
+  if (i + 1 >= argc) {
+    std::fprintf(stderr, "%s: %s needs a value\n", prog, argv[i]);
+    std::exit(2);
+  }
+  return argv[++i];
 }
 
 }  // namespace gbdvib::bench

@@ -329,6 +329,17 @@ Mesh mesh_rectangle(double width, double height, double size, CellShape shape, M
   return m;
 }
 
+double min_angle_deg(const Mesh& m) {
+  double amin = 180;
+  for (std::size_t c = 0; c < m.num_tri(); ++c)
+    for (int k = 0; k < 3; ++k) {
+      const int p = m.tri[3 * c + k], q = m.tri[3 * c + (k + 1) % 3], r = m.tri[3 * c + (k + 2) % 3];
+      const double ux = m.x[q] - m.x[p], uy = m.y[q] - m.y[p], wx = m.x[r] - m.x[p], wy = m.y[r] - m.y[p];
+      amin = std::min(amin, std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / M_PI);
+    }
+  return amin;
+}
+
 double orientation_order(const Mesh& m) {
   std::set<std::pair<int, int>> edges;
   auto collect = [&](const std::vector<int>& cells, int n) {

@@ -33,6 +33,9 @@ struct Mesh {
 Mesh mesh_rectangle(double width, double height, double size, CellShape shape,
                     MeshAlgorithm algorithm = MeshAlgorithm::delaunay);
 
+// The smallest interior angle of the mesh's triangles (degrees; 180 when it has none).
+double min_angle_deg(const Mesh& m);
+
 // Bond-orientation order of a mesh: |mean of exp(i·k·θ)| over its distinct edges, with k = 6
 // for triangles (a triangular lattice gives 1) and 4 for quads; near 0 for an isotropic mesh.
 double orientation_order(const Mesh& m);

@@ -124,6 +124,10 @@ def short_stop(reason):
     return reason
 
 
+def base_knob_name(knob):
+    return knob.split("@")[0]
+
+
 def best_within(rows, limit):
     """The row of least work (cell-steps: wall times were taken under different loads) within limit %."""
     ok = []
@@ -156,32 +160,6 @@ def scatter(rows):
 
 def describe(r):
     return f"{r['knob'].split('@')[0]} = {r['value']}"
-
-
-def ci_claim(q, at_def):
-    """What tests/test_defaults_accuracy.cpp holds the defaults to, beside what the bench measured."""
-    names = {"UCS": "kClaimedUcsErrorPct", "E": "kClaimedModulusErrorPct"}
-    if q not in names:
-        return None
-    path = os.path.join(ROOT, "tests", "test_defaults_accuracy.cpp")
-    limit = slow = None
-    if os.path.exists(path):
-        for line in open(path):
-            if names[q] + " =" in line:
-                limit = float(line.split("=")[1].strip().rstrip(";"))
-            if "kSlowVelocity =" in line:
-                slow = float(line.split("=")[1].split(";")[0].strip())
-    if limit is None or slow is None:
-        return None
-    vel = [r for r in at_def if r["knob"].startswith("velocity_m_s")]
-    d = [r for r in vel if r["default"] == "1"]
-    ref = [r for r in vel if abs(float(r["value"]) - slow) < 1e-12]
-    measured = ""
-    if d and ref:
-        e = 100 * (float(d[0]["quantity"]) / float(ref[0]["quantity"]) - 1)
-        measured = f"; measured here: {e:+.1f} %"
-    return (f"CI: `tests/test_defaults_accuracy.cpp` holds the case defaults at the default mesh to |error| ≤ "
-            f"{limit:g} % against the same case at {slow:g} m/s{measured}")
 
 
 def sfut_notes(q, rows, meta):
@@ -475,18 +453,26 @@ def accuracy_section(results):
             facts.append(f"scatter: runs that differ from the defaults at the reference mesh only by a perturbation "
                          f"that should not matter (another safety factor, float) move {name} by up to {sc[0]:.1f} % "
                          f"({sc[1]}): fracture is chaotic, and a single run resolves no difference below that")
-        claim = ci_claim(q, at_def)
-        if claim:
-            facts.append(claim)
-        if defaults and ref:
-            b5, b1 = best_within(vs_ref, 5), best_within(vs_ref, 1)
-            sc = scatter(rows)
-            SUMMARY.append(
-                f"**{name}**: the case defaults are {fnum(defaults[0]['error_pct'], '{:+.1f}')} % off the reference "
-                f"({fnum(defaults[0]['wall_time_s'], '{:.1f}')} s against {fnum(ref[0]['wall_time_s'], '{:.0f}')} s); "
-                "least work within 5 %: " + (f"{describe(b5)} ({fnum(b5['wall_time_s'], '{:.0f}')} s)" if b5 else "none")
-                + "; within 1 %: " + (f"{describe(b1)} ({fnum(b1['wall_time_s'], '{:.0f}')} s)" if b1 else "none")
-                + (f"; scatter from perturbations up to {sc[0]:.1f} %" if sc else "") + ".")
+        if ref and vs_ref:
+            # Which knobs matter, one at a time at the reference mesh (single runs, seed 1). The
+            # defaults' own error against this reference is not quoted here: at the default mesh
+            # the loading error (+) and the mesh error (-) can cancel, which says nothing of either.
+            worst = {}
+            base = [r for r in vs_ref if r["default"] == "1" and base_knob_name(r["knob"]) not in ("mesh_mm", "combo")]
+            q0 = float(base[0]["quantity"]) if base else math.nan
+            for r in vs_ref:
+                k = base_knob_name(r["knob"])
+                if k in ("mesh_mm", "combo") or r["default"] == "1":
+                    continue
+                e = 100 * (float(r["quantity"]) / q0 - 1)
+                if math.isfinite(e) and (k not in worst or abs(e) > abs(worst[k][0])):
+                    worst[k] = (e, r["value"])
+            if worst:
+                SUMMARY.append(f"**{name}, one knob at a time** (seed 1, mesh {ref[0]['value'].split(',')[0].replace('mesh ', '')}, "
+                               "change from the run at the case defaults): "
+                               + ", ".join(f"{k} {v} {e:+.1f} %" for k, (e, v) in
+                                           sorted(worst.items(), key=lambda kv: -abs(kv[1][0])))
+                               + " (the largest change per knob; every knob's other values are in its table).")
         lines += ["- " + f for f in facts]
         lines.append("")
         trs = []

@@ -321,15 +321,21 @@ TEST(MeshRectangle, DelaunayIsIsotropicFrontalIsALattice) {
     EXPECT_LT(orientation_order(d), 0.1) << "Delaunay at " << size;
     EXPECT_GT(orientation_order(f), 0.7) << "frontal at " << size;
     // Quality of the Delaunay mesh: every angle above 25° (gmsh gives > 30° here).
-    double min_angle = 180;
-    for (std::size_t c = 0; c < d.num_tri(); ++c)
-      for (int a = 0; a < 3; ++a) {
-        const int i = d.tri[3 * c + a], j = d.tri[3 * c + (a + 1) % 3], k = d.tri[3 * c + (a + 2) % 3];
-        const double ux = d.x[j] - d.x[i], uy = d.y[j] - d.y[i], vx = d.x[k] - d.x[i], vy = d.y[k] - d.y[i];
-        min_angle = std::min(min_angle, std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI);
-      }
-    EXPECT_GT(min_angle, 25.0) << "Delaunay at " << size;
+    EXPECT_GT(min_angle_deg(d), 25.0) << "Delaunay at " << size;
   }
+}
+
+TEST(MeshRectangle, MinAngleOfKnownTriangles) {
+  Mesh rt;  // a right isosceles triangle: 45°, 45°, 90°
+  rt.x = {0, 1, 0};
+  rt.y = {0, 0, 1};
+  rt.tri = {0, 1, 2};
+  EXPECT_NEAR(min_angle_deg(rt), 45.0, 1e-12);
+  Mesh thin;  // legs 2 and 0.1 at a right angle: the smallest angle is at (2, 0), atan(0.1 / 2)
+  thin.x = {0, 2, 0};
+  thin.y = {0, 0, 0.1};
+  thin.tri = {0, 1, 2};
+  EXPECT_NEAR(min_angle_deg(thin), std::atan2(0.1, 2.0) * 180 / M_PI, 1e-12);
 }
 
 TEST(MeshRectangle, OrientationOrderOfKnownLattices) {
