@@ -329,7 +329,7 @@ def ensemble_section(results):
             trs.append([r["mesh_mm"] + tag, r["velocity_m_s"], r["n"], fnum(r["mean"], "{:.4g}"), fnum(r["std"], "{:.2g}"),
                         fnum(r["error_pct"], "{:+.1f}") + " ± " + fnum(r["error_sem_pct"], "{:.1f}"),
                         fnum(r["cell_steps_mean"], "{:.3g}"), fnum(r["wall_mean_s"], "{:.1f}"),
-                        fnum(r["load_max"], "{:.1f}"), r["values"].replace(";", ", ")])
+                        fnum(r["load_max"], "{:.1f}"), ", ".join(fnum(x, "{:.4g}") for x in r["values"].split(";") if x)])
         lines.append(table(["mesh (mm)", "v (m/s)", "n", f"mean ({unit})", f"std ({unit})", "error of the mean (%)",
                             "cell-steps per run", "wall per run (s)", "load (max)", f"per seed ({unit})"], trs))
         lines.append("")
@@ -353,15 +353,20 @@ def ensemble_section(results):
                          "(std / mean)")
         claims = test_claims()
         if d and q in claims:
-            pe = paired_loading_errors(rs, d[0]["mesh_mm"], float(d[0]["velocity_m_s"]),
-                                       min(float(r["velocity_m_s"]) for r in rs if r["mesh_mm"] == d[0]["mesh_mm"]))
-            if pe:
+            m = d[0]["mesh_mm"]
+            for fast, slow in ((0.2, 0.05), (0.1, 0.025)):
+                pe = paired_loading_errors(rs, m, fast, slow)
+                if not pe:
+                    continue
                 worst = max(abs(x) for x in pe)
-                facts.append(f"loading error of one run at the case defaults (the same seed 4x slower, at the default "
-                             f"mesh): " + ", ".join(f"{x:+.1f}" for x in pe) + f" % over the seeds, at most "
-                             f"{worst:.1f} %; `tests/test_defaults_accuracy.cpp` holds seed 1 at the case's own strain "
-                             f"rate to {claims[q]:g} %" + (" (**below the measured worst: the claim is too tight**)"
-                                                           if claims[q] < worst else ""))
+                line = (f"loading error of one run at the default mesh, {fast:g} m/s ({fast / 0.04:g} /s) against the "
+                        f"same seed at {slow:g} m/s: " + ", ".join(f"{x:+.1f}" for x in pe) + f" % over the seeds, at "
+                        f"most {worst:.1f} %")
+                if fast == 0.1:
+                    line += (f"; `tests/test_defaults_accuracy.cpp` holds seed 1 on this pair to {claims[q]:g} % and "
+                             "refuses a case file that loads faster than 2.5 /s"
+                             + (" (**below the measured worst: the claim is too tight**)" if claims[q] < worst else ""))
+                facts.append(line)
         lines += ["- " + f for f in facts] + [""]
         if d and ref:
             SUMMARY.append(f"**{name}** ({test}, mean over seeds): the case defaults (mesh {d[0]['mesh_mm']} mm, "
@@ -369,6 +374,62 @@ def ensemble_section(results):
                            f"{fnum(d[0]['error_sem_pct'], '{:.1f}')} % off the reference (mesh {ref[0]['mesh_mm']} mm, "
                            f"{ref[0]['velocity_m_s']} m/s); " + "; ".join(facts[:2]) + ".")
     lines += ["![Mesh convergence over grain seeds](images/perf_ensemble.png)", ""]
+    lines += defaults_section(results, rows)
+    return lines
+
+
+def defaults_section(results, rows):
+    """What the ensemble says about the defaults: the mesh trend and why, the loading error at the
+    case files' rate, and the settings for 5 % and 1 %."""
+    ucs = [r for r in rows if r["quantity"] == "UCS" and r["test"] == "ucs"]
+    if not ucs:
+        return []
+    lines = ["### The defaults, from these tables", ""]
+    ref = [r for r in ucs if r["is_reference"] == "1"]
+    vref = ref[0]["velocity_m_s"] if ref else ""
+    at_ref_v = [r for r in ucs if r["velocity_m_s"] == vref]
+    trend = ", ".join(f"{fnum(r['mean'], '{:.1f}')} MPa at {r['mesh_mm']} mm" for r in at_ref_v)
+    fr = read_csv(os.path.join(results, "interface_fraction.csv"))
+    frac = ", ".join(f"{fnum(r['interface_fraction_pct'], '{:.0f}')} % at {r['mesh_mm']} mm" for r in fr)
+    lines.append(
+        f"- **The mesh.** At {vref} m/s the mean UCS is {trend}: it rises at every halving and is not converged at "
+        "the paper's 0.25 mm. The weak phase is the interface cells (every cell a grain boundary cuts: its bonds "
+        "follow the grain-boundary law), and their share of the specimen goes with the mesh size over the grain "
+        f"size (D_g 2.23 mm): {frac} (`gbdvib grains`, bench/results/interface_fraction.csv). The paper calibrated "
+        "its granite at 0.25 mm, so the reference here is the paper's model at the paper's mesh, not a mesh-free "
+        "limit; a grain boundary of fixed width (not one cell) would be needed for mesh-independent strengths.")
+    def row(m, v):
+        g = [r for r in ucs if r["mesh_mm"] == m and abs(float(r["velocity_m_s"]) - v) < 1e-12]
+        return g[0] if g else None
+    q = row("1", 0.1)
+    if q:
+        e = [r for r in rows if r["quantity"] == "E" and r["mesh_mm"] == "1" and abs(float(r["velocity_m_s"]) - 0.1) < 1e-12]
+        lines.append(
+            f"- **The quick defaults** (1 mm; the case files load at 0.2 m/s: 2 /s on the 100 mm UCS and tension "
+            f"specimens, 1.3 /s on the 150 mm SFUT, nearest the 0.1 m/s rows here): UCS {fnum(q['error_pct'], '{:+.1f}')} "
+            f"± {fnum(q['error_sem_pct'], '{:.1f}')} % from the reference"
+            + (f", E {fnum(e[0]['error_pct'], '{:+.1f}')} %" if e else "")
+            + ", almost all of it the mesh. They stay: a UCS run of the paper's 100 × 50 mm specimen takes minutes on "
+            "one core, which is what trying a case, a test or a trend over seeds needs; every case file says that "
+            "its strengths are the quick mesh's. The loading rate is not what limits them: at 1 mm, 2.5 /s reads "
+            "the same seed 4× slower within the bound that tests/test_defaults_accuracy.cpp holds (below).")
+    r25 = row("0.25", 0.2)
+    lines.append(
+        "- **Within 5 % on UCS**: no coarser mesh than the paper's; at 0.25 mm the loading must be at most about "
+        "2.5 /s (0.1 m/s on this 40 mm specimen, 0.25 m/s on the paper's 100 mm)"
+        + (f": 5 /s reads {fnum(r25['error_pct'], '{:+.1f}')} ± {fnum(r25['error_sem_pct'], '{:.1f}')} %" if r25 else "")
+        + ". The reference itself is at 2.5 /s; at 0.5 mm, 2.5 /s reads about 4 % above 0.6 /s (the one-knob table "
+        "below), so the reference carries a loading error of that size.")
+    lines.append(
+        "- **Within 1 %**: 0.25 mm and at most about 0.6 /s (0.025 m/s here; on the 0.5 mm mesh 0.05 m/s and 0.025 "
+        "m/s agree within 0.2 %, one seed). Not run at 0.25 mm over seeds here: each run is about 25 minutes on one "
+        "core of this machine; it is a GPU's or a long bench's job.")
+    lines.append("")
+    SUMMARY.append("**Defaults**: the quick 1 mm mesh reads the UCS "
+                   + (f"{fnum(q['error_pct'], '{:+.0f}')} %" if q else "well below")
+                   + " from the paper's 0.25 mm (the interface cells are the weak phase and their share goes with the "
+                   "mesh size); 5 % on UCS needs the paper's mesh at ≤ 2.5 /s, 1 % the same at ≤ 0.6 /s. The case files "
+                   "keep 1 mm for trying things and say so.")
     return lines
 
 
