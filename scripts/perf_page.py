@@ -334,17 +334,26 @@ def ensemble_section(results):
                             "cell-steps per run", "wall per run (s)", "load (max)", f"per seed ({unit})"], trs))
         lines.append("")
         facts = []
-        cands = [r for r in rs if r["is_reference"] != "1" and r["error_pct"] not in ("", "nan")]
+        # Candidates: the reference mesh at any loading, or any mesh loaded no faster than the
+        # reference. A coarser mesh loaded faster can land near the reference only because the
+        # loading error (+) offsets the mesh error (-): not a setting to trust.
+        vref = float(ref[0]["velocity_m_s"]) if ref else math.inf
+        mref = ref[0]["mesh_mm"] if ref else ""
+        cands = [r for r in rs if r["is_reference"] != "1" and r["error_pct"] not in ("", "nan")
+                 and (r["mesh_mm"] == mref or float(r["velocity_m_s"]) <= vref * (1 + 1e-12))]
         for limit in (5, 1):
             ok = [r for r in cands if abs(float(r["error_pct"])) <= limit]
             if ok:
                 b = min(ok, key=lambda r: float(r["cell_steps_mean"]))
-                facts.append(f"the least work with the mean within {limit} % of the reference: mesh {b['mesh_mm']} mm at "
+                facts.append(f"the least work with the mean within {limit} % of the reference (at the reference mesh, or "
+                             f"loaded no faster than the reference): mesh {b['mesh_mm']} mm at "
                              f"{b['velocity_m_s']} m/s ({fnum(b['error_pct'], '{:+.1f}')} ± "
                              f"{fnum(b['error_sem_pct'], '{:.1f}')} %, {fnum(b['cell_steps_mean'], '{:.2g}')} cell-steps, "
                              f"{fnum(b['wall_mean_s'], '{:.0f}')} s a run)")
             else:
-                facts.append(f"no setting measured has its mean within {limit} % of the reference")
+                facts.append(f"no setting measured has its mean within {limit} % of the reference (at the reference mesh, "
+                             "or loaded no faster than it; a coarser mesh loaded faster can land near it only by "
+                             "the two errors' cancelling)")
         d = [r for r in rs if r["is_default"] == "1"]
         if d:
             facts.append(f"the case defaults (mesh {d[0]['mesh_mm']} mm, {d[0]['velocity_m_s']} m/s): "
@@ -629,6 +638,12 @@ def kernels_section(results):
         "free node: its id, CSR pointer, per slot (~6) the slot id and 2 forces, mass, x, y, vx, vy and the "
         "damping account read and written (~220 B); ~38 flops.")
     lines.append("")
+    step = os.path.join(results, "bench_step.txt")
+    if os.path.exists(step):
+        lines.append("`bench_step` (the full step as a run takes it, double and float, 1 and 2 threads; "
+                     "bench/results/bench_step.txt, quiet machine):")
+        lines += ["", "```"] + [l.rstrip() for l in open(step) if l.strip() and "Kokkos" not in l
+                                and not l.startswith("  ")] + ["```", ""]
     if any(r["cells"] == "332640" for r in rows):
         lines.append("These kernel figures were measured on gmsh's frontal-Delaunay lattice (332,640 triangles at "
                      "0.25 mm), before the Delaunay mesh became the default (about 380,000 triangles at the same "
