@@ -461,7 +461,8 @@ def accuracy_section(results):
         "(meshing, grains, model, time loop) on the thread count in the table above. These are single runs of "
         "the case's grain seed (1): differences below the seed spread of the ensemble above are not resolved, and "
         "the mesh's own error is the ensemble's to say. The reference here is 0.5 mm (0.25 mm for the UCS is in "
-        "the ensemble).")
+        "the ensemble). Read the case defaults' marker with care: on the UCS it lands a few % from the reference "
+        "only because its loading error (faster, +) offsets its mesh error (coarser, −); each alone is 12–15 %.")
     lines.append("")
     srows = []
     for test, s in studies.items():
