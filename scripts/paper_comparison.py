@@ -283,6 +283,13 @@ def main():
         "yet still below the paper's figure.",
         "- **Early inter-granular cracks.** Interface bonds whose cell a boundary only grazes get a tiny contact "
         "area A_c and fail at a small stress (docs/model.md).",
+        "- **The burst at the quick mesh.** On the Delaunay mesh the SFUT fails at the release itself (its peak is "
+        "the release stress, 80 % of the quick UCS) and damage spreads through 70–90 % of the specimen before "
+        "anything flies: few pieces detach and almost none moves out of the free face faster than 1 m/s. On the "
+        "lattice, whose bonds along the load made the specimen much stronger than the release stress, the same "
+        "studies ejected fragments. A burst needs stored energy beyond what the failure dissipates; at the quick "
+        "mesh, where the interface cells are 65 % of the specimen, there is little to spare. The paper's 0.25 mm "
+        "SFUT (about 380,000 cells) is the run to make next, on a GPU.",
         "- **The trends.** Over two microstructures per value none of the paper's four SFUT trends comes out "
         "beyond the seed spread in the paper's direction; weak heterogeneity (seeds near a grid) even gives the "
         "stronger specimen and the more violent burst here. The quick 1 mm mesh gives grains of only a few "
