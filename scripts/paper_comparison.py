@@ -260,6 +260,8 @@ def main():
     confined(root, lines)
     trends(root, lines)
     at = mesh_dependence(lines) or {}
+    names = ["paper_lab_tests", "paper_confined_series"] + [t[1] for t in TRENDS]
+    lattice_studies = [n for n in names if mesh_of(root, n)[0] and mesh_of(root, n)[0] != {"delaunay"}]
     res = ""
     if "1" in at and "0.25" in at:
         res = (f" On the 40 × 20 mm specimen the mean UCS at 0.2 m/s is {at['1']:.0f} MPa at 1 mm and {at['0.25']:.0f} "
@@ -270,8 +272,12 @@ def main():
         "## Where ours differs, and what we think causes it", "",
         "- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s." + res + " The quick "
         "figures are not the model's answer at the paper's 0.25 mm; compare strengths with that in mind.",
-        "- **Mesh.** Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose orientation alone moved the "
-        "UCS by a factor of two between mesh sizes (the table above); they are to be rerun on the Delaunay mesh.",
+        "- **Mesh.** " + ("Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose orientation alone "
+                          "moved the UCS by a factor of two between mesh sizes (the table above); they are to be "
+                          "rerun on the Delaunay mesh." if lattice_studies else
+                          "Every study above ran on the Delaunay mesh. The old frontal-Delaunay lattice, whose "
+                          "orientation alone moved the UCS by a factor of two between mesh sizes (the table above), "
+                          "gave stronger specimens and the ejections reported before this page was regenerated."),
         "- **Strength in compression.** Our UCS is well below the paper's 189 MPa while σ_t is close to it, so "
         "UCS/σ_t is near 5 instead of 18, and part of the gap is resolution. In compression the ruptured angles (intra-granular shear, by ε_θ) "
         "outnumber every other crack class several times over, from well before the peak: the angle criterion "
@@ -290,11 +296,12 @@ def main():
         "studies ejected fragments. A burst needs stored energy beyond what the failure dissipates; at the quick "
         "mesh, where the interface cells are 65 % of the specimen, there is little to spare. The paper's 0.25 mm "
         "SFUT (about 380,000 cells) is the run to make next, on a GPU.",
-        "- **The trends.** Over two microstructures per value none of the paper's four SFUT trends comes out "
-        "beyond the seed spread in the paper's direction; weak heterogeneity (seeds near a grid) even gives the "
-        "stronger specimen and the more violent burst here. The quick 1 mm mesh gives grains of only a few "
-        "cells and the studies use two seeds: the paper's 0.25 mm and more seeds are the next runs to make "
-        "before reading more into the trends.",
+        "- **The trends.** The verdicts above compare two microstructures per value against the seed spread. "
+        "Where one comes out in the paper's direction it is on burst figures of a few J/m at most, from one or no "
+        "ejected fragment a run; weak heterogeneity (seeds near a grid) gives the stronger specimen here, and "
+        "the H/T study's tensile/shear ratio moves against the paper's direction. The quick 1 mm mesh gives grains "
+        "of only a few cells and the studies use two seeds: the paper's 0.25 mm and more seeds are the next runs "
+        "to make before reading more into the trends.",
         "",
     ]
     with open(out, "w") as f:
