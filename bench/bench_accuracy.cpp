@@ -38,7 +38,6 @@ using bu::RunStore;
 using bu::split;
 using bu::has;
 using bu::num;
-using bu::digest;
 using bu::figure;
 
 namespace {
@@ -193,7 +192,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> sets = base;
       sets.insert(sets.end(), v.sets.begin(), v.sets.end());
       const CaseSpec cs = load_case(src + "/cases/" + st.file, sets);
-      const std::string key = digest(cs.resolved_toml);
+      const std::string key = text_digest(cs.resolved_toml);
       if (const Measured* m = store.find(key)) return *m;
       const Measured m = bu::measure_run(cs, bu::load1);
       ++fresh_runs;

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
           p.sets.push_back("mesh.size_mm=" + bu::num(m));
           p.sets.push_back("loading.platen_velocity_m_s=" + bu::num(v));
           p.sets.push_back("grains.seed=" + std::to_string(s));
-          p.key = bu::digest(load_case(src + "/cases/" + t.file, p.sets).resolved_toml);
+          p.key = text_digest(load_case(src + "/cases/" + t.file, p.sets).resolved_toml);
           points.push_back(std::move(p));
         }
 

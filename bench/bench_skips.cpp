@@ -104,20 +104,6 @@ Row compare_sampling(const std::string& scene, CaseSpec cs, long long steps, int
   return row;
 }
 
-// FNV-1a over the state's bits, as run_case's state_digest.
-std::string digest(const StateSnapshot& st) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto eat = [&](const void* p, std::size_t n) {
-    const unsigned char* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
-  };
-  for (const auto* v : {&st.x, &st.y, &st.vx, &st.vy}) eat(v->data(), v->size() * sizeof(double));
-  eat(st.broken.data(), st.broken.size() * sizeof(std::uint32_t));
-  eat(st.shear_force.data(), st.shear_force.size() * sizeof(double));
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
-}
 
 // Held nodes in their own kernel: the UCS loading through the Engine for `steps` steps, with the
 // platens' constraints as built (free nodes in the free-node kernel), against the same
@@ -159,7 +145,7 @@ Row compare_held(const std::string& scene, const CaseSpec& cs, long long steps, 
     }
     Kokkos::fence();
     const double t = bu::since(t0);
-    dig = digest(e->current_state(steps, 0.0));
+    dig = state_digest(e->current_state(steps, 0.0));
     return t;
   };
   for (int k = 0; k < repeats; ++k) {

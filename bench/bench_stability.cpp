@@ -33,6 +33,7 @@
 #include "host/run.hpp"
 #include "host/stable_dt.hpp"
 #include "kernels/engine.hpp"
+#include "tests/temp_dir.hpp"
 
 using namespace gbdvib;
 namespace bu = gbdvib::bench;
@@ -433,12 +434,9 @@ int main(int argc, char** argv) {
   std::printf("bench_stability: %d thread(s), load average %s (1, 5, 15 min)\n",
               Kokkos::DefaultExecutionSpace().concurrency(), load0.c_str());
   std::printf("  %-52s %-14s %-10s %-40s %s\n", "case", "measured", "unit", "expected", "verdict");
-  char tmpl[] = "/tmp/gbdvib_stability_XXXXXX";
-  const char* dir = mkdtemp(tmpl);
-  if (!dir) {
-    std::perror("mkdtemp");
-    return 1;
-  }
+  // Part c's .msh files: a fresh folder under the system's temporary directory, removed at exit
+  // (also when a part throws).
+  const std::string dir = gbdvib::testing::program_temp_dir("gbdvib_stability_").string();
   try {
     if (parts.find('a') != std::string::npos) part_a(steps);
     if (parts.find('b') != std::string::npos) part_b(long_steps);
@@ -448,12 +446,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_stability: %s\n", e.what());
     return 1;
   }
-  std::filesystem::remove_all(dir);
   {
     bu::Csv csv(out + "/stability.csv", {"part", "case", "measured", "unit", "expected", "verdict", "note"});
     for (const Row& r : rows) {
       std::string note = r.note;
-      if (note.find(dir) != std::string::npos) note.replace(note.find(dir), std::string(dir).size(), "<tmp>");
+      if (note.find(dir) != std::string::npos) note.replace(note.find(dir), dir.size(), "<tmp>");
       csv.add(r.part).add(r.name).add(r.measured).add(r.unit).add(r.expected).add(r.verdict).add(note).end_row();
     }
   }

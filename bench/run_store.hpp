@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "host/case_spec.hpp"
+#include "host/checkpoint.hpp"  // text_digest: the runs' keys
 #include "host/run.hpp"
 
 namespace gbdvib::bench {
@@ -98,13 +99,6 @@ class RunStore {
   std::map<std::string, Measured> runs_;
 };
 
-inline std::string digest(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", (unsigned long long)h);
-  return b;
-}
 
 inline double figure(const RunResult& r, const char* name) {
   for (const Figure& f : r.figures)

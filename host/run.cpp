@@ -82,6 +82,11 @@ std::string blowup_message(const Engine& engine, const HostModel& model, const C
   return msg;
 }
 
+
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+}  // namespace
+
 // FNV-1a over the bits of the state: equal digests mean bitwise equal states (reproducibility
 // across thread counts and builds can be checked from two summaries).
 std::string state_digest(const StateSnapshot& st) {
@@ -97,10 +102,6 @@ std::string state_digest(const StateSnapshot& st) {
   std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
   return buf;
 }
-
-const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
-
-}  // namespace
 
 RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const auto t_start = Clock::now();

@@ -77,4 +77,9 @@ struct RunOptions {
 // 128 + signal when interrupted.
 RunResult run_case(const CaseSpec& cs, const RunOptions& opt);
 
+struct StateSnapshot;
+// FNV-1a over the bits of a state (positions, velocities, rupture masks, crack-face shear
+// forces), as 16 hex digits: RunResult::state_digest, and what the benches compare.
+std::string state_digest(const StateSnapshot& st);
+
 }  // namespace gbdvib

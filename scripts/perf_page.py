@@ -558,11 +558,20 @@ def accuracy_section(results):
     return lines
 
 
-def stability_section(results):
-    rows = read_csv(os.path.join(results, "stability.csv"))
-    lines = ["## Numerical stability under stress", ""]
+def section_start(results, table_name, title, bench):
+    """A section's rows from bench/results/<table_name>.csv and its opening lines (a note when the
+    bench has not been run)."""
+    rows = read_csv(os.path.join(results, table_name + ".csv"))
+    lines = [f"## {title}", ""]
     if not rows:
-        return lines + ["`bench_stability` has not been run.", ""]
+        lines += [f"`{bench}` has not been run.", ""]
+    return rows, lines
+
+
+def stability_section(results):
+    rows, lines = section_start(results, "stability", "Numerical stability under stress", "bench_stability")
+    if not rows:
+        return lines
     lines.append(
         "`bench_stability`: (a) the largest stable time-step safety factor s_max (dt = s · 2/ω_Gershgorin), by "
         "bisection on `solver.safety_factor` to 0.002 (stable: no blow-up over 4000 steps of UCS loading, 20 × "
@@ -621,10 +630,9 @@ def stability_section(results):
 
 
 def kernels_section(results):
-    rows = read_csv(os.path.join(results, "kernels.csv"))
-    lines = ["## Kernels against their bound", ""]
+    rows, lines = section_start(results, "kernels", "Kernels against their bound", "bench_kernels")
     if not rows:
-        return lines + ["`bench_kernels` has not been run.", ""]
+        return lines
     lines.append(
         "`bench_kernels`: the SFUT specimen 150 × 60 mm of feldspar (triangles, double, rough platens, damping "
         "0.7), at three mesh sizes spanning 10× in cells, one child process per thread count. Kernels: the cell "

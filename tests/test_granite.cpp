@@ -25,7 +25,9 @@ void expect_classes(const RunResult& r, bool all_four) {
   ASSERT_FALSE(r.blew_up) << r.diagnosis;
   EXPECT_EQ(r.stop_reason, "stress fell below stop.post_peak_fraction of the peak");
   const SeriesRow& end = r.series.back();
-  if (all_four) EXPECT_GT(end.intra_tensile, 0);
+  if (all_four) {
+    EXPECT_GT(end.intra_tensile, 0);
+  }
   EXPECT_GT(end.intra_shear, 0);
   EXPECT_GT(end.inter_tensile, 0);
   EXPECT_GT(end.inter_shear, 0);
