@@ -61,6 +61,7 @@ add_library(gbdvib_core
   host/modulus.cpp
   host/state_file.cpp
   host/run.cpp
+  host/energy_guard.cpp
   host/run_figures.cpp
   host/fragments.cpp
   host/hoek_brown.cpp

@@ -31,7 +31,8 @@ const std::vector<Section> kSchema = {
     {"grains", {"mean_size_mm", "seed", "heterogeneity", "aspect", "direction"}},
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
-      "ks_kPa_per_mm", "normal_contact"}},
+      "ks_kPa_per_mm", "normal_contact", "contact_area", "stiffness", "width_mm"}},
+    {"model", {"elasticity"}},
     {"loading",
      {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "confining_pressure_MPa",
       "confining_ramp_time_s", "confining_hold_time_s"}},
@@ -185,6 +186,11 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   b.k_s = r.number("ks_kPa_per_mm", 1.0, above(0), "kPa/mm") * 1e6;   // Pa per m of sliding
   b.normal_contact = r.choice("normal_contact", {"bond", "joint"}, 0) == 0 ? NormalContact::bond
                                                                            : NormalContact::joint;
+  // docs/model.md, "Grains and grain boundaries": which reading of A_c and of E_gb
+  b.contact_area = r.choice("contact_area", {"tributary", "boundary"}, 0) == 0 ? ContactArea::tributary
+                                                                              : ContactArea::boundary;
+  b.stiffness = r.choice("stiffness", {"cell", "layer"}, 0) == 0 ? BoundaryStiffness::cell : BoundaryStiffness::layer;
+  b.width = mm(r.number("width_mm", 0.25, above(0), "mm"));  // the layer reading's w
 }
 
 // The reference UCS of an SFUT: given, or the peak stress of a UCS run's summary.json (read
@@ -297,6 +303,11 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
                        "\"granite.toml\")");
   }
   read_grain_boundary(r, c);
+
+  r.in("model");
+  // What E and μ mean (docs/model.md, "Elasticity"): the paper's A and λ as printed, or the
+  // plane-strain continuum's constants.
+  c.elasticity = r.choice("elasticity", {"paper", "continuum"}, 0) == 0 ? Elasticity::paper : Elasticity::continuum;
 
   r.in("loading");
   c.test = static_cast<TestKind>(

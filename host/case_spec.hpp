@@ -21,6 +21,16 @@ struct Material {
 // The grain boundary (MODEL.md, "Grains and grain boundaries"; the paper's eq. 2.3–2.4) and the
 // crack faces of ruptured bonds. SI units.
 enum class NormalContact { bond, joint };  // crack-face normal stiffness: the bond's own A, or k_n
+// The contact area A_c of an interface bond in σ_n = f·n/A_c, τ = f·s/A_c (docs/model.md):
+// tributary: the bond's own section V/(N_b l0) (as for a grain bond's crack face); boundary:
+// the length of grain boundary inside the cell over its number of interface bonds (the
+// paper's A/N_cra read literally).
+enum class ContactArea { tributary, boundary };
+// The stiffness of an interface bond: cell: E_gb is the modulus of the whole interface bond
+// (the boundary phase is one cell thick, so its share of the specimen goes with the mesh size);
+// layer: the boundary is a layer of width w of modulus E_gb, in series with the two minerals
+// over the rest of the cell (a stiffness per length of boundary, independent of the mesh).
+enum class BoundaryStiffness { cell, layer };
 struct GrainBoundary {
   double E = 7.11e9;              // E_gb (Pa)
   double mu = -1.0;               // μ_gb; < 0: the mean of the two minerals' μ
@@ -30,7 +40,17 @@ struct GrainBoundary {
   double k_n = 10e6 / 1e-3;       // joint normal stiffness (Pa per m of closure): 10 MPa/mm
   double k_s = 1e3 / 1e-3;        // joint shear stiffness (Pa per m of sliding): 1 kPa/mm
   NormalContact normal_contact = NormalContact::bond;
+  ContactArea contact_area = ContactArea::tributary;
+  BoundaryStiffness stiffness = BoundaryStiffness::cell;
+  double width = 0.25e-3;         // w (m) of the layer reading: the paper's mesh size
 };
+
+// How a bond cell's A and λ follow from E and μ (docs/model.md, "Elasticity"). paper: the
+// paper's formulas as printed (the 3D isotropic average; on 2D triangles in plane strain they
+// give a modulus 1.7–2.0 × E/(1−μ²)). continuum: A and λ such that the cell's rotation-averaged
+// stiffness is the plane-strain continuum's of E and μ (bulk E/(2(1+μ)(1−2μ)), shear
+// E/(2(1+μ))): E and μ are then the specimen's own Young's modulus and Poisson's ratio.
+enum class Elasticity { paper, continuum };
 
 // The microstructure: Voronoi grains of the listed minerals (host/grains.hpp).
 struct GrainSettings {
@@ -65,6 +85,7 @@ struct CaseSpec {
   double mesh_file_unit = 1e-3;  // metres per unit of the .msh coordinates
 
   Material material;               // the one material of a homogeneous case (no [[minerals]])
+  Elasticity elasticity = Elasticity::paper;  // [model] elasticity: what E and μ mean
 
   // A grain case: minerals with their area fractions, grains and the grain boundary. Empty
   // `minerals` means homogeneous. The grain boundary's crack-face settings apply to every

@@ -78,7 +78,7 @@ double VoronoiInterfaces::boundary_length(const Mesh& mesh, const int* nodes, in
 GrainModel build_case_model(const CaseSpec& cs, const Mesh& mesh) {
   GrainModel gm;
   if (!cs.has_grains()) {
-    gm.model = build_model(mesh, {cs.material}, std::vector<std::uint8_t>(mesh.num_cells(), 0));
+    gm.model = build_model(mesh, {cs.material}, std::vector<std::uint8_t>(mesh.num_cells(), 0), cs.elasticity);
     return gm;
   }
   gm.spec = grain_spec_of(cs);
@@ -86,7 +86,7 @@ GrainModel build_case_model(const CaseSpec& cs, const Mesh& mesh) {
   const std::vector<int> node_grain = grain_of_points(gm.grains, gm.spec, mesh.x, mesh.y);
   VoronoiInterfaces geo(gm.grains, gm.spec);
   geo.set_node_grains(&node_grain);
-  gm.model = build_model(mesh, cs.minerals, node_grain, gm.grains.grain_mineral, cs.grain_boundary, &geo);
+  gm.model = build_model(mesh, cs.minerals, node_grain, gm.grains.grain_mineral, cs.grain_boundary, &geo, cs.elasticity);
   return gm;
 }
 

@@ -56,7 +56,7 @@ struct HostModel {
 // Per-cell material index: triangles first, then quads. One material: all zeros. Every cell
 // is a grain cell.
 HostModel build_model(const Mesh& mesh, const std::vector<Material>& materials,
-                      const std::vector<std::uint8_t>& cell_material);
+                      const std::vector<std::uint8_t>& cell_material, Elasticity elasticity = Elasticity::paper);
 
 // What the builder needs to know of the grain boundaries (host/grain_model.cpp supplies it).
 class InterfaceGeometry {
@@ -73,10 +73,18 @@ class InterfaceGeometry {
 // grain boundary's E_gb, μ_gb (MODEL.md).
 HostModel build_model(const Mesh& mesh, const std::vector<Material>& minerals,
                       const std::vector<int>& node_grain, const std::vector<int>& grain_mineral,
-                      const GrainBoundary& gb, const InterfaceGeometry* geometry);
+                      const GrainBoundary& gb, const InterfaceGeometry* geometry,
+                      Elasticity elasticity = Elasticity::paper);
 
 // The SW-DVIB parameters of MODEL.md for a cell of N nodes and volume V (per unit thickness).
 double bond_A(const Material& m, double V, int N, double l0);
 double angle_lambda(const Material& m, double V, int N);
+// The continuum reading's (docs/model.md, "Elasticity"): A for a cell of n_bonds bonds, λ for
+// a cell whose angles' Σ sin²θ0 is given.
+double continuum_bond_A(const Material& m, double V, int n_bonds, double l0);
+double continuum_angle_lambda(const Material& m, double V, double sum_sin2_theta0);
+// The layer reading's modulus of an interface bond between minerals of moduli E_a, E_b, in a
+// cell of volume V holding boundary_length of grain boundary (host/model_build.cpp).
+double layer_modulus(double E_a, double E_b, double E_gb, double w, double boundary_length, double V);
 
 }  // namespace gbdvib

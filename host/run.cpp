@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "checkpoint.hpp"
+#include "energy_guard.hpp"
 #include "failure_picture.hpp"
 #include "fragments.hpp"
 #include "grain_model.hpp"
@@ -65,7 +66,16 @@ double energy_floor(const HostModel& m) {
 }
 
 std::string blowup_message(const Engine& engine, const HostModel& model, const CaseSpec& cs,
-                          long long step, double t, bool finite) {
+                          long long step, double t, bool finite, const EnergyVerdict& v) {
+  if (finite && v.fault != EnergyFault::created && v.fault != EnergyFault::none) {
+    // energy destroyed or an account negative: a law's bookkeeping, not an instability
+    char msg[768];
+    std::snprintf(msg, sizeof msg,
+                  "energy guard at step %lld (t = %.6g s): %s. Likely cause: a force law whose energy "
+                  "and forces disagree (the run's accounts are in timeseries.csv)",
+                  step, t, v.text.c_str());
+    return msg;
+  }
   int node = -1;
   double speed = 0.0;
   engine.locate_blowup(node, speed);
@@ -77,7 +87,7 @@ std::string blowup_message(const Engine& engine, const HostModel& model, const C
   std::snprintf(msg, sizeof msg,
                 "numerical blow-up at step %lld (t = %.6g s): %s; node %d at (%.6g, %.6g) mm moves at %.4g m/s. "
                 "Likely cause: %s",
-                step, t, finite ? "the energy exceeds the work put in by more than 5 %" : "non-finite forces or energies",
+                step, t, finite ? v.text.c_str() : "non-finite forces or energies",
                 node, node >= 0 ? model.x[node] * 1e3 : 0.0, node >= 0 ? model.y[node] * 1e3 : 0.0, speed, cause);
   return msg;
 }
@@ -162,6 +172,9 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
 
   const double height = cs.height, width = bc.loaded_width;
   const double floor = energy_floor(model);
+  bool negative_angles = false;  // λ < 0 somewhere: R may go negative legitimately (host/energy_guard.hpp)
+  for (const CellBlockHost* b : model.blocks())
+    for (double l : b->lambda) negative_angles |= l < 0.0;
   const double release_target = cs.sfut.release_fraction * cs.sfut.reference_ucs;  // Pa
   const double confining_end = cs.confining_ramp_time + cs.confining_hold_time;
   const double frame_dt = cs.sfut.after_failure_time > 0 ? cs.sfut.after_failure_time / 50 : 2e-5;
@@ -240,11 +253,11 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       ++ls.step;
       // The guard reads ½ m v(n+½)², which grows without bound in an instability (the
       // balance's ½ m v(n−½)·v(n+½) can stay bounded even then).
-      const double excess = row.U + s.kinetic_energy_half + row.D + row.R - row.W;
-      if (!s.finite || (excess > 0.05 * std::max(row.W, row.U + row.K) && excess > floor)) {
+      const EnergyVerdict verdict = check_energy({row.W, row.U, row.K, s.kinetic_energy_half, row.D, row.R}, floor, negative_angles);
+      if (!s.finite || verdict.fault != EnergyFault::none) {
         res.blew_up = true;
-        res.diagnosis = blowup_message(*engine, model, cs, step, row.time, s.finite);
-        res.stop_reason = "blow-up";
+        res.diagnosis = blowup_message(*engine, model, cs, step, row.time, s.finite, verdict);
+        res.stop_reason = !s.finite || verdict.fault == EnergyFault::created ? "blow-up" : "energy guard";
         break;
       }
       engine->keep_good_state(ls.step, ls.t);

@@ -15,6 +15,17 @@ std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const Fr
   f.push_back({"intra_granular_shear", double(last.intra_shear)});
   f.push_back({"inter_granular_tensile", double(last.inter_tensile)});
   f.push_back({"inter_granular_shear", double(last.inter_shear)});
+  // Crack onset (the paper's sections 3.2–3.3): the axial stress at the first sample holding a
+  // crack of the class, over the peak stress; 1 when there is none. Samples are
+  // output.sample_every steps apart, so the onset is read at most that many steps late.
+  const auto onset = [&](auto&& cracks) {
+    for (const SeriesRow& row : r.series)
+      if (cracks(row) > 0) return r.peak_stress > 0 ? row.stress / r.peak_stress : 0.0;
+    return 1.0;
+  };
+  f.push_back({"onset_first_crack_fraction", onset([](const SeriesRow& w) { return w.broken_bonds + w.broken_angles; })});
+  f.push_back({"onset_inter_granular_fraction", onset([](const SeriesRow& w) { return w.inter_tensile + w.inter_shear; })});
+  f.push_back({"onset_intra_granular_fraction", onset([](const SeriesRow& w) { return w.intra_tensile + w.intra_shear; })});
   f.push_back({"tensile_shear_ratio", b.tensile_shear_ratio});
   f.push_back({"failure_area_mm2", b.failure_area * 1e6});
   f.push_back({"failure_area_fraction", b.failure_area_fraction});

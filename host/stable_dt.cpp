@@ -81,6 +81,17 @@ std::vector<Row> assemble(const HostModel& m, double joint_k_n) {
 
 }  // namespace
 
+std::vector<StiffnessEntry> stiffness_entries(const HostModel& m) {
+  const std::vector<Row> K = assemble(m, 0.0);
+  std::vector<StiffnessEntry> e;
+  for (std::size_t n = 0; n < K.size(); ++n)
+    for (std::size_t q = 0; q < K[n].nb.size(); ++q)
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c)
+          e.push_back({int(2 * n) + r, 2 * K[n].nb[q] + c, K[n].k[q][2 * r + c]});
+  return e;
+}
+
 double omega_max_gershgorin(const HostModel& m, double joint_k_n) {
   const std::vector<Row> K = assemble(m, joint_k_n);
   double w2 = 0.0;

@@ -138,6 +138,7 @@ struct CellForces {
     if (WithAngles) {
       constexpr double pi = 3.14159265358979323846;
       const std::uint32_t bond_mask = old_mask | newly_bonds;
+      constexpr std::uint32_t all_bonds = (1u << NB) - 1u;
       for (int a = 0; a < NA; ++a) {
         const std::uint32_t abit = 1u << (NB + a);
         if (old_mask & abit) continue;  // ruptured by ε_θ earlier
@@ -145,21 +146,26 @@ struct CellForces {
         const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
         const std::uint32_t bbits = (1u << b1) | (1u << b2);
         if (old_mask & bbits) continue;  // inactive since one of its bonds ruptured
+        const int k = c * NA + a;
+        const Real lam = cb.lambda(k);
+        if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
+        // A negative λ (μ > 0.25) only softens a cell that all its bonds hold together; in a
+        // cell that has lost a bond, its two bonds and the angle are a hinge of negative
+        // stiffness, which snaps (energy out of nothing). So it dies with the cell's first bond.
+        const std::uint32_t lifeline = lam < Real(0) ? all_bonds : bbits;
+        if (old_mask & lifeline) continue;
         double dd = dphi[b2] - dphi[b1];
         if (dd > pi) dd -= 2 * pi;
         if (dd < -pi) dd += 2 * pi;
         const Real d = Real(dd);
-        const int k = c * NA + a;
-        const Real lam = cb.lambda(k);
-        if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
         const Real half_l_d2 = Real(0.5) * lam * d * d;
         if (EnergyOnly) {
           energy += half_l_d2;
           continue;
         }
-        if ((bond_mask & bbits) || km::abs(d) > mat.eps_theta(cb.angle_mat(k))) {
+        if ((bond_mask & lifeline) || km::abs(d) > mat.eps_theta(cb.angle_mat(k))) {
           // dies with a bond ruptured this step, or ruptures itself: its energy is released
-          if (!(bond_mask & bbits)) newly_angles |= abit;
+          if (!(bond_mask & lifeline)) newly_angles |= abit;
           released += half_l_d2;
           continue;
         }

@@ -1,0 +1,159 @@
+// The elasticity readings (docs/model.md, "Elasticity"), measured by a static solve of the
+// assembled small-strain stiffness (host/stable_dt.hpp) on a homogeneous specimen compressed
+// between smooth platens (uniaxial stress in plane strain): its modulus σ/ε_y and Poisson
+// ratio −ε_x/ε_y against the closed forms. The continuum reading must give the plane-strain
+// E/(1−μ²) and μ/(1−μ); the paper's formulas as printed the 2D rotation average of their own A
+// and λ, which is 1.7–2.0 × that modulus. Nothing here reads A or λ: only forces and
+// displacements of the solved specimen.
+#include <gtest/gtest.h>
+
+#include <Eigen/Sparse>
+#include <cmath>
+
+#include "host/mesh.hpp"
+#include "host/model.hpp"
+#include "host/stable_dt.hpp"
+
+using namespace gbdvib;
+
+namespace {
+
+struct Measured {
+  double modulus, poisson;
+  double mean_sum_sin2;  // of the cells' angles, from the mesh (for the paper's closed form)
+};
+
+constexpr double W = 0.010, H = 0.020;
+
+Measured compress(CellShape shape, double mu, Elasticity el, double size = 0.5e-3) {
+  const Mesh mesh = mesh_rectangle(W, H, size, shape, MeshAlgorithm::delaunay);
+  Material mat;
+  mat.E = 10e9;
+  mat.mu = mu;
+  const HostModel m = build_model(mesh, {mat}, std::vector<std::uint8_t>(mesh.num_cells(), 0), el);
+  const int n = int(m.num_nodes()), ndof = 2 * n;
+  const double tol = 1e-9 * size;
+  // prescribed: bottom y = 0, top y = −δ, one bottom node x = 0 (smooth platens)
+  const double delta = 1e-6;
+  std::vector<int> fixed(ndof, 0);
+  std::vector<double> u(ndof, 0.0);
+  int anchor = -1;
+  for (int i = 0; i < n; ++i) {
+    if (m.y[i] < tol) {
+      fixed[2 * i + 1] = 1;
+      if (anchor < 0) anchor = i;
+    }
+    if (m.y[i] > H - tol) {
+      fixed[2 * i + 1] = 1;
+      u[2 * i + 1] = -delta;
+    }
+  }
+  fixed[2 * anchor] = 1;
+  std::vector<int> free_index(ndof, -1);
+  int nf = 0;
+  for (int d = 0; d < ndof; ++d)
+    if (!fixed[d]) free_index[d] = nf++;
+  const auto entries = stiffness_entries(m);
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
+  for (const auto& e : entries) {
+    if (free_index[e.row] < 0) continue;
+    if (free_index[e.col] >= 0) t.emplace_back(free_index[e.row], free_index[e.col], e.value);
+    else rhs[free_index[e.row]] -= e.value * u[e.col];
+  }
+  Eigen::SparseMatrix<double> K(nf, nf);
+  K.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
+  EXPECT_EQ(solver.info(), Eigen::Success);
+  const Eigen::VectorXd uf = solver.solve(rhs);
+  for (int d = 0; d < ndof; ++d)
+    if (free_index[d] >= 0) u[d] = uf[free_index[d]];
+  // the top platen's reaction: Σ over its y rows of (K u)
+  double Fy = 0.0;
+  for (const auto& e : entries)
+    if (m.y[e.row / 2] > H - tol && e.row % 2 == 1) Fy += e.value * u[e.col];
+  // lateral strain from the mean x displacement of the left and right faces
+  double ul = 0, ur = 0;
+  int nl = 0, nr = 0;
+  for (int i = 0; i < n; ++i) {
+    if (m.x[i] < tol) ul += u[2 * i], ++nl;
+    if (m.x[i] > W - tol) ur += u[2 * i], ++nr;
+  }
+  const double eps_y = -delta / H, eps_x = (ur / nr - ul / nl) / W;
+  Measured r;
+  r.modulus = (Fy / W) / eps_y;  // Fy < 0 (compression), eps_y < 0
+  r.poisson = -eps_x / eps_y;
+  // Σ sin²θ0 over a cell's angles, from the mesh's own geometry
+  double sum = 0.0;
+  int cells = 0;
+  const auto add_cell = [&](const int* nd, int N) {
+    double s = 0.0;
+    for (int c = 0; c < N; ++c)
+      for (int i = 0; i < N; ++i)
+        for (int k = i + 1; k < N; ++k) {
+          if (i == c || k == c) continue;
+          const double ux = mesh.x[nd[i]] - mesh.x[nd[c]], uy = mesh.y[nd[i]] - mesh.y[nd[c]];
+          const double wx = mesh.x[nd[k]] - mesh.x[nd[c]], wy = mesh.y[nd[k]] - mesh.y[nd[c]];
+          const double cr = ux * wy - uy * wx;
+          s += cr * cr / ((ux * ux + uy * uy) * (wx * wx + wy * wy));
+        }
+    sum += s;
+    ++cells;
+  };
+  for (std::size_t c = 0; c < mesh.tri.size() / 3; ++c) add_cell(&mesh.tri[3 * c], 3);
+  for (std::size_t c = 0; c < mesh.quad.size() / 4; ++c) add_cell(&mesh.quad[4 * c], 4);
+  r.mean_sum_sin2 = sum / cells;
+  return r;
+}
+
+double plane_strain_modulus(double E, double mu) { return E / (1 - mu * mu); }
+
+// The closed forms average each cell over its orientations under a uniform strain (Voigt): an
+// upper bound of the modulus. A Delaunay mesh's cells are each anisotropic, and its nodes relax
+// from the uniform strain: measured −0.7 to −2.1 % below the bound at μ ≤ 0.2, more at μ 0.3
+// where λ < 0 (−6 % triangles, −14 % quads). So: never above the bound, within 3 % of it at
+// μ ≤ 0.2 (ν' within 0.015), within `soft_tol` at μ > 0.25 (ν' within 0.06).
+void expect_within_relaxation(double ratio, double dnu, double mu, double soft_tol) {
+  EXPECT_LE(ratio, 1.002) << "above the Voigt bound, mu " << mu;
+  EXPECT_GT(ratio, mu <= 0.25 ? 0.97 : 1.0 - soft_tol) << "mu " << mu;
+  EXPECT_LT(std::abs(dnu), mu <= 0.25 ? 0.015 : 0.06) << "mu " << mu;
+}
+double plane_strain_poisson(double mu) { return mu / (1 - mu); }
+
+}  // namespace
+
+TEST(Elasticity, ContinuumReadingGivesThePlaneStrainConstantsOnTriangles) {
+  for (double mu : {0.15, 0.2, 0.3}) {
+    const Measured r = compress(CellShape::triangle, mu, Elasticity::continuum);
+    std::printf("triangles, continuum, mu %.2f: modulus %.5f GPa (closed form %.5f), nu %.5f (%.5f)\n", mu,
+                r.modulus * 1e-9, plane_strain_modulus(10e9, mu) * 1e-9, r.poisson, plane_strain_poisson(mu));
+    expect_within_relaxation(r.modulus / plane_strain_modulus(10e9, mu), r.poisson - plane_strain_poisson(mu), mu,
+                             0.07);
+  }
+}
+
+TEST(Elasticity, ContinuumReadingGivesThePlaneStrainConstantsOnQuads) {
+  for (double mu : {0.15, 0.3}) {
+    const Measured r = compress(CellShape::quad, mu, Elasticity::continuum);
+    std::printf("quads, continuum, mu %.2f: modulus %.5f GPa (closed form %.5f), nu %.5f (%.5f)\n", mu,
+                r.modulus * 1e-9, plane_strain_modulus(10e9, mu) * 1e-9, r.poisson, plane_strain_poisson(mu));
+    expect_within_relaxation(r.modulus / plane_strain_modulus(10e9, mu), r.poisson - plane_strain_poisson(mu), mu,
+                             0.15);
+  }
+}
+
+TEST(Elasticity, PaperReadingIsTheRotationAverageOfItsOwnConstants) {
+  // The paper's A gives K = 3E/(4(1−2μ)) and G_2 = K/2; its λ (N = 3) adds Σλ sin²θ0/(2V) =
+  // (1/12) 9E(1−4μ)/(2(1+μ)(1−2μ)) ⟨Σ sin²θ0⟩ of shear. 2D: E' = 4KG/(K+G), ν' = (K−G)/(K+G).
+  for (double mu : {0.15, 0.2, 0.3}) {
+    const double E = 10e9;
+    const Measured r = compress(CellShape::triangle, mu, Elasticity::paper);
+    const double K = 3 * E / (4 * (1 - 2 * mu));
+    const double G = K / 2 + 9 * E * (1 - 4 * mu) / (2 * (1 + mu) * (1 - 2 * mu)) * r.mean_sum_sin2 / 12;
+    const double Ep = 4 * K * G / (K + G), nup = (K - G) / (K + G);
+    std::printf("triangles, paper, mu %.2f: modulus %.5f GPa = %.4f x E/(1-mu^2) (closed form %.5f), nu %.5f (%.5f)\n",
+                mu, r.modulus * 1e-9, r.modulus / plane_strain_modulus(E, mu), Ep * 1e-9, r.poisson, nup);
+    expect_within_relaxation(r.modulus / Ep, r.poisson - nup, mu, 0.12);
+    EXPECT_GT(r.modulus / plane_strain_modulus(E, mu), 1.45) << "the printed formulas are about twice as stiff";
+  }
+}
