@@ -189,7 +189,7 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   // docs/model.md, "Grains and grain boundaries": which reading of A_c and of E_gb
   b.contact_area = r.choice("contact_area", {"tributary", "boundary"}, 0) == 0 ? ContactArea::tributary
                                                                               : ContactArea::boundary;
-  b.stiffness = r.choice("stiffness", {"cell", "layer"}, 0) == 0 ? BoundaryStiffness::cell : BoundaryStiffness::layer;
+  b.stiffness = r.choice("stiffness", {"layer", "cell"}, 0) == 0 ? BoundaryStiffness::layer : BoundaryStiffness::cell;
   b.width = mm(r.number("width_mm", 0.25, above(0), "mm"));  // the layer reading's w
 }
 

@@ -41,7 +41,7 @@ struct GrainBoundary {
   double k_s = 1e3 / 1e-3;        // joint shear stiffness (Pa per m of sliding): 1 kPa/mm
   NormalContact normal_contact = NormalContact::bond;
   ContactArea contact_area = ContactArea::tributary;
-  BoundaryStiffness stiffness = BoundaryStiffness::cell;
+  BoundaryStiffness stiffness = BoundaryStiffness::layer;
   double width = 0.25e-3;         // w (m) of the layer reading: the paper's mesh size
 };
 

@@ -150,6 +150,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     EngineCheckpoint ec;
     read_checkpoint(opt.restart, digest, ec, ls);  // refuses a checkpoint of another case
     engine->restore(ec);
+    engine->set_peak(ls.peak, ls.strain_at_peak);
     res.restarted_from = opt.restart;
   }
 
@@ -198,6 +199,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const auto checkpoint = [&]() {
     if (!files) return;
     series.flush();
+    engine->peak(ls.peak, ls.strain_at_peak);
     write_checkpoint(out("checkpoint.h5"), digest, engine->checkpoint(ls.step, ls.t), ls);
   };
   const auto fraction_done = [&]() {
@@ -222,6 +224,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     }
     const double scale = ls.phase == Phase::confining ? 0.0 : ramp_scale(cs, tm - ls.t_load0);
     engine->compute_forces();
+    engine->track_peak(bc.stress_sign * 0.5 / width, -bc.stress_sign * ls.disp / height);
     bool sampled = step % cs.sample_every == 0 || last;
     bool release_now = false;
     if (sfut && !ls.released && ls.near_release) {
@@ -284,10 +287,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       now = row;
       ls.bb = s.broken_bonds;
       ls.ba = s.broken_angles;
-      if (row.stress > ls.peak) {
-        ls.peak = row.stress;
-        ls.strain_at_peak = row.strain;
-      }
+      engine->peak(ls.peak, ls.strain_at_peak);  // over every step so far, this one included
       if (release_now) event("release");
       const bool past_peak = ls.bb + ls.ba > 0 && row.strain > ls.strain_at_peak;
       // The first sample 3 % below the peak, once 0.5 % of the cells hold a rupture: the
@@ -355,6 +355,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   series.flush();
 
   res.series = ls.series;
+  engine->peak(ls.peak, ls.strain_at_peak);
   res.peak_stress = ls.peak;
   res.strain_at_peak = ls.strain_at_peak;
   res.released = ls.released;

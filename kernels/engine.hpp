@@ -95,6 +95,13 @@ class Engine {
   // Σ internal y force on the top and bottom platen nodes from the last compute_forces()
   // (N per m): a cheap check between samples (the SFUT's release).
   virtual void platen_forces(double& top, double& bottom) = 0;
+  // The peak of the axial stress σ = sign · (top − bottom)/(2 width) over every step, kept on the
+  // device: track_peak() after each compute_forces() (one single-item kernel, no host round
+  // trip), with the strain of that step; peak() reads it back (at samples). set_peak() restores
+  // it (restart).
+  virtual void track_peak(double sign_over_2width, double strain) = 0;
+  virtual void peak(double& stress, double& strain) const = 0;
+  virtual void set_peak(double stress, double strain) = 0;
   virtual EngineCheckpoint checkpoint(long long step, double time) const = 0;
   virtual void restore(const EngineCheckpoint& c) = 0;
 };

@@ -222,6 +222,39 @@ class KokkosEngine final : public Engine {
     bottom = platen_force(bottom_);
   }
 
+  void track_peak(double sign_over_2width, double strain) override {
+    const NodeState ns = ns_;
+    const View1<Real> fys = fy_slot_;
+    const View1<int> top = top_, bottom = bottom_;
+    const View1<double> pk = peak_;
+    // One work item sums both platens in a fixed order (the bits do not depend on the thread
+    // count); a few hundred slot reads against the cell kernel's whole mesh.
+    Kokkos::parallel_for(
+        "track_peak", Kokkos::RangePolicy<ExecSpace>(0, 1), KOKKOS_LAMBDA(const int) {
+          double ft = 0.0, fb = 0.0;
+          for (int k = 0; k < int(top.extent(0)); ++k)
+            for (int q = ns.slot_ptr(top(k)); q < ns.slot_ptr(top(k) + 1); ++q) ft += double(fys(ns.slot_idx(q)));
+          for (int k = 0; k < int(bottom.extent(0)); ++k)
+            for (int q = ns.slot_ptr(bottom(k)); q < ns.slot_ptr(bottom(k) + 1); ++q) fb += double(fys(ns.slot_idx(q)));
+          const double stress = sign_over_2width * (ft - fb);
+          if (stress > pk(0)) {
+            pk(0) = stress;
+            pk(1) = strain;
+          }
+        });
+  }
+  void peak(double& stress, double& strain) const override {
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), peak_);
+    stress = h(0);
+    strain = h(1);
+  }
+  void set_peak(double stress, double strain) override {
+    auto h = Kokkos::create_mirror_view(peak_);
+    h(0) = stress;
+    h(1) = strain;
+    Kokkos::deep_copy(peak_, h);
+  }
+
   EngineCheckpoint checkpoint(long long step, double time) const override {
     EngineCheckpoint c;
     c.state = current_state(step, time);
@@ -494,6 +527,7 @@ class KokkosEngine final : public Engine {
   MaterialTable<Real> mat_;
   NodeState ns_;
   View1<int> top_, bottom_;
+  View1<double> peak_ = View1<double>("axial_stress_peak", 2);  // σ_peak (Pa), strain at it
   View1<Real> fx_slot_, fy_slot_;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;
   std::array<View1<std::uint32_t>, 4> good_broken_;

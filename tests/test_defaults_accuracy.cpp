@@ -27,9 +27,11 @@ constexpr double kSpecimenHeight = 0.040;                       // m
 
 CaseSpec ucs(double v) {
   return load_case(std::string(GBDVIB_SOURCE_DIR) + "/cases/paper/ucs.toml",
-                   // the reading the ensemble of docs/performance.md was measured with (the
-                   // default became "tributary" after it; the page's ensemble is to be rerun)
-                   {"grain_boundary.contact_area=\"boundary\"",
+                   // the readings the ensemble of docs/performance.md was measured with (the
+                   // defaults became "tributary" and "layer" after it; the ensemble is to be
+                   // rerun), and its loading without a ramp
+                   {"grain_boundary.contact_area=\"boundary\"", "grain_boundary.stiffness=\"cell\"",
+                    "loading.ramp_time_s=0",
                     "geometry.height_mm=40", "geometry.thickness_mm=20", "output.progress=false",
                     "output.pictures=false", "output.snapshot_events=false",
                     "loading.platen_velocity_m_s=" + std::to_string(v)});

@@ -10,6 +10,8 @@
 #include <Eigen/Sparse>
 #include <cmath>
 
+#include "host/case_file.hpp"
+#include "host/grain_model.hpp"
 #include "host/mesh.hpp"
 #include "host/model.hpp"
 #include "host/stable_dt.hpp"
@@ -25,12 +27,8 @@ struct Measured {
 
 constexpr double W = 0.010, H = 0.020;
 
-Measured compress(CellShape shape, double mu, Elasticity el, double size = 0.5e-3) {
-  const Mesh mesh = mesh_rectangle(W, H, size, shape, MeshAlgorithm::delaunay);
-  Material mat;
-  mat.E = 10e9;
-  mat.mu = mu;
-  const HostModel m = build_model(mesh, {mat}, std::vector<std::uint8_t>(mesh.num_cells(), 0), el);
+// The static solve: modulus σ/ε_y and Poisson ratio −ε_x/ε_y of the model of a W × H specimen.
+Measured solve(const HostModel& m, double W, double H, double size) {
   const int n = int(m.num_nodes()), ndof = 2 * n;
   const double tol = 1e-9 * size;
   // prescribed: bottom y = 0, top y = −δ, one bottom node x = 0 (smooth platens)
@@ -83,6 +81,16 @@ Measured compress(CellShape shape, double mu, Elasticity el, double size = 0.5e-
   Measured r;
   r.modulus = (Fy / W) / eps_y;  // Fy < 0 (compression), eps_y < 0
   r.poisson = -eps_x / eps_y;
+  return r;
+}
+
+Measured compress(CellShape shape, double mu, Elasticity el, double size = 0.5e-3) {
+  const Mesh mesh = mesh_rectangle(W, H, size, shape, MeshAlgorithm::delaunay);
+  Material mat;
+  mat.E = 10e9;
+  mat.mu = mu;
+  const HostModel m = build_model(mesh, {mat}, std::vector<std::uint8_t>(mesh.num_cells(), 0), el);
+  Measured r = solve(m, W, H, size);
   // Σ sin²θ0 over a cell's angles, from the mesh's own geometry
   double sum = 0.0;
   int cells = 0;
@@ -156,4 +164,30 @@ TEST(Elasticity, PaperReadingIsTheRotationAverageOfItsOwnConstants) {
     expect_within_relaxation(r.modulus / Ep, r.poisson - nup, mu, 0.12);
     EXPECT_GT(r.modulus / plane_strain_modulus(E, mu), 1.45) << "the printed formulas are about twice as stiff";
   }
+}
+
+TEST(Elasticity, GrainBoundaryLayerMakesTheModulusMeshIndependent) {
+  // The paper's granite (continuum elasticity), 20 × 40 mm, seeds 1–3, static moduli at 1 and
+  // 0.5 mm. The cell reading's boundary phase is one cell thick, so its share, and the
+  // specimen's compliance, go with the mesh size; the layer reading's does not.
+  double sum[2][2] = {{0, 0}, {0, 0}};  // [reading][mesh]
+  const char* reading[2] = {"cell", "layer"};
+  for (int rd = 0; rd < 2; ++rd)
+    for (int seed = 1; seed <= 3; ++seed)
+      for (int ms = 0; ms < 2; ++ms) {
+        const double size = ms == 0 ? 1.0e-3 : 0.5e-3;
+        const CaseSpec cs = load_case(std::string(GBDVIB_SOURCE_DIR) + "/cases/paper/ucs.toml",
+                                      {"geometry.height_mm=40", "geometry.thickness_mm=20",
+                                       "mesh.size_mm=" + std::to_string(size * 1e3), "grains.seed=" + std::to_string(seed),
+                                       "model.elasticity=\"continuum\"",
+                                       std::string("grain_boundary.stiffness=\"") + reading[rd] + "\""});
+        const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+        const HostModel m = build_case_model(cs, mesh).model;
+        sum[rd][ms] += solve(m, cs.thickness, cs.height, cs.mesh_size).modulus / 3;
+      }
+  for (int rd = 0; rd < 2; ++rd)
+    std::printf("granite, %s reading: static modulus %.4f GPa at 1 mm, %.4f GPa at 0.5 mm (ratio %.4f)\n", reading[rd],
+                sum[rd][0] * 1e-9, sum[rd][1] * 1e-9, sum[rd][0] / sum[rd][1]);
+  EXPECT_NEAR(sum[1][0] / sum[1][1], 1.0, 0.015) << "layer reading";
+  EXPECT_LT(sum[0][0] / sum[0][1], 0.97) << "the cell reading's modulus falls with the mesh size (its measured cause)";
 }

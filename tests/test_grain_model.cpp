@@ -84,7 +84,10 @@ TEST(GrainModel, BoundaryLengthInInterfaceCellsMatchesTheGrains) {
 }
 
 TEST(GrainModel, InterfaceBondsTakeTheGrainBoundaryModulus) {
-  const CaseSpec cs = granite_case(1.0, 0.5);
+  // the cell reading: E_gb is the whole interface bond's modulus (the layer reading's effect on
+  // the specimen is measured in tests/test_elasticity.cpp)
+  CaseSpec cs = granite_case(1.0, 0.5);
+  cs.grain_boundary.stiffness = BoundaryStiffness::cell;
   const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
   const HostModel m = build_case_model(cs, mesh).model;
   const CellBlockHost& b = m.tri_if;
