@@ -64,6 +64,7 @@ add_library(gbdvib_core
   host/run_figures.cpp
   host/fragments.cpp
   host/hoek_brown.cpp
+  host/config_file.cpp
   host/study.cpp
   host/cmd_study.cpp
   host/run_output.cpp

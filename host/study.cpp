@@ -5,21 +5,19 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "case_file.hpp"
 #include "checkpoint.hpp"
+#include "config_file.hpp"
 #include "interrupt.hpp"
+#include "text_file.hpp"
 
 namespace gbdvib {
 
@@ -29,82 +27,6 @@ namespace {
 
 // ---- text ----
 
-// The shortest text that reads back to the same double (nan, inf, -inf as TOML writes them).
-std::string shortest(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char b[32];
-  const auto r = std::to_chars(b, b + sizeof b, x);
-  return std::string(b, r.ptr);
-}
-
-// A TOML float: the shortest text, with ".0" where it would read as an integer.
-std::string toml_float(double x) {
-  std::string s = shortest(x);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-
-// A TOML basic string (also a JSON string for the characters a label or key may hold).
-std::string quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (c == '\n') {
-      o += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
-}
-
-// A value of the study file as written (its source region in `text`), for error lines; toml++'s
-// own printing where the region is unknown.
-std::string written(const toml::node& n, const std::string& text) {
-  const toml::source_region& r = n.source();
-  // Byte offset of (line, column), both from 1, columns counted in UTF-8 code points.
-  auto offset = [&](const toml::source_position& p) -> std::size_t {
-    std::size_t i = 0;
-    for (toml::source_index line = 1; line < p.line && i < text.size(); ++i)
-      if (text[i] == '\n') ++line;
-    for (toml::source_index col = 1; col < p.column && i < text.size(); ++col)
-      do ++i;
-      while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80);
-    return i;
-  };
-  if (r.begin.line > 0 && r.end.line > 0) {
-    const std::size_t a = offset(r.begin), b = offset(r.end);
-    if (a < b && b <= text.size()) return text.substr(a, b - a);
-  }
-  std::ostringstream os;
-  os << toml::node_view<const toml::node>(&n);
-  return os.str();
-}
-
-bool label_char(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-         c == '.' || c == '=' || c == '+';
-}
-
-// A label names a folder: [A-Za-z0-9_.=+-]+, not "." or "..".
-bool label_chars(const std::string& s) {
-  return !s.empty() && s != "." && s != ".." && std::all_of(s.begin(), s.end(), label_char);
-}
-
 // A value's text for a label: characters outside the label set become '_'.
 std::string label_text(std::string s) {
   for (char& c : s)
@@ -112,43 +34,15 @@ std::string label_text(std::string s) {
   return s;
 }
 
-std::string join(const std::vector<std::string>& v, const std::string& sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
 // ---- reading the study file ----
-
-// The key of a "section.key=value" override, without spaces.
-std::string set_key(const std::string& s) {
-  std::string k;
-  for (char c : s.substr(0, s.find('=')))
-    if (c != ' ' && c != '\t') k += c;
-  return k;
-}
 
 const std::vector<std::string> kStudyKeys = {"name", "base", "mode", "seeds", "set", "parameter"};
 const std::vector<std::string> kParameterKeys = {"key", "values", "labels"};
 
-class StudyReader {
+class StudyReader : public ConfigReader {
  public:
   StudyReader(std::string file, std::string dir, const std::string& text)
-      : file_(std::move(file)), dir_(std::move(dir)), text_(text) {}
-  std::vector<std::string> errors;
-
-  void fail(const std::string& key, const toml::node* n, const std::string& allowed) {
-    errors.push_back(file_ + ": " + key + (n ? " = " + written(*n, text_) : "") + ": " + allowed);
-  }
-
-  void unknown_keys(const toml::table& t, const std::string& label, const std::vector<std::string>& allowed,
-                    const std::string& where) {
-    for (const auto& [k, v] : t) {
-      const std::string key(k.str());
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        fail(label + "." + key, &v, "unknown key; allowed in " + where + ": " + join(allowed, ", "));
-    }
-  }
+      : ConfigReader(std::move(file), std::move(dir), text, "study") {}
 
   StudyPlan read(const toml::table& doc) {
     StudyPlan p;
@@ -166,24 +60,13 @@ class StudyReader {
 
     p.name = fs::path(file_).stem().string();
     if (const toml::node* n = st->get("name")) {
-      if (!n->is_string() || !label_chars(n->value_or(std::string())) ||
-          n->value_or(std::string()).find_first_of("=+") != std::string::npos)
+      if (!n->is_string() || !name_chars(n->value_or(std::string())))
         fail("study.name", n, "must be a string matching [A-Za-z0-9_.-]+ (and not . or ..): it names out/study/<name>");
       else
         p.name = *n->value<std::string>();
     }
 
-    const toml::node* base = st->get("base");
-    if (!base || !base->is_string() || base->value_or(std::string()).empty()) {
-      fail("study.base", base, "must be the path of a case file (relative to the study file's folder)");
-    } else {
-      const fs::path bp = (fs::path(dir_) / *base->value<std::string>()).lexically_normal();
-      std::error_code ec;
-      if (!fs::is_regular_file(bp, ec))
-        fail("study.base", base, "must be an existing case file (a relative path is taken from the study file's "
-                                 "folder); not found: " + bp.string());
-      p.base = bp.string();
-    }
+    p.base = case_path("study.base", st->get("base"));
 
     if (const toml::node* n = st->get("mode")) {
       const std::string m = n->value_or(std::string());
@@ -192,30 +75,8 @@ class StudyReader {
       else fail("study.mode", n, "must be \"grid\" (every combination of the values) or \"zip\" (the i-th values together)");
     }
 
-    if (const toml::node* n = st->get("seeds")) {
-      const toml::array* a = n->as_array();
-      if (!a) fail("study.seeds", n, "must be a list of integers in [0, 4294967295], each a grains.seed");
-      for (std::size_t i = 0; a && i < a->size(); ++i) {
-        const toml::node& e = *a->get(i);
-        const auto v = e.value_exact<long long>();
-        const std::string key = "study.seeds[" + std::to_string(i + 1) + "]";
-        if (!v || *v < 0 || *v > 4294967295LL) fail(key, &e, "must be an integer in [0, 4294967295] (a grains.seed)");
-        else if (std::find(p.seeds.begin(), p.seeds.end(), *v) != p.seeds.end()) fail(key, &e, "must be unique; it is listed twice");
-        else p.seeds.push_back(*v);
-      }
-    }
-
-    if (const toml::node* n = st->get("set")) {
-      const toml::array* a = n->as_array();
-      if (!a) fail("study.set", n, "must be a list of strings \"section.key=value\", as gbdvib run --set takes them");
-      for (std::size_t i = 0; a && i < a->size(); ++i) {
-        const toml::node& e = *a->get(i);
-        const std::string s = e.value_or(std::string());
-        if (!e.is_string() || s.find('=') == std::string::npos)
-          fail("study.set[" + std::to_string(i + 1) + "]", &e, "must be a string \"section.key=value\", e.g. \"stop.steps=2000\"");
-        else p.sets.push_back(s);
-      }
-    }
+    if (const toml::node* n = st->get("seeds")) p.seeds = seeds("study.seeds", *n);
+    if (const toml::node* n = st->get("set")) p.sets = sets("study.set", *n);
 
     if (const toml::node* n = st->get("parameter")) {
       const toml::array* a = n->as_array();
@@ -253,8 +114,6 @@ class StudyReader {
   }
 
  private:
-  std::string file_, dir_;
-  const std::string& text_;
   std::vector<std::size_t> index_;  // per accepted parameter: its place in the file, from 0
 
   std::string name(std::size_t accepted) const {
@@ -458,66 +317,19 @@ void expand(StudyPlan& p) {
 
 // ---- row.toml ----
 
-bool bare_key(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-}
-std::string toml_key(const std::string& s) { return bare_key(s) ? s : quoted(s); }
-
 void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const StudyRow& row, double wall_s) {
-  const std::string path = dir + "/row.toml", tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error(tmp + ": cannot write the study row");
-    f << "# One run of study " << plan.name << " (gbdvib study): written after the run; the study skips the run\n"
-      << "# while this file holds the digest of its case.\n";
-    f << "label = " << quoted(row.label) << "\n";
-    f << "digest = " << quoted(run.digest) << "\n";
-    f << "status = " << quoted(row.status) << "\n";
-    f << "message = " << quoted(row.message) << "\n";
-    if (!run.seed.empty()) f << "seed = " << run.seed << "\n";
-    f << "run_wall_s = " << toml_float(wall_s) << "\n";
-    f << "\n[parameters]\n";
-    for (std::size_t k = 0; k < plan.parameters.size(); ++k)
-      f << quoted(plan.parameters[k].key) << " = " << plan.parameters[k].values[run.value[k]] << "\n";
-    f << "\n[figures]  # name (with its unit) = value\n";
-    for (const Figure& g : row.figures) f << toml_key(g.name) << " = " << toml_float(g.value) << "\n";
-    if (!f.flush()) throw std::runtime_error(tmp + ": cannot write the study row");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot move the study row into place: " + ec.message());
+  RowRecord rec;
+  rec.header = "# One run of study " + plan.name + " (gbdvib study): written after the run; the study skips the run\n"
+               "# while this file holds the digest of its case.\n";
+  rec.digest = run.digest;
+  rec.seed = run.seed;
+  rec.wall_s = wall_s;
+  for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+    rec.parameters.push_back({plan.parameters[k].key, plan.parameters[k].values[run.value[k]]});
+  write_row_file(dir, row, rec);
 }
 
 using Clock = std::chrono::steady_clock;
-
-// An interrupted run (a checkpoint, no row.toml) continues from its checkpoint when that is of
-// this case (checkpoint.hpp: the same case apart from [stop] and [output]); "" otherwise. A run whose
-// row.toml is of another case starts afresh.
-std::string resumable_checkpoint(const std::string& dir, const CaseSpec& cs) {
-  const std::string cp = dir + "/checkpoint.h5";
-  std::error_code ec;
-  if (fs::exists(dir + "/row.toml", ec) || !fs::is_regular_file(cp, ec)) return "";
-  try {
-    EngineCheckpoint e;
-    LoopState s;
-    read_checkpoint(cp, restart_digest(cs.resolved_toml), e, s);
-  } catch (const std::exception&) {
-    return "";  // of another case, or unreadable: run from the start
-  }
-  return cp;
-}
-
-void say(std::FILE* f, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-void say(std::FILE* f, const char* fmt, ...) {
-  if (!f) return;
-  va_list ap;
-  va_start(ap, fmt);
-  std::vfprintf(f, fmt, ap);
-  va_end(ap);
-  std::fflush(f);
-}
 
 const Figure* find_figure(const StudyRow& r, const std::string& name) {
   for (const Figure& f : r.figures)
@@ -538,14 +350,7 @@ std::string peak_text(const StudyRow& r) {
 // ---- the plan ----
 
 StudyPlan parse_study(const std::string& text, const std::string& source_name, const std::string& dir) {
-  toml::table doc;
-  try {
-    doc = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw CaseError({source_name + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
-                     ": not valid TOML: " + std::string(e.description())});
-  }
+  const toml::table doc = parse_config(text, source_name);
   StudyReader r(source_name, dir, text);
   StudyPlan p = r.read(doc);
   if (!r.errors.empty()) throw CaseError(std::move(r.errors));
@@ -554,11 +359,7 @@ StudyPlan parse_study(const std::string& text, const std::string& source_name, c
 }
 
 StudyPlan load_study(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CaseError({path + ": cannot read the study file"});
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_study(ss.str(), path, fs::path(path).parent_path().string());
+  return parse_study(read_config_text(path, "study"), path, fs::path(path).parent_path().string());
 }
 
 std::string case_digest(const CaseSpec& cs) {
@@ -596,6 +397,7 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
   row.label = t["label"].value_or(std::string());
   row.status = t["status"].value_or(std::string());
   row.message = t["message"].value_or(std::string());
+  row.wall_s = t["run_wall_s"].value_or(0.0);
   row.figures.clear();
   if (const toml::table* f = t["figures"].as_table()) {
     // toml++ keeps keys sorted; the file's line order is the run's figure order.
@@ -606,6 +408,44 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
     for (auto& e : fs) row.figures.push_back(std::move(e.second));
   }
   return row.status == "completed" || row.status == "blow-up";
+}
+
+namespace {
+bool bare_key(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+std::string toml_key(const std::string& s) { return bare_key(s) ? s : quoted(s); }
+}  // namespace
+
+void write_row_file(const std::string& dir, const StudyRow& row, const RowRecord& rec) {
+  std::string t = rec.header;
+  t += "label = " + quoted(row.label) + "\n";
+  t += "digest = " + quoted(rec.digest) + "\n";
+  t += "status = " + quoted(row.status) + "\n";
+  t += "message = " + quoted(row.message) + "\n";
+  if (!rec.seed.empty()) t += "seed = " + rec.seed + "\n";
+  t += "run_wall_s = " + toml_float(rec.wall_s) + "\n";
+  t += "\n[parameters]\n";
+  for (const auto& [key, value] : rec.parameters) t += quoted(key) + " = " + value + "\n";
+  t += "\n[figures]  # name (with its unit) = value\n";
+  for (const Figure& g : row.figures) t += toml_key(g.name) + " = " + toml_float(g.value) + "\n";
+  write_text_file(dir + "/row.toml", t);
+}
+
+std::string resumable_checkpoint(const std::string& dir, const CaseSpec& cs) {
+  const std::string cp = dir + "/checkpoint.h5";
+  std::error_code ec;
+  if (fs::exists(dir + "/row.toml", ec) || !fs::is_regular_file(cp, ec)) return "";
+  try {
+    EngineCheckpoint e;
+    LoopState s;
+    read_checkpoint(cp, restart_digest(cs.resolved_toml), e, s);
+  } catch (const std::exception&) {
+    return "";  // of another case, or unreadable: run from the start
+  }
+  return cp;
 }
 
 StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {

@@ -63,6 +63,7 @@ struct StudyRow {
   std::string status;  // "completed", "blow-up" (both have a row.toml), "failed" (none)
   std::string message; // stop reason, blow-up diagnosis or failure
   std::vector<Figure> figures;
+  double wall_s = 0;   // run_wall_s of its row.toml: the run's wall time when it ran
 };
 
 struct StudyOptions {
@@ -85,6 +86,21 @@ std::string run_dir(const std::string& out_dir, const StudyRun& run);
 
 // Reads DIR/runs/<label>/row.toml: true, with `row` filled, when it exists and holds `digest`.
 bool read_finished_row(const std::string& run_dir, const std::string& digest, StudyRow& row);
+
+// What a row.toml holds beside a StudyRow (a study's runs and a calibration's alike).
+struct RowRecord {
+  std::string header;  // comment lines at the top, each ending in a newline
+  std::string digest;  // case_digest of the run's case
+  std::string seed;    // grains.seed as text; "" for a homogeneous case
+  double wall_s = 0;
+  std::vector<std::pair<std::string, std::string>> parameters;  // key, value as TOML text
+};
+// Writes run_dir/row.toml atomically: the run is finished for read_finished_row.
+void write_row_file(const std::string& run_dir, const StudyRow& row, const RowRecord& rec);
+
+// An interrupted run (a checkpoint.h5, no row.toml) continues from its checkpoint when that is
+// of this case (checkpoint.hpp: the same case apart from [stop] and [output]): its path; "" otherwise.
+std::string resumable_checkpoint(const std::string& run_dir, const CaseSpec& cs);
 
 // Runs what is not finished, one run after another (Kokkos must be initialised), and writes
 // the tables. A blow-up is recorded and the study goes on; an interrupted run stops it, and

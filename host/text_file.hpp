@@ -1,7 +1,10 @@
-// Small text files beside the HDF5 ones (the XDMF files of the snapshots and of the grains):
-// written whole or not at all, and XML attribute values escaped.
+// Small text files beside the HDF5 ones (the XDMF files of the snapshots and of the grains, the
+// tables of a study or a calibration): written whole or not at all; XML attribute values
+// escaped; numbers and strings as TOML, JSON and CSV take them; progress lines.
 #pragma once
+#include <cstdio>
 #include <string>
+#include <vector>
 
 namespace gbdvib {
 
@@ -11,5 +14,18 @@ void write_text_file(const std::string& path, const std::string& text);
 
 // `s` with & < > " replaced by their XML entities (for attribute values and element text).
 std::string xml_escape(const std::string& s);
+
+// The shortest text that reads back to the same double (nan, inf, -inf as TOML writes them).
+std::string shortest(double x);
+// A TOML float: the shortest text, with ".0" where it would read as an integer.
+std::string toml_float(double x);
+// A TOML basic string (also a JSON string for the characters a label or key may hold).
+std::string quoted(const std::string& s);
+// A CSV cell: quoted (RFC 4180) when it holds a comma, a quote or a newline.
+std::string csv_field(const std::string& s);
+std::string join(const std::vector<std::string>& v, const std::string& sep);
+
+// printf to `f` (nothing when it is nullptr), flushed at once: the progress lines of a command.
+void say(std::FILE* f, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
 
 }  // namespace gbdvib
