@@ -27,6 +27,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CGAL REQUIRED)
+# NLopt's derivative-free optimisers for gbdvib calibrate. Debian's libnlopt-cxx-dev gives the C++
+# header nlopt.hpp (a wrapper over the C API) and pulls libnlopt-dev, whose cmake/nlopt/NLoptConfig.cmake
+# gives the target NLopt::nlopt.
+find_package(NLopt 2.7 REQUIRED)
+find_path(NLOPT_HPP_DIR nlopt.hpp HINTS ${NLOPT_INCLUDE_DIRS})
+if(NOT NLOPT_HPP_DIR)
+  message(FATAL_ERROR "nlopt.hpp not found: install libnlopt-cxx-dev (scripts/setup does)")
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
@@ -67,6 +75,9 @@ add_library(gbdvib_core
   host/config_file.cpp
   host/study.cpp
   host/cmd_study.cpp
+  host/calibrate.cpp
+  host/calibrate_runner.cpp
+  host/cmd_calibrate.cpp
   host/run_output.cpp
   host/checkpoint.cpp
   host/interrupt.cpp
@@ -76,7 +87,7 @@ add_library(gbdvib_core
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
-  ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
+  NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
 target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(gbdvib host/main.cpp)

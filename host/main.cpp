@@ -1,4 +1,4 @@
-// The command line: gbdvib run | check | grains | pictures | study. Exit codes: 0 done, 1 failure,
+// The command line: gbdvib run | check | grains | pictures | study | calibrate. Exit codes: 0 done, 1 failure,
 // 2 bad input, 3 stopped by the numerical blow-up guard, 130 / 143 interrupted by SIGINT / SIGTERM.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "host/case_file.hpp"
+#include "host/cmd_calibrate.hpp"
 #include "host/cmd_grains.hpp"
 #include "host/cmd_pictures.hpp"
 #include "host/cmd_study.hpp"
@@ -87,6 +88,16 @@ int main(int argc, char** argv) {
   study->add_option("--out", out, "output folder (default out/study/<study-name>)");
   study->add_flag("--dry-run", dry_run, "validate every run and print the plan; run nothing");
 
+  auto* calibrate = app.add_subcommand(
+      "calibrate", "fit the material's parameters to targets, stage by stage; finished runs are read, not rerun");
+  std::string calibration_path;
+  int jobs = 1;
+  calibrate->add_option("calibration", calibration_path, "calibration file (TOML): [calibration], [tests.*], [[targets]], "
+                                                         "[[parameters]], [[stages]] (docs/calibration.md)")->required();
+  calibrate->add_option("--jobs", jobs, "runs at once, each a process with one thread (default 1)")->check(CLI::Range(1, 1024));
+  calibrate->add_option("--out", out, "output folder (default out/calibrate/<name>)");
+  calibrate->add_flag("--dry-run", dry_run, "validate, print the plan; run nothing");
+
   auto* pictures = app.add_subcommand(
       "pictures", "draw a run's pictures from OUT_DIR/snapshots.h5: failure_<event>_<step>.png, frames/, animation.mp4");
   std::string pictures_dir;
@@ -108,6 +119,7 @@ int main(int argc, char** argv) {
       return gbdvib::cmd_pictures(pictures_dir, pictures_opt);
     }
     if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run);
+    if (calibrate->parsed()) return gbdvib::cmd_calibrate(calibration_path, out, jobs, dry_run);
     return cmd_run(case_path, sets, out, restart);
   } catch (const gbdvib::CaseError& e) {
     for (const auto& l : e.lines) std::fprintf(stderr, "error: %s\n", l.c_str());

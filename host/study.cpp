@@ -103,13 +103,13 @@ class StudyReader : public ConfigReader {
         errors.push_back(file_ + ": " + name(i) + ".key = \"grains.seed\": study.seeds sets it already; drop one of them");
       for (const std::string& s : p.sets)
         if (set_key(s) == key)
-          errors.push_back(file_ + ": study.set = " + quoted(s) + ": sets " + name(i) + ".key " + quoted(key) +
+          errors.push_back(file_ + ": study.set = " + toml_string(s) + ": sets " + name(i) + ".key " + toml_string(key) +
                            " too; drop it from set");
     }
     if (!p.seeds.empty())
       for (const std::string& s : p.sets)
         if (set_key(s) == "grains.seed")
-          errors.push_back(file_ + ": study.set = " + quoted(s) + ": study.seeds sets grains.seed already; drop one of them");
+          errors.push_back(file_ + ": study.set = " + toml_string(s) + ": study.seeds sets grains.seed already; drop one of them");
     return p;
   }
 
@@ -160,7 +160,7 @@ class StudyReader : public ConfigReader {
       } else if (const auto bv = e.value_exact<bool>()) {
         text = cell = *bv ? "true" : "false";
       } else if (const auto sv = e.value_exact<std::string>()) {
-        text = quoted(*sv);
+        text = toml_string(*sv);
         cell = *sv;
       } else {
         fail(lab + ".values[" + std::to_string(j + 1) + "]", &e, "must be a number, a string or a boolean");
@@ -416,19 +416,19 @@ bool bare_key(const std::string& s) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
 }
-std::string toml_key(const std::string& s) { return bare_key(s) ? s : quoted(s); }
+std::string toml_key(const std::string& s) { return bare_key(s) ? s : toml_string(s); }
 }  // namespace
 
 void write_row_file(const std::string& dir, const StudyRow& row, const RowRecord& rec) {
   std::string t = rec.header;
-  t += "label = " + quoted(row.label) + "\n";
-  t += "digest = " + quoted(rec.digest) + "\n";
-  t += "status = " + quoted(row.status) + "\n";
-  t += "message = " + quoted(row.message) + "\n";
+  t += "label = " + toml_string(row.label) + "\n";
+  t += "digest = " + toml_string(rec.digest) + "\n";
+  t += "status = " + toml_string(row.status) + "\n";
+  t += "message = " + toml_string(row.message) + "\n";
   if (!rec.seed.empty()) t += "seed = " + rec.seed + "\n";
   t += "run_wall_s = " + toml_float(rec.wall_s) + "\n";
   t += "\n[parameters]\n";
-  for (const auto& [key, value] : rec.parameters) t += quoted(key) + " = " + value + "\n";
+  for (const auto& [key, value] : rec.parameters) t += toml_string(key) + " = " + value + "\n";
   t += "\n[figures]  # name (with its unit) = value\n";
   for (const Figure& g : row.figures) t += toml_key(g.name) + " = " + toml_float(g.value) + "\n";
   write_text_file(dir + "/row.toml", t);
@@ -735,13 +735,13 @@ void write_hoek_brown_json(const std::string& path, const std::vector<HoekBrownG
   };
   std::fprintf(f, "{\n  \"criterion\": \"sigma1 = sigma3 + sigma_c * sqrt(m_i * sigma3 / sigma_c + 1)\",\n");
   std::fprintf(f, "  \"sigma3\": %s,\n  \"sigma1\": \"the mean peak_stress_MPa of the completed runs at each sigma3\",\n",
-               quoted(kConfiningKey).c_str());
+               toml_string(kConfiningKey).c_str());
   std::fprintf(f, "  \"fits\": [");
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const HoekBrownGroup& g = fits[i];
     std::string group = "{";
     for (std::size_t k = 0; k < g.group_keys.size(); ++k)
-      group += (k ? ", " : "") + quoted(g.group_keys[k]) + ": " + g.group_values[k];
+      group += (k ? ", " : "") + toml_string(g.group_keys[k]) + ": " + g.group_values[k];
     group += "}";
     std::fprintf(f, "%s\n    {\"group\": %s, \"sigma3_MPa\": %s, \"sigma1_MPa\": %s", i ? "," : "", group.c_str(),
                  list(g.sigma3_MPa, 1.0).c_str(), list(g.sigma1_MPa, 1.0).c_str());
@@ -750,7 +750,7 @@ void write_hoek_brown_json(const std::string& path, const std::vector<HoekBrownG
                    shortest(g.fit.sigma_c * 1e-6).c_str(), shortest(g.fit.m_i).c_str(), list(g.fit.residuals, 1e-6).c_str(),
                    shortest(g.fit.rms_residual * 1e-6).c_str(), shortest(g.fit.r2).c_str());
     else
-      std::fprintf(f, ",\n     \"error\": %s}", quoted(g.error).c_str());
+      std::fprintf(f, ",\n     \"error\": %s}", toml_string(g.error).c_str());
   }
   std::fprintf(f, "\n  ]\n}\n");
   close_table(f, tmp, path);

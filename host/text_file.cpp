@@ -56,7 +56,7 @@ std::string toml_float(double x) {
   return s;
 }
 
-std::string quoted(const std::string& s) {
+std::string toml_string(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') {

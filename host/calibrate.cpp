@@ -1,0 +1,1034 @@
+// Calibration files (host/calibrate.hpp): reading and validating them, the runs of an
+// evaluation, the objective, and the outputs. The runner is host/calibrate_runner.cpp.
+#include "calibrate.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <system_error>
+
+#include "case_file.hpp"
+#include "config_file.hpp"
+#include "study.hpp"
+#include "text_file.hpp"
+
+namespace gbdvib {
+
+namespace fs = std::filesystem;
+
+bool CalibrationTarget::hoek_brown() const { return figure == "hoek_brown_sigma_c_MPa" || figure == "hoek_brown_m_i"; }
+
+const char* method_name(CalibrationMethod m) {
+  switch (m) {
+    case CalibrationMethod::linear: return "linear";
+    case CalibrationMethod::bobyqa: return "bobyqa";
+    case CalibrationMethod::cobyla: return "cobyla";
+    case CalibrationMethod::neldermead: return "neldermead";
+  }
+  return "?";
+}
+
+std::vector<double> CalibrationPlan::start() const {
+  std::vector<double> x;
+  for (const CalibrationParameter& p : parameters) x.push_back(p.start);
+  return x;
+}
+
+std::string stage_name(const CalibrationPlan& plan, std::size_t stage) {
+  return stage < plan.stages.size() ? plan.stages[stage].name : "final";
+}
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"calibration", "tests", "targets", "parameters", "stages"};
+const std::vector<std::string> kCalibrationKeys = {"name", "material", "output", "seeds", "sets", "final_check"};
+const std::vector<std::string> kTestKeys = {"case", "sets", "confining_MPa"};
+const std::vector<std::string> kTargetKeys = {"name",    "test",      "figure", "value",        "at_least",
+                                              "at_most", "tolerance", "weight", "confining_MPa"};
+const std::vector<std::string> kParameterKeys = {"name", "keys", "scale", "lower", "upper", "start"};
+const std::vector<std::string> kStageKeys = {"name", "targets", "parameters", "method", "max_evaluations", "initial_step"};
+const std::vector<std::string> kMethods = {"linear", "bobyqa", "cobyla", "neldermead"};
+// The sections a calibrated key may be in: what the calibrated file (which replaces the
+// material file) holds.
+const std::vector<std::string> kMaterialSections = {"material", "minerals", "grains", "grain_boundary"};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+std::string key_section(const std::string& key) { return key.substr(0, key.find('.')); }
+
+std::optional<double> number_of(const toml::node* n) {
+  if (!n) return std::nullopt;
+  if (const auto i = n->value_exact<long long>()) return double(*i);
+  if (const auto f = n->value_exact<double>()) return *f;
+  return std::nullopt;
+}
+
+// The node of a case key in a resolved case: section.key, or minerals.<name>.key.
+const toml::node* resolved_node(const toml::table& doc, const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return nullptr;
+  const std::string sec = key.substr(0, dot), rest = key.substr(dot + 1);
+  if (sec == "minerals") {
+    const auto d2 = rest.find('.');
+    const toml::array* a = doc.get_as<toml::array>("minerals");
+    for (std::size_t i = 0; a && d2 != std::string::npos && i < a->size(); ++i) {
+      const toml::table* t = a->get(i)->as_table();
+      if (t && (*t)["name"].value_or(std::string()) == rest.substr(0, d2)) return t->get(rest.substr(d2 + 1));
+    }
+    return nullptr;
+  }
+  const toml::table* t = doc.get_as<toml::table>(sec);
+  return t ? t->get(rest) : nullptr;
+}
+
+// A value of a resolved case as TOML text.
+std::string value_text(const toml::node& n) {
+  if (const auto i = n.value_exact<long long>()) return std::to_string(*i);
+  if (const auto f = n.value_exact<double>()) return toml_float(*f);
+  if (const auto b = n.value_exact<bool>()) return *b ? "true" : "false";
+  return toml_string(n.value_or(std::string()));
+}
+
+std::string key_unit(const std::string& key) {
+  static const std::vector<std::pair<std::string, std::string>> units = {
+      {"_MPa_per_mm", "MPa/mm"}, {"_kPa_per_mm", "kPa/mm"}, {"_GPa", "GPa"}, {"_MPa", "MPa"},
+      {"_kg_m3", "kg/m^3"},      {"_deg", "deg"},           {"_mm", "mm"}};
+  for (const auto& [suffix, unit] : units)
+    if (ends_with(key, suffix)) return unit;
+  return "";
+}
+
+// What a figure can be, by its name: a fraction in [0, 1], a positive number, or one >= 0.
+struct FigureRange {
+  double lo, hi;
+  bool lo_open;
+  std::string what;
+};
+std::optional<FigureRange> figure_range(const std::string& f) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (ends_with(f, "_fraction")) return FigureRange{0, 1, false, "a fraction, in [0, 1]"};
+  for (const char* p : {"youngs_modulus_GPa", "peak_stress_MPa", "strain_at_peak", "hoek_brown_sigma_c_MPa", "hoek_brown_m_i"})
+    if (f == p) return FigureRange{0, inf, true, "positive"};
+  for (const char* s : {"_MPa", "_GPa", "_mm2", "_J_per_m", "_kg_per_m", "_m_s", "_ratio"})
+    if (ends_with(f, s)) return FigureRange{0, inf, false, ">= 0"};
+  for (const char* p : {"broken_bonds", "broken_angles", "intra_granular_tensile", "intra_granular_shear",
+                        "inter_granular_tensile", "inter_granular_shear", "fragments", "ejected_fragments", "steps"})
+    if (f == p) return FigureRange{0, inf, false, "a count, >= 0"};
+  return std::nullopt;
+}
+
+bool below(const FigureRange& r, double x) { return r.lo_open ? x <= r.lo : x < r.lo; }
+
+// Whether the case file `file` includes `target`, directly or through its includes.
+std::string identity(const fs::path& p) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return (ec ? p.lexically_normal() : c).string();
+}
+bool includes(const fs::path& file, const std::string& target, int depth) {
+  if (depth > 8) return false;
+  toml::table doc;
+  try {
+    doc = toml::parse_file(file.string());
+  } catch (const std::exception&) {
+    return false;
+  }
+  const auto inc = doc["include"].value<std::string>();
+  if (!inc) return false;
+  const fs::path next = (file.parent_path() / *inc).lexically_normal();
+  return identity(next) == target || includes(next, target, depth + 1);
+}
+
+class CalibrationReader : public ConfigReader {
+ public:
+  CalibrationReader(std::string file, std::string dir, const std::string& text)
+      : ConfigReader(std::move(file), std::move(dir), text, "calibration") {}
+
+  // The file's own keys and values, before any case is read.
+  void read(const toml::table& doc, CalibrationPlan& p) {
+    p.file = file_;
+    p.dir = dir_;
+    for (const auto& [k, v] : doc)
+      if (!contains(kTopKeys, std::string(k.str())))
+        fail(std::string(k.str()), &v,
+             "unknown top-level key; a calibration file holds [calibration], [tests.<name>], [[targets]], "
+             "[[parameters]] and [[stages]]");
+    read_calibration(doc, p);
+    read_tests(doc, p);
+    read_parameters(doc, p);
+    read_targets(doc, p);
+    read_stages(doc, p);
+  }
+
+  // The cases: the material's base values, every test, every parameter at its bounds.
+  void check_cases(CalibrationPlan& p);
+
+ private:
+  // Positions of the accepted entries in the file, for their keys in later lines.
+  std::vector<std::size_t> target_at_, parameter_at_;
+
+  const toml::array* tables(const toml::table& doc, const char* name) {
+    const toml::node* n = doc.get(name);
+    if (!n) return nullptr;
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables()) {
+      fail(name, nullptr, std::string("must be [[") + name + "]] tables");
+      return nullptr;
+    }
+    return a;
+  }
+
+  std::optional<double> number(const toml::table& t, const std::string& lab, const char* key, const std::string& allowed) {
+    const toml::node* n = t.get(key);
+    if (!n) return std::nullopt;
+    const auto x = number_of(n);
+    if (!x || !std::isfinite(*x)) fail(lab + "." + key, n, allowed);
+    return x && std::isfinite(*x) ? x : std::nullopt;
+  }
+
+  // A required string naming something: [A-Za-z0-9_.-]+, unique among `seen`.
+  std::string name(const toml::table& t, const std::string& lab, const std::vector<std::string>& seen) {
+    const toml::node* n = t.get("name");
+    const std::string s = n ? n->value_or(std::string()) : std::string();
+    if (!n || !n->is_string() || !name_chars(s)) {
+      fail(lab + ".name", n, "must be a string matching [A-Za-z0-9_.-]+ (it names columns and folders)");
+      return "";
+    }
+    if (contains(seen, s)) {
+      fail(lab + ".name", n, "must be unique; an earlier entry has the same name");
+      return "";
+    }
+    return s;
+  }
+
+  // A list of names, each one of `known`.
+  std::vector<std::size_t> names(const toml::table& t, const std::string& lab, const char* key,
+                                 const std::vector<std::string>& known, const std::string& what) {
+    std::vector<std::size_t> out;
+    const toml::node* n = t.get(key);
+    const toml::array* a = n ? n->as_array() : nullptr;
+    if (!a || a->empty()) {
+      fail(lab + "." + key, n, "must be a non-empty list of " + what + " names (" + join(known, ", ") + ")");
+      return out;
+    }
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      const std::string s = e.value_or(std::string());
+      const auto it = std::find(known.begin(), known.end(), s);
+      const std::string k = lab + "." + key + "[" + std::to_string(i + 1) + "]";
+      if (!e.is_string() || it == known.end())
+        fail(k, &e, "must name a " + what + "; the " + what + "s are: " + (known.empty() ? "(none)" : join(known, ", ")));
+      else if (std::find(out.begin(), out.end(), std::size_t(it - known.begin())) != out.end())
+        fail(k, &e, "must be unique; it is listed twice");
+      else
+        out.push_back(std::size_t(it - known.begin()));
+    }
+    return out;
+  }
+
+  void read_calibration(const toml::table& doc, CalibrationPlan& p) {
+    const toml::table* c = doc.get_as<toml::table>("calibration");
+    if (!c) {
+      errors.push_back(file_ + ": calibration: missing; a calibration file holds a [calibration] table with name, "
+                               "material, output, seeds, sets and final_check");
+      return;
+    }
+    unknown_keys(*c, "calibration", kCalibrationKeys, "[calibration]");
+    p.name = fs::path(file_).stem().string();
+    if (const toml::node* n = c->get("name")) {
+      if (!n->is_string() || !name_chars(n->value_or(std::string())))
+        fail("calibration.name", n, "must be a string matching [A-Za-z0-9_.-]+ (and not . or ..): it names out/calibrate/<name>");
+      else
+        p.name = *n->value<std::string>();
+    }
+    p.material = case_path("calibration.material", c->get("material"));
+    p.output = p.name + "_calibrated.toml";
+    if (const toml::node* n = c->get("output")) {
+      const std::string s = n->value_or(std::string());
+      if (!n->is_string() || !name_chars(s) || !ends_with(s, ".toml") || s == ".toml")
+        fail("calibration.output", n, "must be a file name ending in .toml, of [A-Za-z0-9_.-] (it is written into the output folder)");
+      else
+        p.output = s;
+    }
+    if (const toml::node* n = c->get("seeds")) {
+      p.seeds = seeds("calibration.seeds", *n);
+      const toml::array* a = n->as_array();
+      if (a && a->empty())
+        fail("calibration.seeds", n, "must hold at least one grains.seed (or leave seeds out: a homogeneous material has none)");
+    }
+    if (const toml::node* n = c->get("sets")) p.sets = sets("calibration.sets", *n);
+    if (const toml::node* n = c->get("final_check")) {
+      if (const auto b = n->value_exact<bool>()) p.final_check = *b;
+      else fail("calibration.final_check", n, "must be true or false");
+    }
+    for (const std::string& s : p.sets)
+      if (set_key(s) == "grains.seed" && !p.seeds.empty())
+        fail("calibration.sets", nullptr, toml_string(s) + " sets grains.seed, which calibration.seeds sets already; drop one of them");
+  }
+
+  void read_tests(const toml::table& doc, CalibrationPlan& p) {
+    const toml::node* n = doc.get("tests");
+    const toml::table* tt = n ? n->as_table() : nullptr;
+    if (!tt || tt->empty()) {
+      fail("tests", n, "must hold [tests.<name>] tables, each with case (and optionally sets, confining_MPa)");
+      return;
+    }
+    // toml++ keeps keys sorted; the tests go in the file's order.
+    std::vector<std::pair<toml::source_index, std::string>> order;
+    for (const auto& [k, v] : *tt) order.push_back({v.source().begin.line, std::string(k.str())});
+    std::sort(order.begin(), order.end());
+    for (const auto& [line, tn] : order) {
+      const toml::node& v = *tt->get(tn);
+      const std::string lab = "tests." + tn;
+      const toml::table* t = v.as_table();
+      if (!t || !name_chars(tn)) {
+        fail(lab, &v, "must be a table [tests.<name>], the name matching [A-Za-z0-9_.-]+");
+        continue;
+      }
+      unknown_keys(*t, lab, kTestKeys, "[tests.<name>]");
+      CalibrationTest test;
+      test.name = tn;
+      test.case_path = case_path(lab + ".case", t->get("case"));
+      if (const toml::node* s = t->get("sets")) test.sets = sets(lab + ".sets", *s);
+      if (const toml::node* c = t->get("confining_MPa")) {
+        const toml::array* a = c->as_array();
+        if (!a || a->empty()) fail(lab + ".confining_MPa", c, "must be a non-empty list of confining pressures (MPa, >= 0)");
+        for (std::size_t i = 0; a && i < a->size(); ++i) {
+          const auto x = number_of(a->get(i));
+          const std::string key = lab + ".confining_MPa[" + std::to_string(i + 1) + "]";
+          if (!x || !(*x >= 0) || !std::isfinite(*x)) fail(key, a->get(i), "must be a number >= 0 (MPa)");
+          else if (std::find(test.confining_MPa.begin(), test.confining_MPa.end(), *x) != test.confining_MPa.end())
+            fail(key, a->get(i), "must be unique; it is listed twice");
+          else test.confining_MPa.push_back(*x);
+        }
+        for (const std::string& s : p.sets)
+          if (set_key(s) == kConfiningKey)
+            fail(lab + ".confining_MPa", c, "calibration.sets sets " + std::string(kConfiningKey) + " too; drop it there");
+        for (const std::string& s : test.sets)
+          if (set_key(s) == kConfiningKey)
+            fail(lab + ".confining_MPa", c, lab + ".sets sets " + std::string(kConfiningKey) + " too; drop it there");
+      }
+      p.tests.push_back(std::move(test));
+    }
+  }
+
+  std::vector<std::string> test_names(const CalibrationPlan& p) const {
+    std::vector<std::string> v;
+    for (const CalibrationTest& t : p.tests) v.push_back(t.name);
+    return v;
+  }
+
+  void read_parameters(const toml::table& doc, CalibrationPlan& p) {
+    const toml::array* a = tables(doc, "parameters");
+    if (!a) {
+      if (!doc.contains("parameters")) errors.push_back(file_ + ": parameters: missing; give [[parameters]] tables, each with name, keys, lower and upper");
+      return;
+    }
+    std::vector<std::string> seen, all_keys;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      const std::string lab = "parameters[" + std::to_string(i + 1) + "]";
+      unknown_keys(t, lab, kParameterKeys, "[[parameters]]");
+      CalibrationParameter par;
+      par.name = name(t, lab, seen);
+      seen.push_back(par.name);
+      bool ok = !par.name.empty();
+      const toml::node* kn = t.get("keys");
+      const toml::array* ka = kn ? kn->as_array() : nullptr;
+      if (!ka || ka->empty()) {
+        fail(lab + ".keys", kn, "must be a non-empty list of case keys as --set takes them, e.g. [\"grain_boundary.cohesion_MPa\"]");
+        ok = false;
+      }
+      for (std::size_t j = 0; ka && j < ka->size(); ++j) {
+        const toml::node& e = *ka->get(j);
+        const std::string k = e.value_or(std::string()), kl = lab + ".keys[" + std::to_string(j + 1) + "]";
+        if (!e.is_string() || k.find('.') == std::string::npos || k.find_first_of("= \t") != std::string::npos) {
+          fail(kl, &e, "must be a case key as --set takes it, section.key or minerals.<name>.key");
+          ok = false;
+        } else if (!contains(kMaterialSections, key_section(k))) {
+          fail(kl, &e, "must be a key of the material (sections " + join(kMaterialSections, ", ") +
+                           "): the calibrated file replaces the material file");
+          ok = false;
+        } else if (contains(all_keys, k)) {
+          fail(kl, &e, "must be unique; it is a key of this or an earlier parameter already");
+          ok = false;
+        } else {
+          par.keys.push_back(k);
+          all_keys.push_back(k);
+        }
+      }
+      if (const toml::node* s = t.get("scale")) {
+        if (const auto b = s->value_exact<bool>()) par.scale = *b;
+        else fail(lab + ".scale", s, "must be true (one factor on every key's base value) or false (the value itself)");
+      }
+      const auto lo = number(t, lab, "lower", "must be a number"), hi = number(t, lab, "upper", "must be a number");
+      if (!t.contains("lower")) fail(lab + ".lower", nullptr, "missing: every parameter needs lower and upper bounds");
+      if (!t.contains("upper")) fail(lab + ".upper", nullptr, "missing: every parameter needs lower and upper bounds");
+      ok = ok && lo && hi;
+      if (lo && hi && !(*lo < *hi)) {
+        fail(lab + ".lower", t.get("lower"), "must be below upper = " + written(*t.get("upper"), text_) + " (the bounds are reversed or equal)");
+        ok = false;
+      }
+      if (lo && par.scale && !(*lo > 0)) {
+        fail(lab + ".lower", t.get("lower"), "must be > 0 for a scale parameter (a factor on the keys' values)");
+        ok = false;
+      }
+      if (lo) par.lower = *lo;
+      if (hi) par.upper = *hi;
+      par.start = std::numeric_limits<double>::quiet_NaN();
+      if (t.contains("start")) {
+        const auto s = number(t, lab, "start", "must be a number");
+        if (s && lo && hi && (*s < *lo || *s > *hi)) {
+          fail(lab + ".start", t.get("start"), "must be within [lower, upper] = [" + shortest(*lo) + ", " + shortest(*hi) + "]");
+          ok = false;
+        }
+        if (s) par.start = *s;
+      }
+      par.unit = par.scale ? "x" : par.keys.empty() ? "" : key_unit(par.keys[0]);
+      if (!ok) continue;
+      p.parameters.push_back(std::move(par));
+      parameter_at_.push_back(i);
+    }
+    for (const CalibrationParameter& par : p.parameters)
+      for (const std::string& k : par.keys) {
+        for (const std::string& s : p.sets)
+          if (set_key(s) == k) fail("calibration.sets", nullptr, toml_string(s) + " sets " + k + ", which parameter " + par.name + " calibrates; drop it");
+        for (const CalibrationTest& t : p.tests)
+          for (const std::string& s : t.sets)
+            if (set_key(s) == k) fail("tests." + t.name + ".sets", nullptr, toml_string(s) + " sets " + k + ", which parameter " + par.name + " calibrates; drop it");
+      }
+  }
+
+  void read_targets(const toml::table& doc, CalibrationPlan& p) {
+    const toml::array* a = tables(doc, "targets");
+    if (!a) {
+      if (!doc.contains("targets")) errors.push_back(file_ + ": targets: missing; give [[targets]] tables, each with name, test, figure and value (or at_least / at_most)");
+      return;
+    }
+    const std::vector<std::string> tests = test_names(p);
+    std::vector<std::string> seen;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      const std::string lab = "targets[" + std::to_string(i + 1) + "]";
+      unknown_keys(t, lab, kTargetKeys, "[[targets]]");
+      CalibrationTarget g;
+      g.name = name(t, lab, seen);
+      seen.push_back(g.name);
+      bool ok = !g.name.empty();
+      const toml::node* tn = t.get("test");
+      const auto it = std::find(tests.begin(), tests.end(), tn ? tn->value_or(std::string()) : std::string());
+      if (!tn || !tn->is_string() || it == tests.end()) {
+        fail(lab + ".test", tn, "must name a [tests.<name>] table; the tests are: " + (tests.empty() ? "(none)" : join(tests, ", ")));
+        ok = false;
+      } else {
+        g.test = std::size_t(it - tests.begin());
+      }
+      const toml::node* fn = t.get("figure");
+      const std::string f = fn ? fn->value_or(std::string()) : std::string();
+      if (!fn || !fn->is_string() || f.empty() ||
+          !std::all_of(f.begin(), f.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; })) {
+        fail(lab + ".figure", fn, "must be a figure's name as summary.json's \"figures\" holds it (e.g. \"peak_stress_MPa\"), "
+                                  "or hoek_brown_sigma_c_MPa / hoek_brown_m_i");
+        ok = false;
+      }
+      g.figure = f;
+      g.value = number(t, lab, "value", "must be a number");
+      g.at_least = number(t, lab, "at_least", "must be a number");
+      g.at_most = number(t, lab, "at_most", "must be a number");
+      const bool bounds = t.contains("at_least") || t.contains("at_most");
+      if (t.contains("value") == bounds) {
+        fail(lab, nullptr, bounds ? "give either value (a figure to reach) or at_least / at_most (a bound), not both"
+                                  : "missing value: a target needs value (reached within tolerance) or at_least / at_most (a bound)");
+        ok = false;
+      }
+      for (const char* k : {"value", "at_least", "at_most"})
+        if (number_of(t.get(k)).value_or(1.0) == 0.0) {
+          fail(lab + "." + k, t.get(k), "must not be 0: the tolerance is relative to it");
+          ok = false;
+        }
+      if (const auto tol = number(t, lab, "tolerance", "must be a number > 0 (relative)")) {
+        if (!(*tol > 0)) fail(lab + ".tolerance", t.get("tolerance"), "must be > 0 (relative: 0.05 is 5 %)");
+        else g.tolerance = *tol;
+      }
+      if (const auto w = number(t, lab, "weight", "must be a number > 0")) {
+        if (!(*w > 0)) fail(lab + ".weight", t.get("weight"), "must be > 0");
+        else g.weight = *w;
+      }
+      ok = ok && unreachable(t, lab, g);
+      if (ok && it != tests.end()) ok = confining(t, lab, g, p.tests[g.test]);
+      if (!ok) continue;
+      p.targets.push_back(std::move(g));
+      target_at_.push_back(i);
+    }
+  }
+
+  // False, with a line, for a target no run can reach.
+  bool unreachable(const toml::table& t, const std::string& lab, const CalibrationTarget& g) {
+    if (g.at_least && g.at_most && *g.at_least > *g.at_most) {
+      fail(lab + ".at_least", t.get("at_least"), "unreachable: above at_most = " + shortest(*g.at_most) + "; no figure is both");
+      return false;
+    }
+    const auto r = figure_range(g.figure);
+    if (!r) return true;
+    const std::string is = ": unreachable: " + g.figure + " is " + r->what;
+    if (g.value && (below(*r, *g.value) || *g.value > r->hi)) {
+      fail(lab + ".value", t.get("value"), is.substr(2));
+      return false;
+    }
+    if (g.at_least && *g.at_least > r->hi) {
+      fail(lab + ".at_least", t.get("at_least"), is.substr(2) + "; it cannot be at least this");
+      return false;
+    }
+    if (g.at_most && below(*r, *g.at_most)) {
+      fail(lab + ".at_most", t.get("at_most"), is.substr(2) + "; it cannot be at most this");
+      return false;
+    }
+    return true;
+  }
+
+  // The confining pressure of a target on a test that runs several.
+  bool confining(const toml::table& t, const std::string& lab, CalibrationTarget& g, const CalibrationTest& test) {
+    const toml::node* c = t.get("confining_MPa");
+    const std::vector<double>& list = test.confining_MPa;
+    std::string values;
+    for (double x : list) values += (values.empty() ? "" : ", ") + shortest(x);
+    if (g.hoek_brown()) {
+      if (list.size() < 2) {
+        fail(lab + ".figure", t.get("figure"), "a Hoek–Brown figure needs a test over at least 2 confining pressures; tests." +
+                                                   test.name + " has no confining_MPa list of 2 or more");
+        return false;
+      }
+      if (c) {
+        fail(lab + ".confining_MPa", c, "not for a Hoek–Brown figure: the fit is over all of tests." + test.name + ".confining_MPa");
+        return false;
+      }
+      return true;
+    }
+    if (!c && !list.empty()) {
+      fail(lab, nullptr, "tests." + test.name + " runs at confining pressures " + values +
+                             " MPa: give confining_MPa (which of them) or a Hoek–Brown figure (hoek_brown_sigma_c_MPa, hoek_brown_m_i)");
+      return false;
+    }
+    if (!c) return true;
+    const auto x = number_of(c);
+    const auto at = x ? std::find(list.begin(), list.end(), *x) : list.end();
+    if (at == list.end()) {
+      fail(lab + ".confining_MPa", c, list.empty() ? "tests." + test.name + " lists no confining_MPa; drop it here"
+                                                   : "must be one of tests." + test.name + ".confining_MPa: " + values);
+      return false;
+    }
+    g.confining = int(at - list.begin());
+    return true;
+  }
+
+  void read_stages(const toml::table& doc, CalibrationPlan& p) {
+    const toml::array* a = tables(doc, "stages");
+    if (!a || a->empty()) {
+      if (!a && !doc.contains("stages")) errors.push_back(file_ + ": stages: missing; give [[stages]] tables, each with name, targets, parameters and method");
+      return;
+    }
+    std::vector<std::string> targets, parameters, seen;
+    for (const CalibrationTarget& g : p.targets) targets.push_back(g.name);
+    for (const CalibrationParameter& q : p.parameters) parameters.push_back(q.name);
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      const std::string lab = "stages[" + std::to_string(i + 1) + "]";
+      unknown_keys(t, lab, kStageKeys, "[[stages]]");
+      CalibrationStage s;
+      s.name = name(t, lab, seen);
+      seen.push_back(s.name);
+      bool ok = !s.name.empty() && s.name != "final";
+      if (s.name == "final") fail(lab + ".name", t.get("name"), "\"final\" names the final check; choose another name");
+      s.targets = names(t, lab, "targets", targets, "target");
+      s.parameters = names(t, lab, "parameters", parameters, "parameter");
+      ok = ok && !s.targets.empty() && !s.parameters.empty();
+      const toml::node* m = t.get("method");
+      const auto mi = std::find(kMethods.begin(), kMethods.end(), m ? m->value_or(std::string()) : std::string());
+      if (!m || mi == kMethods.end()) {
+        fail(lab + ".method", m, "must be one of \"linear\" (a figure proportional to one parameter), \"bobyqa\", \"cobyla\", "
+                                 "\"neldermead\" (NLopt's derivative-free optimisers)");
+        ok = false;
+      } else {
+        s.method = static_cast<CalibrationMethod>(mi - kMethods.begin());
+      }
+      s.max_evaluations = s.method == CalibrationMethod::linear ? 3 : 20;
+      if (const toml::node* n = t.get("max_evaluations")) {
+        const auto v = n->value_exact<long long>();
+        if (!v || *v < 1 || *v > 100000) fail(lab + ".max_evaluations", n, "must be an integer in [1, 100000]");
+        else s.max_evaluations = int(*v);
+      }
+      if (const auto x = number(t, lab, "initial_step", "must be a number in (0, 1]")) {
+        if (!(*x > 0 && *x <= 1)) fail(lab + ".initial_step", t.get("initial_step"), "must be in (0, 1]: a fraction of each parameter's range");
+        else s.initial_step = *x;
+      }
+      if (ok && s.method == CalibrationMethod::linear) {
+        if (s.parameters.size() != 1 || s.targets.size() != 1 || !p.targets[s.targets[0]].value) {
+          fail(lab + ".method", m, "\"linear\" takes one parameter and one target with a value (the figure proportional to the "
+                                   "parameter, as E to a scale on every modulus); this stage has " +
+                                       std::to_string(s.parameters.size()) + " parameters and " + std::to_string(s.targets.size()) + " targets");
+          ok = false;
+        }
+      }
+      if (ok) p.stages.push_back(std::move(s));
+    }
+  }
+
+  std::vector<std::string> material_sets(const CalibrationPlan& p) const {
+    std::vector<std::string> v;
+    for (const std::string& s : p.sets)
+      if (contains(kMaterialSections, key_section(set_key(s)))) v.push_back(s);
+    return v;
+  }
+
+  void prefixed(const std::string& prefix, const CaseError& e) {
+    for (const std::string& l : e.lines) errors.push_back(file_ + ": " + prefix + l);
+  }
+};
+
+void CalibrationReader::check_cases(CalibrationPlan& p) {
+  // The material: its resolved keys are the base values.
+  const std::vector<std::string> mat_sets = material_sets(p);
+  CaseSpec mat;
+  try {
+    mat = load_case(p.material, mat_sets);
+  } catch (const CaseError& e) {
+    prefixed("calibration.material " + p.material + ": ", e);
+    return;
+  }
+  p.material_resolved = mat.resolved_toml;
+  if (!p.seeds.empty() && !mat.has_grains()) {
+    std::vector<std::string> s;
+    for (long long x : p.seeds) s.push_back(std::to_string(x));
+    errors.push_back(file_ + ": calibration.seeds = [" + join(s, ", ") + "]: the material " + p.material +
+                     " is homogeneous (no [[minerals]]), so it has no grains.seed to set; drop seeds");
+  }
+  const toml::table doc = toml::parse(p.material_resolved);
+  for (std::size_t i = 0; i < p.parameters.size(); ++i) {
+    CalibrationParameter& par = p.parameters[i];
+    const std::string lab = "parameters[" + std::to_string(parameter_at_[i] + 1) + "]";
+    for (std::size_t k = 0; k < par.keys.size(); ++k) {
+      const std::string& key = par.keys[k];
+      const std::string kl = lab + ".keys[" + std::to_string(k + 1) + "] = " + toml_string(key) + ": ";
+      const toml::node* n = resolved_node(doc, key);
+      if (!n) {
+        std::string why = "the material has no such key";
+        try {
+          std::vector<std::string> s = mat_sets;
+          s.push_back(key + "=1.0");
+          load_case(p.material, s);
+        } catch (const CaseError& e) {
+          why = e.lines.empty() ? why : e.lines[0];
+        }
+        errors.push_back(file_ + ": " + kl + "unknown parameter key: " + why);
+        par.base.push_back(0);
+        continue;
+      }
+      const auto x = number_of(n);
+      if (!x) {
+        errors.push_back(file_ + ": " + kl + "must be a numeric key; the material " + p.material + " has " + value_text(*n));
+        par.base.push_back(0);
+        continue;
+      }
+      if (par.scale && *x == 0)
+        errors.push_back(file_ + ": " + kl + "is 0 in the material: a scale parameter multiplies it, so it would stay 0");
+      par.base.push_back(*x);
+    }
+    if (par.base.size() != par.keys.size()) continue;
+    if (std::isnan(par.start)) {
+      if (par.scale) par.start = 1.0;
+      else if (std::all_of(par.base.begin(), par.base.end(), [&](double b) { return b == par.base[0]; })) par.start = par.base[0];
+      else errors.push_back(file_ + ": " + lab + ": its keys have different values in the material; a parameter sets them to "
+                                                 "one value: give start, or make it a scale parameter (scale = true)");
+      if (!std::isnan(par.start) && (par.start < par.lower || par.start > par.upper))
+        errors.push_back(file_ + ": " + lab + ".start: the material's value " + shortest(par.start) +
+                         (par.scale ? " (the factor 1)" : "") + " is outside [lower, upper] = [" + shortest(par.lower) + ", " +
+                         shortest(par.upper) + "]; give start, or widen the bounds");
+    }
+  }
+  if (!errors.empty()) return;
+
+  // The tests: each includes the material and keeps its calibrated keys.
+  const std::string mat_id = identity(p.material);
+  for (CalibrationTest& t : p.tests) {
+    const std::string lab = "tests." + t.name + ".case = " + toml_string(t.case_path) + ": ";
+    std::vector<std::string> s = p.sets;
+    s.insert(s.end(), t.sets.begin(), t.sets.end());
+    CaseSpec cs;
+    try {
+      cs = load_case(t.case_path, s);
+    } catch (const CaseError& e) {
+      prefixed(lab, e);
+      continue;
+    }
+    t.has_grains = cs.has_grains();
+    if (!includes(t.case_path, mat_id, 0))
+      errors.push_back(file_ + ": " + lab + "does not include the material " + p.material +
+                       " (directly or through its includes); the calibrated file replaces the material, so every test "
+                       "must take its material from it");
+    if (!t.confining_MPa.empty() && cs.test != TestKind::confined_compression)
+      errors.push_back(file_ + ": tests." + t.name + ".confining_MPa: the case's loading.test is \"" + test_name(cs.test) +
+                       "\"; confining pressures need \"confined_compression\"");
+    const toml::table tdoc = toml::parse(cs.resolved_toml);
+    for (const CalibrationParameter& par : p.parameters)
+      for (std::size_t k = 0; k < par.keys.size(); ++k) {
+        const auto x = number_of(resolved_node(tdoc, par.keys[k]));
+        if (!x || *x != par.base[k])
+          errors.push_back(file_ + ": " + lab + par.keys[k] + " is " + (x ? shortest(*x) : "missing") + " in this test but " +
+                           shortest(par.base[k]) + " in the material: a test must take the calibrated keys from the "
+                           "material (drop its override)");
+      }
+  }
+  if (!errors.empty()) return;
+
+  // Every parameter at each bound, the others at their start, in every test.
+  const std::vector<bool> all(p.tests.size(), true);
+  std::vector<std::string> seen;
+  for (std::size_t i = 0; i < p.parameters.size(); ++i) {
+    for (int side = 0; side < 2; ++side) {
+      std::vector<double> x = p.start();
+      x[i] = side ? p.parameters[i].upper : p.parameters[i].lower;
+      const std::string lab = "parameters[" + std::to_string(parameter_at_[i] + 1) + "]." + (side ? "upper" : "lower") +
+                              " = " + shortest(x[i]) + ": ";
+      CalibrationPlan one = p;  // the first seed and confining pressure of each test are enough
+      if (!one.seeds.empty()) one.seeds.resize(1);
+      for (CalibrationTest& t : one.tests)
+        if (!t.confining_MPa.empty()) t.confining_MPa.resize(1);
+      try {
+        evaluation_runs(one, x, all);
+      } catch (const CaseError& e) {
+        for (const std::string& l : e.lines) {
+          const std::string line = file_ + ": " + lab + "a case rejects this bound: " + l.substr(file_.size() + 2);
+          if (!contains(seen, line)) errors.push_back(line);
+          seen.push_back(line);
+        }
+      }
+    }
+  }
+  if (!errors.empty()) return;
+  try {
+    evaluation_runs(p, p.start(), all);
+  } catch (const CaseError& e) {
+    for (const std::string& l : e.lines) errors.push_back(l);
+  }
+}
+
+}  // namespace
+
+CalibrationPlan parse_calibration(const std::string& text, const std::string& source_name, const std::string& dir) {
+  const toml::table doc = parse_config(text, source_name);
+  CalibrationReader r(source_name, dir, text);
+  CalibrationPlan p;
+  r.read(doc, p);
+  if (r.errors.empty() && p.stages.empty())
+    r.errors.push_back(source_name + ": stages: none; give at least one [[stages]] table");
+  if (r.errors.empty()) r.check_cases(p);
+  if (!r.errors.empty()) throw CaseError(std::move(r.errors));
+  return p;
+}
+
+CalibrationPlan load_calibration(const std::string& path) {
+  return parse_calibration(read_config_text(path, "calibration"), path, fs::path(path).parent_path().string());
+}
+
+// ---- the runs of an evaluation ----
+
+std::vector<std::string> parameter_sets(const CalibrationPlan& plan, const std::vector<double>& x) {
+  std::vector<std::string> s;
+  for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+    const CalibrationParameter& p = plan.parameters[i];
+    for (std::size_t k = 0; k < p.keys.size(); ++k) s.push_back(p.keys[k] + "=" + toml_float(p.key_value(k, x[i])));
+  }
+  return s;
+}
+
+std::vector<CalibrationRun> evaluation_runs(const CalibrationPlan& plan, const std::vector<double>& x,
+                                            const std::vector<bool>& tests) {
+  std::vector<CalibrationRun> runs;
+  std::vector<std::string> errors;
+  const std::vector<std::string> params = parameter_sets(plan, x);
+  for (std::size_t ti = 0; ti < plan.tests.size(); ++ti) {
+    if (!tests[ti]) continue;
+    const CalibrationTest& t = plan.tests[ti];
+    const int nc = t.confining_MPa.empty() ? 1 : int(t.confining_MPa.size());
+    for (int c = 0; c < nc; ++c) {
+      const std::vector<long long> seeds = plan.seeds.empty() ? std::vector<long long>{-1} : plan.seeds;
+      for (long long seed : seeds) {
+        CalibrationRun r;
+        r.test = ti;
+        r.confining = t.confining_MPa.empty() ? -1 : c;
+        r.seed = seed;
+        r.label = t.name;
+        r.sets = plan.sets;
+        r.sets.insert(r.sets.end(), t.sets.begin(), t.sets.end());
+        if (r.confining >= 0) {
+          r.sets.push_back(std::string(kConfiningKey) + "=" + toml_float(t.confining_MPa[c]));
+          r.label += "_s3=" + shortest(t.confining_MPa[c]);
+        }
+        if (seed >= 0) {
+          r.sets.push_back("grains.seed=" + std::to_string(seed));
+          r.label += "_seed=" + std::to_string(seed);
+        }
+        r.sets.insert(r.sets.end(), params.begin(), params.end());
+        try {
+          r.cs = load_case(t.case_path, r.sets);
+          r.digest = case_digest(r.cs);
+        } catch (const CaseError& e) {
+          for (const std::string& l : e.lines) errors.push_back(plan.file + ": run " + r.label + ": " + l);
+          continue;
+        }
+        runs.push_back(std::move(r));
+      }
+    }
+  }
+  if (!errors.empty()) throw CaseError(std::move(errors));
+  return runs;
+}
+
+std::vector<bool> tests_of(const CalibrationPlan& plan, const std::vector<std::size_t>& targets) {
+  std::vector<bool> t(plan.tests.size(), false);
+  for (std::size_t i : targets) t[plan.targets[i].test] = true;
+  return t;
+}
+
+// ---- the objective ----
+
+double target_term(const CalibrationTarget& t, double f) {
+  const auto sq = [&](double excess, double ref) {
+    const double z = excess / (t.tolerance * std::abs(ref));
+    return t.weight * z * z;
+  };
+  if (t.value) return sq(f - *t.value, *t.value);
+  double s = 0;
+  if (t.at_least && f < *t.at_least) s += sq(*t.at_least - f, *t.at_least);
+  if (t.at_most && f > *t.at_most) s += sq(f - *t.at_most, *t.at_most);
+  return s;
+}
+
+bool target_met(const CalibrationTarget& t, double f) {
+  if (!std::isfinite(f)) return false;
+  if (t.value) return std::abs(f - *t.value) <= t.tolerance * std::abs(*t.value);
+  return (!t.at_least || f >= *t.at_least) && (!t.at_most || f <= *t.at_most);
+}
+
+bool CalibrationEvaluation::all_met() const {
+  return status == "ok" && std::all_of(scored.begin(), scored.end(), [&](std::size_t i) { return met[i]; });
+}
+
+// ---- outputs ----
+
+std::string parameter_text(const CalibrationParameter& p, double x) {
+  char b[48];
+  if (p.scale) std::snprintf(b, sizeof b, "x%.6g", x);
+  else std::snprintf(b, sizeof b, "%.6g%s%s", x, p.unit.empty() ? "" : " ", p.unit.c_str());
+  return b;
+}
+
+namespace {
+
+std::string unit_header(const CalibrationParameter& p) {
+  std::string u = p.unit;
+  for (std::size_t at; (at = u.find('/')) != std::string::npos;) u.replace(at, 1, "_per_");
+  for (char& c : u)
+    if (c == '^') c = '_';
+  while (u.find("__") != std::string::npos) u.erase(u.find("__"), 1);
+  return u.empty() ? p.name : p.name + "_" + u;
+}
+
+std::string cell(double x) { return std::isfinite(x) ? shortest(x) : ""; }
+
+std::string g6(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+}  // namespace
+
+std::string calibration_csv(const CalibrationPlan& plan, const std::vector<CalibrationEvaluation>& evals) {
+  std::string t = "stage,eval,stage_eval,status";
+  for (const CalibrationParameter& p : plan.parameters) t += "," + csv_field(unit_header(p));
+  for (const CalibrationTarget& g : plan.targets) t += "," + csv_field(g.name + "_mean") + "," + csv_field(g.name + "_std");
+  t += ",objective,runs,seeds,runs_wall_s\n";
+  std::vector<std::string> seeds;
+  for (long long s : plan.seeds) seeds.push_back(std::to_string(s));
+  for (const CalibrationEvaluation& e : evals) {
+    t += csv_field(stage_name(plan, e.stage)) + "," + std::to_string(e.number) + "," + std::to_string(e.stage_number) + "," + e.status;
+    for (double x : e.x) t += "," + shortest(x);
+    for (const TargetFigure& f : e.figures)
+      t += f.evaluated && f.n > 0 ? "," + cell(f.mean) + "," + cell(f.sd) : std::string(",,");
+    t += "," + shortest(e.objective) + "," + std::to_string(e.runs) + "," + join(seeds, " ") + "," + shortest(e.runs_wall_s) + "\n";
+  }
+  return t;
+}
+
+std::string calibrated_case_text(const CalibrationPlan& plan, const std::vector<double>& x, const std::string& out_dir,
+                                 int evaluations) {
+  std::error_code ec;
+  const fs::path mat = fs::weakly_canonical(fs::absolute(plan.material, ec), ec);
+  const fs::path out = fs::weakly_canonical(fs::absolute(out_dir, ec), ec);
+  std::string rel = mat.lexically_relative(out).string();
+  if (rel.empty()) rel = mat.string();
+  std::string t = "# The material " + plan.material + " calibrated by gbdvib calibrate " + plan.file + " (" +
+                  std::to_string(evaluations) + " evaluations;\n# calibration.md beside this file says what was reached). "
+                  "A test case includes this file in place of the material.\n";
+  t += "include = " + toml_string(rel) + "\n";
+
+  // The calibrated keys and the material keys of calibration.sets, by section.
+  std::map<std::string, std::string> values;  // key → TOML text
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+    const CalibrationParameter& p = plan.parameters[i];
+    for (std::size_t k = 0; k < p.keys.size(); ++k) {
+      values[p.keys[k]] = toml_float(p.key_value(k, x[i]));
+      order.push_back(p.keys[k]);
+    }
+  }
+  const toml::table doc = toml::parse(plan.material_resolved);
+  for (const std::string& s : plan.sets) {
+    const std::string k = set_key(s);
+    if (!contains(kMaterialSections, key_section(k)) || values.count(k)) continue;
+    if (const toml::node* n = resolved_node(doc, k)) {
+      values[k] = value_text(*n);
+      order.push_back(k);
+    }
+  }
+  for (const std::string& sec : kMaterialSections) {
+    std::vector<std::string> keys;
+    for (const std::string& k : order)
+      if (key_section(k) == sec) keys.push_back(k);
+    if (keys.empty()) continue;
+    if (sec != "minerals") {
+      t += "\n[" + sec + "]\n";
+      for (const std::string& k : keys) t += k.substr(sec.size() + 1) + " = " + values[k] + "\n";
+      continue;
+    }
+    // An including file's [[minerals]] replaces the whole list: every entry, every key.
+    const toml::array* a = doc.get_as<toml::array>("minerals");
+    for (std::size_t i = 0; a && i < a->size(); ++i) {
+      const toml::table& e = *a->get(i)->as_table();
+      const std::string name = e["name"].value_or(std::string());
+      std::vector<std::pair<toml::source_index, std::string>> lines;  // in the resolved case's order
+      for (const auto& [k, v] : e) {
+        const std::string key = "minerals." + name + "." + std::string(k.str());
+        const auto it = values.find(key);
+        lines.push_back({v.source().begin.line, std::string(k.str()) + " = " + (it != values.end() ? it->second : value_text(v))});
+      }
+      std::sort(lines.begin(), lines.end());
+      t += "\n[[minerals]]" + std::string(i == 0 ? "  # the whole list: an including file's [[minerals]] replaces the material's" : "") + "\n";
+      for (const auto& l : lines) t += l.second + "\n";
+    }
+  }
+  return t;
+}
+
+namespace {
+
+std::string wanted_text(const CalibrationTarget& g) {
+  char b[96];
+  if (g.value) {
+    std::snprintf(b, sizeof b, "%.6g ± %.3g %%", *g.value, 100 * g.tolerance);
+    return b;
+  }
+  std::string s;
+  if (g.at_least) s += "≥ " + shortest(*g.at_least);
+  if (g.at_most) s += std::string(s.empty() ? "" : ", ") + "≤ " + shortest(*g.at_most);
+  return s;
+}
+
+std::string figure_text(const TargetFigure& f) {
+  if (!f.evaluated || f.n == 0) return "—";
+  char b[96];
+  if (f.n > 1) std::snprintf(b, sizeof b, "%.6g ± %.3g (n = %zu)", f.mean, f.sd, f.n);
+  else std::snprintf(b, sizeof b, "%.6g (n = 1)", f.mean);
+  return b;
+}
+
+}  // namespace
+
+std::string calibration_markdown(const CalibrationPlan& plan, const CalibrationOutcome& out) {
+  const std::vector<CalibrationEvaluation>& ev = out.evaluations;
+  // Per target, the evaluation that says what was reached: the final check, else the last
+  // evaluation of the last stage that scored it (at that stage's best values).
+  std::vector<const CalibrationEvaluation*> reached(plan.targets.size(), nullptr);
+  for (const CalibrationEvaluation& e : ev)
+    for (std::size_t i : e.scored)
+      if (e.status == "ok" && (!reached[i] || e.stage > reached[i]->stage ||
+                               (e.stage == reached[i]->stage && e.objective < reached[i]->objective)))
+        reached[i] = &e;
+  std::string t = "# Calibration " + plan.name + "\n\n";
+  t += "From `" + plan.file + "`: the material `" + plan.material + "`, " + std::to_string(plan.stages.size()) + " stages, " +
+       std::to_string(ev.size()) + " evaluations" + (plan.final_check ? " (the last the final check of every target)" : "") + ". ";
+  std::vector<std::string> seeds;
+  for (long long s : plan.seeds) seeds.push_back(std::to_string(s));
+  t += seeds.empty() ? "One run per test and evaluation (a homogeneous material: no seeds).\n\n"
+                     : "Seeds " + join(seeds, ", ") + ": a figure is the mean over them, ± the sample standard deviation.\n\n";
+  char b[256];
+  std::snprintf(b, sizeof b,
+                "Cost: %zu runs (%d run by this call, %d read from earlier ones), %.1f s of run time in all (one thread "
+                "each); this call took %.1f s with %d job%s.\n\n",
+                out.distinct_runs, out.ran, out.reused, out.run_wall_s, out.wall_s, out.jobs, out.jobs == 1 ? "" : "s");
+  t += b;
+
+  t += "## Targets\n\n| target | test | figure | wanted | reached | within tolerance | at |\n|---|---|---|---|---|---|---|\n";
+  bool all = true;
+  for (std::size_t i = 0; i < plan.targets.size(); ++i) {
+    const CalibrationTarget& g = plan.targets[i];
+    const CalibrationEvaluation* e = reached[i];
+    std::string fig = g.figure;
+    if (g.confining >= 0) fig += " at σ3 = " + shortest(plan.tests[g.test].confining_MPa[g.confining]) + " MPa";
+    const bool met = e && e->met[i];
+    all = all && met;
+    t += "| " + g.name + " | " + plan.tests[g.test].name + " | " + fig + " | " + wanted_text(g) + " | " +
+         (e ? figure_text(e->figures[i]) : "—") + " | " + (met ? "yes" : "no") + " | " +
+         (e ? stage_name(plan, e->stage) + " #" + std::to_string(e->number) : "not evaluated") + " |\n";
+  }
+  t += all ? "\nEvery target is within its tolerance.\n" : "\nNot every target is within its tolerance.\n";
+
+  t += "\n## Parameters\n\n| parameter | key | material | calibrated | bounds |\n|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+    const CalibrationParameter& p = plan.parameters[i];
+    const double x = out.calibrated.empty() ? p.start : out.calibrated[i];
+    const std::string bounds = "[" + shortest(p.lower) + ", " + shortest(p.upper) + "]" + (p.scale ? " (factor)" : "");
+    if (p.scale) t += "| " + p.name + " | (factor on its keys) | x1 | " + parameter_text(p, x) + " | " + bounds + " |\n";
+    for (std::size_t k = 0; k < p.keys.size(); ++k)
+      t += "| " + (p.scale ? std::string() : p.name) + " | `" + p.keys[k] + "` | " + g6(p.base[k]) + " | " +
+           g6(p.key_value(k, x)) + " | " + (p.scale ? std::string() : bounds) + " |\n";
+  }
+
+  t += "\n## Stages\n\n| stage | method | targets | parameters | evaluations | best objective | targets met |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (std::size_t s = 0; s <= plan.stages.size(); ++s) {
+    if (s == plan.stages.size() && !plan.final_check) break;
+    const CalibrationEvaluation* best = nullptr;
+    int n = 0;
+    for (const CalibrationEvaluation& e : ev)
+      if (e.stage == s) {
+        ++n;
+        if (e.status == "ok" && (!best || e.objective < best->objective)) best = &e;
+      }
+    std::vector<std::string> tn, pn;
+    const std::vector<std::size_t>& ts = s < plan.stages.size() ? plan.stages[s].targets : std::vector<std::size_t>{};
+    if (s < plan.stages.size()) {
+      for (std::size_t i : ts) tn.push_back(plan.targets[i].name);
+      for (std::size_t i : plan.stages[s].parameters) pn.push_back(plan.parameters[i].name);
+    } else {
+      tn.push_back("all");
+      pn.push_back("—");
+    }
+    t += "| " + stage_name(plan, s) + " | " + (s < plan.stages.size() ? method_name(plan.stages[s].method) : "check") + " | " +
+         join(tn, ", ") + " | " + join(pn, ", ") + " | " + std::to_string(n) + " | " + (best ? g6(best->objective) : "—") +
+         " | " + (best && best->all_met() ? "yes" : "no") + " |\n";
+  }
+  t += "\nEvery evaluation: `calibration.csv`. The calibrated case file, with the exact values: `" + plan.output + "`.\n";
+  return t;
+}
+
+}  // namespace gbdvib
