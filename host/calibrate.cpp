@@ -174,6 +174,8 @@ class CalibrationReader : public ConfigReader {
  private:
   // Positions of the accepted entries in the file, for their keys in later lines.
   std::vector<std::size_t> target_at_, parameter_at_;
+  // Every entry's name as given, accepted or not: a stage naming a rejected one adds no line.
+  std::vector<std::string> given_targets_, given_parameters_;
 
   const toml::array* tables(const toml::table& doc, const char* name) {
     const toml::node* n = doc.get(name);
@@ -209,9 +211,11 @@ class CalibrationReader : public ConfigReader {
     return s;
   }
 
-  // A list of names, each one of `known`.
+  // A list of names, each one of `known`; one of `given` but not known (an entry with its own
+  // error line) is left out quietly, with `incomplete` set.
   std::vector<std::size_t> names(const toml::table& t, const std::string& lab, const char* key,
-                                 const std::vector<std::string>& known, const std::string& what) {
+                                 const std::vector<std::string>& known, const std::vector<std::string>& given,
+                                 const std::string& what, bool& incomplete) {
     std::vector<std::size_t> out;
     const toml::node* n = t.get(key);
     const toml::array* a = n ? n->as_array() : nullptr;
@@ -224,7 +228,9 @@ class CalibrationReader : public ConfigReader {
       const std::string s = e.value_or(std::string());
       const auto it = std::find(known.begin(), known.end(), s);
       const std::string k = lab + "." + key + "[" + std::to_string(i + 1) + "]";
-      if (!e.is_string() || it == known.end())
+      if (e.is_string() && it == known.end() && contains(given, s))
+        incomplete = true;
+      else if (!e.is_string() || it == known.end())
         fail(k, &e, "must name a " + what + "; the " + what + "s are: " + (known.empty() ? "(none)" : join(known, ", ")));
       else if (std::find(out.begin(), out.end(), std::size_t(it - known.begin())) != out.end())
         fail(k, &e, "must be unique; it is listed twice");
@@ -340,6 +346,7 @@ class CalibrationReader : public ConfigReader {
       CalibrationParameter par;
       par.name = name(t, lab, seen);
       seen.push_back(par.name);
+      given_parameters_.push_back(t["name"].value_or(std::string()));
       bool ok = !par.name.empty();
       const toml::node* kn = t.get("keys");
       const toml::array* ka = kn ? kn->as_array() : nullptr;
@@ -422,6 +429,7 @@ class CalibrationReader : public ConfigReader {
       CalibrationTarget g;
       g.name = name(t, lab, seen);
       seen.push_back(g.name);
+      given_targets_.push_back(t["name"].value_or(std::string()));
       bool ok = !g.name.empty();
       const toml::node* tn = t.get("test");
       const auto it = std::find(tests.begin(), tests.end(), tn ? tn->value_or(std::string()) : std::string());
@@ -547,9 +555,10 @@ class CalibrationReader : public ConfigReader {
       seen.push_back(s.name);
       bool ok = !s.name.empty() && s.name != "final";
       if (s.name == "final") fail(lab + ".name", t.get("name"), "\"final\" names the final check; choose another name");
-      s.targets = names(t, lab, "targets", targets, "target");
-      s.parameters = names(t, lab, "parameters", parameters, "parameter");
-      ok = ok && !s.targets.empty() && !s.parameters.empty();
+      bool incomplete = false;
+      s.targets = names(t, lab, "targets", targets, given_targets_, "target", incomplete);
+      s.parameters = names(t, lab, "parameters", parameters, given_parameters_, "parameter", incomplete);
+      ok = ok && !incomplete && !s.targets.empty() && !s.parameters.empty();
       const toml::node* m = t.get("method");
       const auto mi = std::find(kMethods.begin(), kMethods.end(), m ? m->value_or(std::string()) : std::string());
       if (!m || mi == kMethods.end()) {

@@ -30,6 +30,10 @@ gbdvib_test(test_state_file)
 gbdvib_test(test_fragments)
 gbdvib_test(test_hoek_brown)
 gbdvib_test(test_study)
+# gbdvib calibrate: its runs are child processes of the gbdvib binary.
+gbdvib_test(test_calibrate)
+target_compile_definitions(test_calibrate PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
+add_dependencies(test_calibrate gbdvib)
 
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
