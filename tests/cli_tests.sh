@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of the command line: help, check, bad input (exit 2, nothing written),
-# bitwise determinism across thread counts, and the blow-up guard (exit 3, last good state).
+# bitwise determinism across thread counts, the blow-up guard (exit 3, last good state), and
+# gbdvib calibrate (a bad file, a dry run, interrupted and continued).
 set -u
 exe=$1
 src=$2
@@ -38,6 +39,53 @@ rc=$?
 [ $rc = 3 ] && grep -q "numerical blow-up at step" blow.txt && grep -q "safety_factor" blow.txt &&
   [ -s blow/last_good_state.h5 ] && grep -q '"status": "blow-up"' blow/summary.json &&
   ok "safety factor 1.5: blow-up guard, exit 3, last good state written" || { bad "blow-up guard (rc $rc)"; cat blow.txt; }
+
+# gbdvib calibrate (docs/calibration.md): a bad file stops with exit 2 before any run, naming the
+# file, key, value and what is allowed; the paper's file dry-runs; SIGTERM stops a calibration,
+# its run leaves a checkpoint, and the same command continues it to the bits of a calibration
+# never stopped.
+mkdir -p cal
+printf '[material]\nE_GPa = 5.0\neps_r = 2.8e-3\n' >cal/mat.toml
+printf '%s\n' 'include = "mat.toml"' '[geometry]' 'height_mm = 4.0' 'thickness_mm = 2.0' '[mesh]' 'size_mm = 0.5' \
+  '[loading]' 'test = "direct_tension"' 'platen_velocity_m_s = 0.002' '[stop]' 'post_peak_fraction = 0.3' \
+  'strain = 0.02' '[output]' 'progress = false' 'pictures = false' 'snapshot_events = false' 'sample_every = 1' \
+  >cal/tension.toml
+printf '%s\n' '[calibration]' 'name = "tiny"' 'material = "mat.toml"' '[tests.tension]' 'case = "tension.toml"' \
+  '[[targets]]' 'name = "E"' 'test = "tension"' 'figure = "youngs_modulus_GPa"' 'value = 15.5' \
+  '[[parameters]]' 'name = "modulus"' 'keys = ["material.E_GPa"]' 'scale = true' 'lower = 0.5' 'upper = 4.0' \
+  '[[stages]]' 'name = "elastic"' 'targets = ["E"]' 'parameters = ["modulus"]' 'method = "linear"' \
+  'max_evaluations = 1' >cal/cal.toml
+sed -e 's/^upper = 4.0/upper = 0.4/' cal/cal.toml >cal/bad.toml
+"$exe" calibrate cal/bad.toml --out cal_bad >cal_bad.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -qF "error: cal/bad.toml: parameters[1].lower = 0.5: must be below upper = 0.4" cal_bad.txt &&
+  [ ! -e cal_bad ] && ok "calibrate: a bad file exits 2 before any run, naming file, key and value" ||
+  { bad "calibrate bad file (rc $rc)"; cat cal_bad.txt; }
+"$exe" calibrate "$src/cases/paper/calibrate_granite.toml" --out cal_dry --dry-run >cal_dry.txt 2>&1 &&
+  grep -q "calibration granite: valid; at most" cal_dry.txt && [ ! -e cal_dry ] &&
+  ok "calibrate --dry-run of the paper's file: valid, nothing written" || { bad "calibrate --dry-run"; cat cal_dry.txt; }
+"$exe" calibrate cal/cal.toml --out cal_ref >cal_ref.txt 2>&1 || { bad "calibrate"; cat cal_ref.txt; }
+"$exe" calibrate cal/cal.toml --out cal_int >cal_int.txt 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  f=$(ls cal_int/runs/*/timeseries.csv 2>/dev/null | head -1)
+  [ -n "$f" ] && [ "$(wc -l <"$f")" -gt 2000 ] && break
+  sleep 0.05
+done
+kill -TERM $pid
+wait $pid
+rc=$?
+[ $rc = 143 ] && grep -q "interrupted (signal 15)" cal_int.txt && ls cal_int/runs/*/checkpoint.h5 >/dev/null 2>&1 &&
+  ok "calibrate: SIGTERM, exit 143, the run left its checkpoint" || { bad "calibrate SIGTERM (rc $rc)"; cat cal_int.txt; }
+"$exe" calibrate cal/cal.toml --out cal_int >cal_int2.txt 2>&1 || { bad "calibrate continued"; cat cal_int2.txt; }
+cut -d, -f1-8 cal_ref/calibration.csv >ref_cols.csv
+cut -d, -f1-8 cal_int/calibration.csv >int_cols.csv
+if grep -q '"restarted_from"' cal_int/runs/*/summary.json && cmp -s ref_cols.csv int_cols.csv &&
+  [ "$(grep -h state_digest cal_ref/runs/*/summary.json)" = "$(grep -h state_digest cal_int/runs/*/summary.json)" ]; then
+  ok "calibrate continued: the run restarted from its checkpoint, the same figures and state as never stopped"
+else
+  bad "calibrate continued"; cat cal_int2.txt int_cols.csv ref_cols.csv
+fi
 
 echo "cli: $pass passed, $fail failed"
 [ $fail = 0 ]
