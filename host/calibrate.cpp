@@ -188,6 +188,29 @@ class CalibrationReader : public ConfigReader {
     return a;
   }
 
+  // Each [[<section>]] entry after the checks they share: its label ("targets[2]"), its unknown
+  // keys, its name (unique; "" after a line); every name as given goes to `given`.
+  // read(table, label, name, index in the file).
+  template <class Read>
+  void entries(const toml::table& doc, const char* section, const std::vector<std::string>& keys, const std::string& missing,
+               std::vector<std::string>& given, Read read) {
+    const toml::array* a = tables(doc, section);
+    if (!a) {
+      if (!doc.contains(section)) errors.push_back(file_ + ": " + section + ": missing; " + missing);
+      return;
+    }
+    std::vector<std::string> seen;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      const std::string lab = std::string(section) + "[" + std::to_string(i + 1) + "]";
+      unknown_keys(t, lab, keys, "[[" + std::string(section) + "]]");
+      const std::string nm = name(t, lab, seen);
+      seen.push_back(nm);
+      given.push_back(t["name"].value_or(std::string()));
+      read(t, lab, nm, i);
+    }
+  }
+
   std::optional<double> number(const toml::table& t, const std::string& lab, const char* key, const std::string& allowed) {
     const toml::node* n = t.get(key);
     if (!n) return std::nullopt;
@@ -248,13 +271,7 @@ class CalibrationReader : public ConfigReader {
       return;
     }
     unknown_keys(*c, "calibration", kCalibrationKeys, "[calibration]");
-    p.name = fs::path(file_).stem().string();
-    if (const toml::node* n = c->get("name")) {
-      if (!n->is_string() || !name_chars(n->value_or(std::string())))
-        fail("calibration.name", n, "must be a string matching [A-Za-z0-9_.-]+ (and not . or ..): it names out/calibrate/<name>");
-      else
-        p.name = *n->value<std::string>();
-    }
+    p.name = folder_name(*c, "calibration", "out/calibrate");
     p.material = case_path("calibration.material", c->get("material"));
     p.output = p.name + "_calibrated.toml";
     if (const toml::node* n = c->get("output")) {
@@ -333,20 +350,11 @@ class CalibrationReader : public ConfigReader {
   }
 
   void read_parameters(const toml::table& doc, CalibrationPlan& p) {
-    const toml::array* a = tables(doc, "parameters");
-    if (!a) {
-      if (!doc.contains("parameters")) errors.push_back(file_ + ": parameters: missing; give [[parameters]] tables, each with name, keys, lower and upper");
-      return;
-    }
-    std::vector<std::string> seen, all_keys;
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const toml::table& t = *a->get(i)->as_table();
-      const std::string lab = "parameters[" + std::to_string(i + 1) + "]";
-      unknown_keys(t, lab, kParameterKeys, "[[parameters]]");
+    std::vector<std::string> all_keys;
+    entries(doc, "parameters", kParameterKeys, "give [[parameters]] tables, each with name, keys, lower and upper",
+            given_parameters_, [&](const toml::table& t, const std::string& lab, const std::string& nm, std::size_t i) {
       CalibrationParameter par;
-      par.name = name(t, lab, seen);
-      seen.push_back(par.name);
-      given_parameters_.push_back(t["name"].value_or(std::string()));
+      par.name = nm;
       bool ok = !par.name.empty();
       const toml::node* kn = t.get("keys");
       const toml::array* ka = kn ? kn->as_array() : nullptr;
@@ -400,10 +408,10 @@ class CalibrationReader : public ConfigReader {
         if (s) par.start = *s;
       }
       par.unit = par.scale ? "x" : par.keys.empty() ? "" : key_unit(par.keys[0]);
-      if (!ok) continue;
+      if (!ok) return;
       p.parameters.push_back(std::move(par));
       parameter_at_.push_back(i);
-    }
+    });
     for (const CalibrationParameter& par : p.parameters)
       for (const std::string& k : par.keys) {
         for (const std::string& s : p.sets)
@@ -415,21 +423,11 @@ class CalibrationReader : public ConfigReader {
   }
 
   void read_targets(const toml::table& doc, CalibrationPlan& p) {
-    const toml::array* a = tables(doc, "targets");
-    if (!a) {
-      if (!doc.contains("targets")) errors.push_back(file_ + ": targets: missing; give [[targets]] tables, each with name, test, figure and value (or at_least / at_most)");
-      return;
-    }
     const std::vector<std::string> tests = test_names(p);
-    std::vector<std::string> seen;
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const toml::table& t = *a->get(i)->as_table();
-      const std::string lab = "targets[" + std::to_string(i + 1) + "]";
-      unknown_keys(t, lab, kTargetKeys, "[[targets]]");
+    entries(doc, "targets", kTargetKeys, "give [[targets]] tables, each with name, test, figure and value (or at_least / at_most)",
+            given_targets_, [&](const toml::table& t, const std::string& lab, const std::string& nm, std::size_t i) {
       CalibrationTarget g;
-      g.name = name(t, lab, seen);
-      seen.push_back(g.name);
-      given_targets_.push_back(t["name"].value_or(std::string()));
+      g.name = nm;
       bool ok = !g.name.empty();
       const toml::node* tn = t.get("test");
       const auto it = std::find(tests.begin(), tests.end(), tn ? tn->value_or(std::string()) : std::string());
@@ -472,10 +470,10 @@ class CalibrationReader : public ConfigReader {
       }
       ok = ok && unreachable(t, lab, g);
       if (ok && it != tests.end()) ok = confining(t, lab, g, p.tests[g.test]);
-      if (!ok) continue;
+      if (!ok) return;
       p.targets.push_back(std::move(g));
       target_at_.push_back(i);
-    }
+    });
   }
 
   // False, with a line, for a target no run can reach.
@@ -538,21 +536,13 @@ class CalibrationReader : public ConfigReader {
   }
 
   void read_stages(const toml::table& doc, CalibrationPlan& p) {
-    const toml::array* a = tables(doc, "stages");
-    if (!a || a->empty()) {
-      if (!a && !doc.contains("stages")) errors.push_back(file_ + ": stages: missing; give [[stages]] tables, each with name, targets, parameters and method");
-      return;
-    }
-    std::vector<std::string> targets, parameters, seen;
+    std::vector<std::string> targets, parameters, given;
     for (const CalibrationTarget& g : p.targets) targets.push_back(g.name);
     for (const CalibrationParameter& q : p.parameters) parameters.push_back(q.name);
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const toml::table& t = *a->get(i)->as_table();
-      const std::string lab = "stages[" + std::to_string(i + 1) + "]";
-      unknown_keys(t, lab, kStageKeys, "[[stages]]");
+    entries(doc, "stages", kStageKeys, "give [[stages]] tables, each with name, targets, parameters and method", given,
+            [&](const toml::table& t, const std::string& lab, const std::string& nm, std::size_t) {
       CalibrationStage s;
-      s.name = name(t, lab, seen);
-      seen.push_back(s.name);
+      s.name = nm;
       bool ok = !s.name.empty() && s.name != "final";
       if (s.name == "final") fail(lab + ".name", t.get("name"), "\"final\" names the final check; choose another name");
       bool incomplete = false;
@@ -587,7 +577,7 @@ class CalibrationReader : public ConfigReader {
         }
       }
       if (ok) p.stages.push_back(std::move(s));
-    }
+    });
   }
 
   std::vector<std::string> material_sets(const CalibrationPlan& p) const {

@@ -87,6 +87,17 @@ void ConfigReader::unknown_keys(const toml::table& t, const std::string& label, 
   }
 }
 
+std::string ConfigReader::folder_name(const toml::table& t, const std::string& section, const std::string& folder) {
+  std::string name = fs::path(file_).stem().string();
+  if (const toml::node* n = t.get("name")) {
+    if (!n->is_string() || !name_chars(n->value_or(std::string())))
+      fail(section + ".name", n, "must be a string matching [A-Za-z0-9_.-]+ (and not . or ..): it names " + folder + "/<name>");
+    else
+      name = *n->value<std::string>();
+  }
+  return name;
+}
+
 std::string ConfigReader::case_path(const std::string& key, const toml::node* n) {
   if (!n || !n->is_string() || n->value_or(std::string()).empty()) {
     fail(key, n, "must be the path of a case file (relative to the " + kind_ + " file's folder)");

@@ -36,6 +36,9 @@ class ConfigReader {
   // ("study", "targets[2]"), `where` how the table is named ("[study]").
   void unknown_keys(const toml::table& t, const std::string& label, const std::vector<std::string>& allowed,
                     const std::string& where);
+  // `section`.name: a string of [A-Za-z0-9_.-] naming the output folder <folder>/<name>; the
+  // file's stem when the table has no name.
+  std::string folder_name(const toml::table& t, const std::string& section, const std::string& folder);
   // A case file's path from `n` (relative to the file's folder), normalised; a line and the
   // path as far as known when it is not a string or names no existing file.
   std::string case_path(const std::string& key, const toml::node* n);

@@ -58,13 +58,7 @@ class StudyReader : public ConfigReader {
     }
     unknown_keys(*st, "study", kStudyKeys, "[study]");
 
-    p.name = fs::path(file_).stem().string();
-    if (const toml::node* n = st->get("name")) {
-      if (!n->is_string() || !name_chars(n->value_or(std::string())))
-        fail("study.name", n, "must be a string matching [A-Za-z0-9_.-]+ (and not . or ..): it names out/study/<name>");
-      else
-        p.name = *n->value<std::string>();
-    }
+    p.name = folder_name(*st, "study", "out/study");
 
     p.base = case_path("study.base", st->get("base"));
 

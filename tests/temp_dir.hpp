@@ -1,10 +1,12 @@
 // Temporary folders of the tests: one per test program (program_temp_dir) and one per test
-// (TempDir), each removed when it is done with.
+// (TempDir), each removed when it is done with; writing and reading the files in them.
 #pragma once
 #include <stdlib.h>  // mkdtemp
 #include <unistd.h>  // getpid
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -29,6 +31,20 @@ inline const std::filesystem::path& program_temp_dir(const std::string& prefix) 
     return fs::path(tmpl);
   }()};
   return dir.path;
+}
+
+// Writes `text` to `p`, making its folders.
+inline void write(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// The file's bytes ("" when it cannot be read).
+inline std::string read(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
 }
 
 // A fresh folder <temp>/gbdvib_test_<name>_<pid> for one test, removed afterwards.

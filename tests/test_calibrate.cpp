@@ -26,17 +26,8 @@ namespace {
 
 const fs::path& temp_dir() { return gbdvib::testing::program_temp_dir("gbdvib_calibrate_"); }
 
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using gbdvib::testing::read;
+using gbdvib::testing::write;
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);

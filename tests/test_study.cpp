@@ -25,17 +25,8 @@ namespace {
 // A fresh folder per test program, removed at its exit.
 const fs::path& temp_dir() { return gbdvib::testing::program_temp_dir("gbdvib_study_"); }
 
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using gbdvib::testing::read;
+using gbdvib::testing::write;
 
 // A quick homogeneous case (cases/ucs_homogeneous.toml shrunk to 10 mm × 20 mm at 2 mm).
 const std::string kHomogeneous = R"(
