@@ -347,7 +347,15 @@ class Calibration {
     ++e.stage_number;
     e.x = x;
     e.scored = scored;
-    const std::vector<CalibrationRun> runs = evaluation_runs(plan_, x, tests_of(plan_, scored));
+    std::vector<CalibrationRun> runs;
+    try {
+      runs = evaluation_runs(plan_, x, tests_of(plan_, scored));
+    } catch (const CaseError& err) {
+      // Each parameter was checked at its bounds with the others at their start; a combination
+      // that a case rejects is an evaluation that failed.
+      e.status = "failed";
+      e.message = "a case rejects these values: " + (err.lines.empty() ? std::string() : err.lines[0]);
+    }
     std::size_t fresh = 0;
     const std::vector<StudyRow> rows = runner_.run(runs, parameter_sets(plan_, x), fresh);
     e.runs = runs.size();
