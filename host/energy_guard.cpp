@@ -39,9 +39,12 @@ EnergyVerdict check_energy(const EnergyAccounts& e, double floor, bool negative_
                  "the dissipation account D is negative (%.4g J/m, %.3g %% of the energy scale): damping "
                  "or crack-face friction put energy in");
   // K lags by half a step (at the first step it is 0 while the platen nodes already move), so
-  // the deficit is taken with the larger of the two kinetic energies, as the excess is.
+  // the deficit is taken with the larger of the two kinetic energies, as the excess is. In the
+  // first steps of a sudden start the balance's half-step offsets are of the order of W itself
+  // (measured: 10–16 % of W at steps 2–3 of a 4 × 2 mm specimen); the check starts once the work
+  // put in is 1000 floors, the energy of about 3 % of the smallest rupture strain.
   const double deficit = e.W - (e.U + std::max(e.K, e.K_half) + e.D + e.R);
-  if (deficit > limit)
+  if (deficit > limit && e.W > 1000 * floor)
     return fault(EnergyFault::destroyed, deficit,
                  "the work put in exceeds U + K + D + R by %.4g J/m (%.3g %% of the energy scale): energy "
                  "destroyed (an element lost energy that no account booked)");

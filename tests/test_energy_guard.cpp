@@ -38,7 +38,8 @@ TEST(EnergyGuard, EachFaultIsNamed) {
 TEST(EnergyGuard, BelowTheRoundOffFloorNothingIsAFault) {
   // the start of a run: W tiny, the residual below the specimen's round-off scale
   EXPECT_EQ(check_energy({1e-12, 0.0, 0.0, 0.0, 0.0, 0.0}, 1e-9).fault, EnergyFault::none);
-  EXPECT_EQ(check_energy({1e-12, 0.0, 0.0, 0.0, 0.0, 0.0}, 1e-13).fault, EnergyFault::destroyed);
+  EXPECT_EQ(check_energy({1e-12, 0.0, 0.0, 0.0, 0.0, 0.0}, 1e-13).fault, EnergyFault::none);  // W < 1000 floors
+  EXPECT_EQ(check_energy({1e-9, 0.0, 0.0, 0.0, 0.0, 0.0}, 1e-13).fault, EnergyFault::destroyed);
 }
 
 TEST(NegativeLambdaHinge, BiotiteWithUnbreakableAnglesKeepsItsBalance) {
