@@ -7,3 +7,6 @@ foreach(b bench_accuracy bench_ensemble bench_stability bench_kernels)
   add_executable(${b} ${b}.cpp)
   target_link_libraries(${b} PRIVATE gbdvib_core)
 endforeach()
+# The cost of the peak taken at every step on the device.
+add_executable(bench_peak bench_peak.cpp)
+target_link_libraries(bench_peak PRIVATE gbdvib_core)

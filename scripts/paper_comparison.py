@@ -248,6 +248,57 @@ def mesh_dependence(lines):
     return at
 
 
+CALIBRATION = os.path.join(ROOT, "bench", "results", "calibration")
+PRINTED = [  # the paper's section 3.1, as printed: (key, value, unit)
+    ("minerals.quartz.E_GPa", 20.26, "GPa"), ("minerals.feldspar.E_GPa", 8.45, "GPa"),
+    ("minerals.biotite.E_GPa", 7.11, "GPa"), ("grain_boundary.E_GPa", 7.11, "GPa"),
+    ("minerals.quartz.mu", 0.15, ""), ("minerals.feldspar.mu", 0.2, ""), ("minerals.biotite.mu", 0.3, ""),
+    ("minerals.quartz.eps_r", 2.4e-3, ""), ("minerals.feldspar.eps_r", 3.6e-3, ""), ("minerals.biotite.eps_r", 4.1e-3, ""),
+    ("minerals.quartz.eps_theta", 1.92e-3, "rad"), ("minerals.feldspar.eps_theta", 3.06e-3, "rad"),
+    ("minerals.biotite.eps_theta", 3.28e-3, "rad"), ("grain_boundary.tensile_strength_MPa", 39.75, "MPa"),
+    ("grain_boundary.cohesion_MPa", 45.0, "MPa"), ("grain_boundary.friction_deg", 28.0, "deg"),
+]
+
+
+def calibrated_values(path):
+    """The calibrated keys of granite_calibrated.toml (its [[minerals]] by name, [grain_boundary])."""
+    import tomllib  # noqa: F401  (Python 3.11)
+    with open(path, "rb") as f:
+        t = tomllib.load(f)
+    v = {}
+    for m in t.get("minerals", []):
+        for k, x in m.items():
+            if k != "name":
+                v[f"minerals.{m['name']}.{k}"] = x
+    for k, x in t.get("grain_boundary", {}).items():
+        v[f"grain_boundary.{k}"] = x
+    return v
+
+
+def calibration(lines):
+    """The calibration of the granite (bench/results/calibration/, from gbdvib calibrate)."""
+    lines.append("## The calibrated granite (section 3.1)\n")
+    cal_md = os.path.join(CALIBRATION, "calibration.md")
+    toml_path = os.path.join(CALIBRATION, "granite_calibrated.toml")
+    if not (os.path.exists(cal_md) and os.path.exists(toml_path)):
+        lines += ["Not run yet: `build/gbdvib calibrate cases/paper/calibration/calibrate_granite.toml --jobs 2`, then "
+                  "copy its calibration.csv, calibration.md and granite_calibrated.toml to bench/results/calibration/.", ""]
+        return
+    lines += ["`build/gbdvib calibrate cases/paper/calibration/calibrate_granite.toml --jobs 2` (100 × 50 mm, 1 mm, "
+              "3 seeds per evaluation; the continuum elasticity, tributary contact area and boundary layer of "
+              "docs/model.md). The paper's parameters as printed beside the calibrated ones:", "",
+              "| parameter | printed | calibrated |", "|---|---|---|"]
+    cal = calibrated_values(toml_path)
+    for key, printed, unit in PRINTED:
+        c = cal.get(key)
+        lines.append(f"| `{key}` | {printed:g} {unit} | {'' if c is None else f'{c:.4g} {unit}'} |")
+    lines += ["", "What the calibration reached (its own report, `bench/results/calibration/calibration.md`):", ""]
+    with open(cal_md) as f:
+        body = f.read().split("\n")
+    lines += ["> " + l if l else ">" for l in body if not l.startswith("# ")]
+    lines.append("")
+
+
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
@@ -256,6 +307,7 @@ def main():
              f"({date.today().isoformat()}, {machine()}). Each of our figures names the command that produced it; "
              "the spread is the sample standard deviation over the seeds. Where ours disagrees with the paper, "
              "the table shows it: no parameter was tuned toward the paper's figures.", ""]
+    calibration(lines)
     lab_tests(root, lines)
     confined(root, lines)
     trends(root, lines)

@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Sparse>
+#include <algorithm>
 #include <cmath>
 
 #include "host/case_file.hpp"
+#include "kernels/cell_topology.hpp"
 #include "host/grain_model.hpp"
 #include "host/mesh.hpp"
 #include "host/model.hpp"
@@ -22,17 +24,19 @@ namespace {
 
 struct Measured {
   double modulus, poisson;
+  std::vector<double> u;  // the solved displacements (2 per node)
+  double stress = 0;      // the applied axial stress (Pa; < 0 in compression)
   double mean_sum_sin2;  // of the cells' angles, from the mesh (for the paper's closed form)
 };
 
 constexpr double W = 0.010, H = 0.020;
 
-// The static solve: modulus σ/ε_y and Poisson ratio −ε_x/ε_y of the model of a W × H specimen.
-Measured solve(const HostModel& m, double W, double H, double size) {
+// The static solve: modulus σ/ε_y and Poisson ratio −ε_x/ε_y of the model of a W × H specimen,
+// compressed by 1e-6 m (delta < 0: pulled).
+Measured solve(const HostModel& m, double W, double H, double size, double delta = 1e-6) {
   const int n = int(m.num_nodes()), ndof = 2 * n;
   const double tol = 1e-9 * size;
   // prescribed: bottom y = 0, top y = −δ, one bottom node x = 0 (smooth platens)
-  const double delta = 1e-6;
   std::vector<int> fixed(ndof, 0);
   std::vector<double> u(ndof, 0.0);
   int anchor = -1;
@@ -81,6 +85,8 @@ Measured solve(const HostModel& m, double W, double H, double size) {
   Measured r;
   r.modulus = (Fy / W) / eps_y;  // Fy < 0 (compression), eps_y < 0
   r.poisson = -eps_x / eps_y;
+  r.u = u;
+  r.stress = Fy / W;
   return r;
 }
 
@@ -190,4 +196,41 @@ TEST(Elasticity, GrainBoundaryLayerMakesTheModulusMeshIndependent) {
                 sum[rd][0] * 1e-9, sum[rd][1] * 1e-9, sum[rd][0] / sum[rd][1]);
   EXPECT_NEAR(sum[1][0] / sum[1][1], 1.0, 0.015) << "layer reading";
   EXPECT_LT(sum[0][0] / sum[0][1], 0.97) << "the cell reading's modulus falls with the mesh size (its measured cause)";
+}
+
+TEST(Elasticity, TributaryContactAreaHasNoGrazingCornerTail) {
+  // The paper's granite pulled (uniaxial stress, static): each interface bond's contact normal
+  // stress σ_n = f_n |e·n|/A_c over the applied stress. With A_c the length of boundary in the
+  // cell over N_cra ("boundary"), a boundary grazing a corner makes A_c tiny and σ_n huge: the
+  // bonds that crack at ~1 % of σ_t (docs/model.md). The bond's own section ("tributary") has
+  // no such tail. Measured (seed 1, 20 × 40 mm at 0.5 mm): 99th percentile about 3 against 30.
+  double p99[2] = {0, 0};
+  const char* reading[2] = {"tributary", "boundary"};
+  for (int rd = 0; rd < 2; ++rd) {
+    const CaseSpec cs = load_case(std::string(GBDVIB_SOURCE_DIR) + "/cases/paper/tension.toml",
+                                  {"geometry.height_mm=40", "geometry.thickness_mm=20", "mesh.size_mm=0.5",
+                                   std::string("grain_boundary.contact_area=\"") + reading[rd] + "\""});
+    const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+    const HostModel m = build_case_model(cs, mesh).model;
+    const Measured r = solve(m, cs.thickness, cs.height, cs.mesh_size, -1e-6);
+    ASSERT_GT(r.stress, 0.0);
+    std::vector<double> ratio;
+    const CellBlockHost& b = m.tri_if;
+    for (std::size_t c = 0; c < b.ncell; ++c)
+      for (int k = 0; k < 3; ++k) {
+        if (!(b.iface[c] >> k & 1u)) continue;
+        const int i = b.nodes[3 * c + CellTopology<3>::bi(k)], j = b.nodes[3 * c + CellTopology<3>::bj(k)];
+        const double l0 = b.l0[3 * c + k];
+        const double ex = (m.x[j] - m.x[i]) / l0, ey = (m.y[j] - m.y[i]) / l0;
+        const double fn = b.A[3 * c + k] * (ex * (r.u[2 * j] - r.u[2 * i]) + ey * (r.u[2 * j + 1] - r.u[2 * i + 1]));
+        ratio.push_back(std::max(0.0, fn * b.c_n[3 * c + k]) / r.stress);  // tensile σ_n over the applied stress
+      }
+    ASSERT_GT(ratio.size(), 1000u);
+    std::sort(ratio.begin(), ratio.end());
+    p99[rd] = ratio[std::size_t(0.99 * double(ratio.size()))];
+    std::printf("%s contact area: interface sigma_n / applied stress, 99th percentile %.3f, max %.3f (%zu bonds)\n",
+                reading[rd], p99[rd], ratio.back(), ratio.size());
+  }
+  EXPECT_LT(p99[0], 6.0) << "tributary";
+  EXPECT_GT(p99[1], 15.0) << "boundary: the grazing-corner tail";
 }
