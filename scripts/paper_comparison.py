@@ -291,11 +291,55 @@ def calibration(lines):
     cal = calibrated_values(toml_path)
     for key, printed, unit in PRINTED:
         c = cal.get(key)
-        lines.append(f"| `{key}` | {printed:g} {unit} | {'' if c is None else f'{c:.4g} {unit}'} |")
+        lines.append(f"| `{key}` | {printed:g} {unit} | {'as printed' if c is None else f'{c:.4g} {unit}'} |")
     lines += ["", "What the calibration reached (its own report, `bench/results/calibration/calibration.md`):", ""]
     with open(cal_md) as f:
         body = f.read().split("\n")
     lines += ["> " + l if l else ">" for l in body if not l.startswith("# ")]
+    lines.append("")
+    mesh_check(lines)
+    lines += [
+        "Failure patterns of the calibrated granite (seed 1, 1 mm; `build/gbdvib run cases/paper/calibrated/tension.toml`, "
+        "`.../ucs.toml`). Tension at the case's 0.05 m/s (left) and 4 × slower (`--set loading.platen_velocity_m_s=0.0125`, "
+        "middle): one horizontal inter-granular macrocrack, but in the upper part of the specimen, nearer the moving "
+        "platen (at 0.05 m/s within the top 15 %, at 0.0125 m/s at about 22 % of H from the top, σ_t 10.31 against 10.54 "
+        "MPa): the loading is not yet quasi-static enough for the crack to find the middle, as the paper's does. UCS "
+        "(right): damage spread through the specimen, mostly inter-granular tensile cracks (5,870 of 8,683), with a "
+        "denser band from the upper left downwards, but no single through-going shear crack like the paper's Fig. 6b.", "",
+        '<img src="images/calibrated_tension_failure.png" width="32%"> '
+        '<img src="images/calibrated_tension_failure_slow.png" width="32%"> '
+        '<img src="images/calibrated_ucs_failure.png" width="32%">', ""]
+
+
+def mesh_check(lines):
+    """The calibrated granite at the next finer mesh (cases/paper/studies/calibrated_mesh_*.toml)."""
+    rows = []
+    for test in ("tension", "ucs"):
+        path = os.path.join(CALIBRATION, "mesh_check", f"calibrated_mesh_{test}_summary.csv")
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            for r in csv.DictReader(f):
+                rows.append((test, r))
+    if not rows:
+        lines += ["The next finer mesh: not run yet (`gbdvib study cases/paper/studies/calibrated_mesh_tension.toml`, "
+                  "`..._ucs.toml`; copy their study_summary.csv to bench/results/calibration/mesh_check/).", ""]
+        return
+    lines += ["At the next finer mesh (`gbdvib study cases/paper/studies/calibrated_mesh_tension.toml`, `..._ucs.toml`; "
+              "seeds 1–3, mean ± sample std):", "", "| test | mesh | n | E (GPa) | peak stress (MPa) |", "|---|---|---|---|---|"]
+    by = {}
+    for test, r in rows:
+        E = f"{num(r, 'youngs_modulus_GPa_mean'):.2f} ± {num(r, 'youngs_modulus_GPa_std'):.2f}"
+        P = f"{num(r, 'peak_stress_MPa_mean'):.2f} ± {num(r, 'peak_stress_MPa_std'):.2f}"
+        lines.append(f"| {test} | {r['combination']} | {r['n']} | {E} | {P} |")
+        by[(test, r["combination"])] = r
+    lines.append("")
+    for test in ("tension", "ucs"):
+        a, b = by.get((test, "1mm")), by.get((test, "0.5mm"))
+        if a and b:
+            for fig, name in (("youngs_modulus_GPa", "E"), ("peak_stress_MPa", "peak stress")):
+                d = 100 * (num(b, fig + "_mean") / num(a, fig + "_mean") - 1)
+                lines.append(f"- {test}: {name} at 0.5 mm {d:+.1f} % from 1 mm ({'within' if abs(d) <= 5 else 'outside'} 5 %)")
     lines.append("")
 
 
@@ -330,17 +374,33 @@ def main():
                           "Every study above ran on the Delaunay mesh. The old frontal-Delaunay lattice, whose "
                           "orientation alone moved the UCS by a factor of two between mesh sizes (the table above), "
                           "gave stronger specimens and the ejections reported before this page was regenerated."),
-        "- **Strength in compression.** Our UCS is well below the paper's 189 MPa while σ_t is close to it, so "
-        "UCS/σ_t is near 5 instead of 18, and part of the gap is resolution. In compression the ruptured angles (intra-granular shear, by ε_θ) "
-        "outnumber every other crack class several times over, from well before the peak: the angle criterion "
-        "|θ − θ0| > ε_θ, with the paper's ε_θ of the same size as ε_r, softens and fails the cells long before "
-        "the bonds do. The confined series rises with σ3 about 2.7 MPa per MPa, which gives the low σc and m_i of "
-        "our Hoek–Brown fit.",
-        "- **Modulus.** Ours is about 18 GPa against the paper's 33.75: the SW-DVIB formula's E is a bond "
-        "parameter and our measured plane-strain modulus comes out about twice the inputs (docs/model.md), "
-        "yet still below the paper's figure.",
-        "- **Early inter-granular cracks.** Interface bonds whose cell a boundary only grazes get a tiny contact "
-        "area A_c and fail at a small stress (docs/model.md).",
+        "- **The study tables below are of the readings before the calibration work**: A_c as the boundary "
+        "length in the cell over N_cra, E_gb over whole interface bonds, no platen ramp, the paper's elasticity "
+        "formulas. Since then the defaults are the tributary A_c and the boundary layer (docs/model.md has the "
+        "measurements) and the calibrated granite reads the continuum elasticity; rerun the studies "
+        "(`gbdvib study cases/paper/studies/<name>.toml`) and this script to see them on today's readings.",
+        "- **What the calibration could not reach, and why (measured).** The calibrated granite (first section) "
+        "meets E, σ_t, the UCS within 3.0 % and the Hoek–Brown σc; not m_i (3.8 against 23.2) nor the onsets of "
+        "the first cracks. Its confined strength rises only 2.6 MPa per MPa of σ3 (σ1 190 / 218 / 248 / 295 MPa "
+        "at σ3 0 / 10 / 20 / 40, seeds 1–3), where the experiments' fit needs about 7.5 at 40 MPa. At every σ3 the "
+        "most numerous cracks are inter-granular tensile ones (3,200–5,500 a run) and the intra-granular ones are "
+        "angle ruptures: the contact tensile criterion σ_n > σ̄_n and the angle criterion |θ − θ0| > ε_θ do not "
+        "depend on the pressure; only the interface shear criterion c − σ_n tan φ does. Raising φ from 28° to 55° "
+        "(seed 1, `bench/readings/phi_*.plan`) moved σ1 to 206 / 320 MPa at σ3 0 / 40 (m_i about 4.4): the "
+        "friction angle cannot supply the pressure sensitivity. The same tensile interface cracks come first in "
+        "compression, at 0.30 of the UCS (the paper: about 0.6): the stiffness contrast of the minerals (quartz "
+        "73 against biotite 26 GPa calibrated) puts local tension on boundaries under axial compression. In "
+        "tension the first crack comes at 0.74 of σ_t (the paper: 0.85), a single bond of about 10,000 interface "
+        "bonds; the count rises steeply only near the peak. A pressure-dependent intra-granular (angle) criterion "
+        "or a compressive cap on the interface tensile failure would be the model changes to try; none is in the "
+        "paper.",
+        "- **Modulus.** With the paper's formulas as printed the measured plane-strain modulus is 1.5–1.9 × "
+        "E/(1−μ²) (docs/model.md, the rotation average derived there): the printed E are bond parameters, and "
+        "the paper's 33.75 GPa from minerals averaging 11.7 GPa (2.9 ×) comes from no reading of them. The "
+        "calibrated granite reads E as the continuum's: 3.6 × the printed minerals' E gives 35.3 GPa.",
+        "- **Early inter-granular cracks** (the paper's A/N_cra read literally): a boundary grazing a cell corner "
+        "gives a tiny A_c and a bond that fails at 0.5–2 % of σ_t; the tributary A_c (now the default) has no "
+        "such tail (99th percentile of σ_n per unit applied stress 3.3 against 34, `tests/test_elasticity.cpp`).",
         "- **The burst at the quick mesh.** On the Delaunay mesh the SFUT fails at the release itself (its peak is "
         "the release stress, 80 % of the quick UCS) and damage spreads through 70–90 % of the specimen before "
         "anything flies: few pieces detach and almost none moves out of the free face faster than 1 m/s. On the "

@@ -134,26 +134,26 @@ void expect_within_relaxation(double ratio, double dnu, double mu, double soft_t
 }
 double plane_strain_poisson(double mu) { return mu / (1 - mu); }
 
-}  // namespace
-
-TEST(Elasticity, ContinuumReadingGivesThePlaneStrainConstantsOnTriangles) {
-  for (double mu : {0.15, 0.2, 0.3}) {
-    const Measured r = compress(CellShape::triangle, mu, Elasticity::continuum);
-    std::printf("triangles, continuum, mu %.2f: modulus %.5f GPa (closed form %.5f), nu %.5f (%.5f)\n", mu,
-                r.modulus * 1e-9, plane_strain_modulus(10e9, mu) * 1e-9, r.poisson, plane_strain_poisson(mu));
+// The continuum reading on one cell shape: the plane-strain constants within the relaxation.
+void expect_continuum(CellShape shape, std::initializer_list<double> mus, double soft_tol) {
+  for (double mu : mus) {
+    const Measured r = compress(shape, mu, Elasticity::continuum);
+    std::printf("%s, continuum, mu %.2f: modulus %.5f GPa (closed form %.5f), nu %.5f (%.5f)\n",
+                shape == CellShape::quad ? "quads" : "triangles", mu, r.modulus * 1e-9,
+                plane_strain_modulus(10e9, mu) * 1e-9, r.poisson, plane_strain_poisson(mu));
     expect_within_relaxation(r.modulus / plane_strain_modulus(10e9, mu), r.poisson - plane_strain_poisson(mu), mu,
-                             0.07);
+                             soft_tol);
   }
 }
 
+}  // namespace
+
+TEST(Elasticity, ContinuumReadingGivesThePlaneStrainConstantsOnTriangles) {
+  expect_continuum(CellShape::triangle, {0.15, 0.2, 0.3}, 0.07);
+}
+
 TEST(Elasticity, ContinuumReadingGivesThePlaneStrainConstantsOnQuads) {
-  for (double mu : {0.15, 0.3}) {
-    const Measured r = compress(CellShape::quad, mu, Elasticity::continuum);
-    std::printf("quads, continuum, mu %.2f: modulus %.5f GPa (closed form %.5f), nu %.5f (%.5f)\n", mu,
-                r.modulus * 1e-9, plane_strain_modulus(10e9, mu) * 1e-9, r.poisson, plane_strain_poisson(mu));
-    expect_within_relaxation(r.modulus / plane_strain_modulus(10e9, mu), r.poisson - plane_strain_poisson(mu), mu,
-                             0.15);
-  }
+  expect_continuum(CellShape::quad, {0.15, 0.3}, 0.15);
 }
 
 TEST(Elasticity, PaperReadingIsTheRotationAverageOfItsOwnConstants) {

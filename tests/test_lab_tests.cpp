@@ -2,6 +2,9 @@
 // tension and compression and converges with the mesh; the energy balance closes over a UCS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "host/run.hpp"
 
 using namespace gbdvib;
@@ -71,4 +74,41 @@ TEST(LabTests, FloatPrecisionModulusCloseToDouble) {
   std::printf("E double %.6f GPa, float %.6f GPa\n", d.youngs_modulus * 1e-9, f.youngs_modulus * 1e-9);
   // float rounds the bond stretch r − l0 (≈ 1e-3 l0) to about 1e-4 of itself: measured 0.1 %
   EXPECT_NEAR(f.youngs_modulus / d.youngs_modulus, 1.0, 5e-3);
+}
+
+namespace {
+// The largest |σ − E ε| over the first `window` seconds of a run: the start-up wave on top of
+// the quasi-static line, E the run's own fitted modulus (Pa).
+double startup_wave(const RunResult& r, double window) {
+  double dev = 0.0;
+  for (const SeriesRow& row : r.series)
+    if (row.time <= window) dev = std::max(dev, std::abs(row.stress - r.youngs_modulus * std::abs(row.strain)));
+  return dev;
+}
+}  // namespace
+
+TEST(LabTests, PlatenRampKeepsTheStartUpWaveSmall) {
+  // A sudden platen start sends a wave of about ρ c v; ramped over many transits of the
+  // specimen it is gone. 40 mm feldspar (c ≈ 2.3 km/s with the paper's formulas: 17 μs a
+  // transit) pulled at 0.05 m/s, elastic range only; ramped over 0.1 ms (6 transits).
+  // Measured on the calibrated granite (docs/model.md): 5.2 % of σ_t without, 0.6 % with 0.2 ms.
+  CaseSpec cs = specimen(TestKind::direct_tension, 0.001, 2e-4);
+  cs.platen_velocity = 0.05;
+  cs.sample_every = 5;
+  const RunResult sudden = run_case(cs, RunOptions{});
+  cs.ramp_time = 1e-4;
+  const RunResult ramped = run_case(cs, RunOptions{});
+  const double a = startup_wave(sudden, 1e-4), b = startup_wave(ramped, 1e-4);
+  const double rho_c_v = 2600.0 * std::sqrt(sudden.youngs_modulus / 2600.0) * 0.05;  // Pa
+  std::printf("start-up wave: sudden %.4f MPa (rho c v %.4f MPa), ramped %.4f MPa; E %.3f / %.3f GPa\n", a * 1e-6,
+              rho_c_v * 1e-6, b * 1e-6, sudden.youngs_modulus * 1e-9, ramped.youngs_modulus * 1e-9);
+  EXPECT_GT(a, 0.3 * rho_c_v) << "a sudden start must show its wave";
+  EXPECT_LT(b, 0.25 * a) << "the ramp must take most of it away";
+  // the wave spoils the modulus fit of a sudden start (measured 8 % low here); ramped, tension
+  // and compression of the same specimen agree
+  cs.test = TestKind::uniaxial_compression;
+  const RunResult compressed = run_case(cs, RunOptions{});
+  std::printf("E: tension sudden %.3f GPa, ramped %.3f GPa, compression ramped %.3f GPa\n", sudden.youngs_modulus * 1e-9,
+              ramped.youngs_modulus * 1e-9, compressed.youngs_modulus * 1e-9);
+  EXPECT_NEAR(ramped.youngs_modulus / compressed.youngs_modulus, 1.0, 0.015);
 }
