@@ -18,7 +18,7 @@ void pack_row(const SeriesRow& r, std::vector<double>& out) {
                                 r.U, r.K, r.W, r.D, r.R, double(r.intra_tensile), double(r.intra_shear),
                                 double(r.inter_tensile), double(r.inter_shear), double(int(r.phase)),
                                 double(r.broken_cells), double(r.ejected_fragments), r.ejected_mass,
-                                r.ejected_kinetic_energy, 0.0};
+                                r.ejected_kinetic_energy, r.flying_kinetic_energy};
   out.insert(out.end(), v, v + kRowFields);
 }
 
@@ -33,6 +33,7 @@ SeriesRow unpack_row(const double* v) {
   r.ejected_fragments = (long long)v[16];
   r.ejected_mass = v[17];
   r.ejected_kinetic_energy = v[18];
+  r.flying_kinetic_energy = v[19];  // 0 in a checkpoint from before the column
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -102,10 +103,27 @@ CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& b
   return k;
 }
 
+namespace {
+
+// Calls f(block, cell, mask, nodes) for every cell, blocks in HostModel::blocks() order.
+template <class F>
+void for_each_cell(const HostModel& m, const std::vector<std::uint32_t>& broken, F&& f) {
+  std::size_t offset = 0;
+  for (const CellBlockHost* b : m.blocks()) {
+    for (std::size_t c = 0; c < b->ncell; ++c) f(*b, c, broken[offset + c], &b->nodes[c * b->N]);
+    offset += b->ncell;
+  }
+}
+
+}  // namespace
+
 FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o) {
   const std::size_t nn = m.num_nodes();
   if (st.vx.size() != nn || st.vy.size() != nn || m.mass.size() != nn)
     throw std::invalid_argument("fragments: the state's velocities do not match the model's " + std::to_string(nn) +
+                                " nodes");
+  if (st.x.size() != nn || st.y.size() != nn)
+    throw std::invalid_argument("fragments: the state's positions do not match the model's " + std::to_string(nn) +
                                 " nodes");
   const double nlen = std::hypot(o.normal_x, o.normal_y);
   if (!(nlen > 0)) throw std::invalid_argument("fragments: the free face's normal is zero");
@@ -113,55 +131,129 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
 
   FragmentStats s;
   const std::vector<int> label = fragment_labels(m, st.broken);
-  for (int l : label) s.fragments = std::max(s.fragments, l + 1);
+  for (int l : label) s.components = std::max(s.components, l + 1);
+  const int nc = s.components;
 
-  // Per fragment: node count, mass and momentum (kg per m, kg·m/s per m), kinetic energy.
-  std::vector<int> count(s.fragments, 0);
-  std::vector<double> mass(s.fragments, 0.0), px(s.fragments, 0.0), py(s.fragments, 0.0), ke(s.fragments, 0.0);
+  // Per node its lumped area (Σ V/N over its cells); per component whether it holds an intact
+  // cell (no ruptured bond: all its nodes are then in the component). The specimen's area and
+  // the failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
+  const std::uint32_t rupture_bits = (1u << shear_bit0) - 1u;
+  std::vector<double> node_area(nn, 0.0);
+  std::vector<char> intact(nc, 0);
+  double total = 0.0;
+  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
+    const double v = b.volume[c];
+    total += v;
+    if (mask & rupture_bits) s.failure_area += v;
+    if (!(mask & ((1u << b.bonds_per_cell()) - 1u))) intact[label[nd[0]]] = 1;
+    for (int a = 0; a < b.N; ++a) node_area[nd[a]] += v / b.N;
+  });
+  if (total > 0) s.failure_area_fraction = s.failure_area / total;
+  const std::size_t ncell = m.num_cells();
+  const std::size_t grains = std::max<std::size_t>(1, m.grain_mineral.size());
+  s.grain_area = o.grain_area > 0 ? o.grain_area : total / double(grains);
+
+  // Per component: node count, mass and momentum (kg per m, kg·m/s per m), kinetic energy,
+  // area. Per node: flying when it moves out of the face faster than the threshold.
+  std::vector<int> count(nc, 0);
+  std::vector<double> mass(nc, 0.0), px(nc, 0.0), py(nc, 0.0), ke(nc, 0.0), area(nc, 0.0);
   for (std::size_t n = 0; n < nn; ++n) {
     const int f = label[n];
     const double mn = m.mass[n], vx = st.vx[n], vy = st.vy[n];
+    const double ken = 0.5 * mn * (vx * vx + vy * vy);
     ++count[f];
     mass[f] += mn;
     px[f] += mn * vx;
     py[f] += mn * vy;
-    ke[f] += 0.5 * mn * (vx * vx + vy * vy);
+    ke[f] += ken;
+    area[f] += node_area[n];
+    if (mn > 0 && vx * nx + vy * ny > o.speed_threshold) {
+      ++s.flying_nodes;
+      s.flying_mass += mn;
+      s.flying_kinetic_energy += ken;
+    }
   }
   int main_body = -1;
-  for (int f = 0; f < s.fragments; ++f)
+  for (int f = 0; f < nc; ++f)
     if (main_body < 0 || mass[f] > mass[main_body]) main_body = f;  // ties keep the lowest label
   if (main_body >= 0) {
     s.main_body_nodes = count[main_body];
     s.main_body_mass = mass[main_body];
-    s.detached = s.fragments - 1;
+    s.fragments = 1;
   }
 
-  double speed_mass = 0.0;  // Σ m v_n over ejected fragments, for the mass-weighted mean
-  for (int f = 0; f < s.fragments; ++f) {
-    if (f == main_body || !(mass[f] > 0)) continue;  // a massless node (in no cell) moves nothing
-    const double vn = (px[f] * nx + py[f] * ny) / mass[f];  // centre-of-mass speed out of the face
-    s.max_ejection_speed = std::max(s.max_ejection_speed, vn);
-    if (vn > o.speed_threshold) {
-      ++s.ejected;
-      s.ejected_mass += mass[f];
-      s.ejected_kinetic_energy += ke[f];
-      speed_mass += mass[f] * vn;
+  // Σ m v_n over ejected fragments (all, small, large) and ejected debris, for the means.
+  double speed_mass = 0.0, speed_small = 0.0, mass_small = 0.0, speed_large = 0.0, mass_large = 0.0;
+  double speed_debris = 0.0;
+  for (int f = 0; f < nc; ++f) {
+    if (f == main_body) continue;
+    const bool debris = count[f] < o.min_fragment_nodes || !intact[f];
+    // A massless node (in no cell) moves nothing: debris at rest.
+    const double vn = mass[f] > 0 ? (px[f] * nx + py[f] * ny) / mass[f] : 0.0;  // centre of mass
+    const bool out = mass[f] > 0 && vn > o.speed_threshold;
+    if (debris) {
+      ++s.debris;
+      s.debris_nodes += count[f];
+      s.debris_mass += mass[f];
+      s.debris_kinetic_energy += ke[f];
+      if (out) {
+        ++s.ejected_debris;
+        s.ejected_debris_mass += mass[f];
+        speed_debris += mass[f] * vn;
+      }
+      continue;
+    }
+    ++s.detached;
+    ++s.fragments;
+    if (mass[f] > 0) s.max_ejection_speed = std::max(s.max_ejection_speed, vn);
+    if (!out) continue;
+    ++s.ejected;
+    s.ejected_mass += mass[f];
+    s.ejected_kinetic_energy += ke[f];
+    speed_mass += mass[f] * vn;
+    if (area[f] < s.grain_area) {
+      ++s.ejected_small;
+      speed_small += mass[f] * vn;
+      mass_small += mass[f];
+    } else {
+      ++s.ejected_large;
+      speed_large += mass[f] * vn;
+      mass_large += mass[f];
+    }
+    if (mass[f] > s.largest_ejected_mass) {  // ties keep the lowest label
+      s.largest_ejected_mass = mass[f];
+      s.largest_ejected_nodes = count[f];
+      s.largest_ejected_area = area[f];
+      s.largest_ejected_speed = vn;
     }
   }
   if (s.ejected_mass > 0) s.mean_ejection_speed = speed_mass / s.ejected_mass;
+  if (mass_small > 0) s.mean_speed_small = speed_small / mass_small;
+  if (mass_large > 0) s.mean_speed_large = speed_large / mass_large;
+  if (s.ejected_debris_mass > 0) s.mean_speed_debris = speed_debris / s.ejected_debris_mass;
 
-  // Failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
-  const std::uint32_t rupture_bits = (1u << shear_bit0) - 1u;
-  double total = 0.0;
-  std::size_t offset = 0;
-  for (const CellBlockHost* b : m.blocks()) {
-    for (std::size_t c = 0; c < b->ncell; ++c) {
-      total += b->volume[c];
-      if (st.broken[offset + c] & rupture_bits) s.failure_area += b->volume[c];
-    }
-    offset += b->ncell;
+  // Crater: material now past the original face. A node is past it when its current x·n
+  // exceeds face + tolerance; the area is that of the cells all of whose nodes are past it,
+  // the depth face − the smallest reference x·n of a node past it.
+  double face = o.face;
+  if (std::isnan(face)) {
+    face = -std::numeric_limits<double>::infinity();
+    for (std::size_t n = 0; n < nn; ++n) face = std::max(face, m.x[n] * nx + m.y[n] * ny);
   }
-  if (total > 0) s.failure_area_fraction = s.failure_area / total;
+  const double tol = !std::isnan(o.face_tolerance) ? o.face_tolerance
+                     : ncell > 0                   ? 0.5 * std::sqrt(total / double(ncell))
+                                                   : 0.0;
+  std::vector<char> past(nn, 0);
+  for (std::size_t n = 0; n < nn; ++n) {
+    if (!(m.mass[n] > 0) || !(st.x[n] * nx + st.y[n] * ny > face + tol)) continue;
+    past[n] = 1;
+    s.crater_depth = std::max(s.crater_depth, face - (m.x[n] * nx + m.y[n] * ny));
+  }
+  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t, const int* nd) {
+    for (int a = 0; a < b.N; ++a)
+      if (!past[nd[a]]) return;
+    s.crater_area += b.volume[c];
+  });
 
   s.cracks = count_cracks(m, st.broken);
   s.tensile_cracks = s.cracks.intra_tensile + s.cracks.inter_tensile;

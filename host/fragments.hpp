@@ -1,7 +1,10 @@
 // Fragments and burst metrics from a state: connected components over intact bonds, the main
-// body, the fragments ejected out of the free face, and the failure area (MODEL.md; issue 4).
+// body, debris apart from fragments, the fragments ejected out of the free face, the material
+// flying out of it whatever it is bonded to, the crater, and the failure area (docs/model.md,
+// "Fragments and burst figures").
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "kernels/engine.hpp"
@@ -12,6 +15,20 @@ namespace gbdvib {
 struct FragmentOptions {
   double normal_x = 1.0, normal_y = 0.0;  // outward normal of the free (unloaded) face
   double speed_threshold = 1.0;           // m/s: an ejected fragment moves out faster than this
+  // A detached component of fewer nodes than this, or holding no intact cell (every cell of
+  // its nodes has a ruptured bond), is debris, not a fragment. 4: the smallest piece that
+  // spans a mesh square (one quad, two triangles); single nodes, pairs and a lone triangle are
+  // debris.
+  int min_fragment_nodes = 4;
+  // The original free face, as a distance along the normal (m); NaN: the largest reference
+  // x·n of the model's nodes (x = T for the SFUT's right face).
+  double face = std::numeric_limits<double>::quiet_NaN();
+  // A node is past the face when its current x·n exceeds face + this (m); NaN: half the mean
+  // cell size, √(specimen area / cells) / 2, far above the face's elastic bulge.
+  double face_tolerance = std::numeric_limits<double>::quiet_NaN();
+  // The size class boundary (m²): a fragment of at least this area is large; 0: the mean
+  // grain area, specimen area / grains (a homogeneous model is one grain).
+  double grain_area = 0.0;
 };
 
 // Crack classes (MODEL.md) counted from rupture masks: intra-granular tensile (a ruptured grain
@@ -21,16 +38,38 @@ struct CrackCounts {
   long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;
 };
 
+// Speeds are centre-of-mass speeds along the normal; "ejected" means faster than the threshold.
+// Fragment figures (fragments, detached, ejected…) leave debris out.
 struct FragmentStats {
-  int fragments = 0;               // connected components over intact bonds (isolated nodes count)
+  int components = 0;              // connected components over intact bonds (isolated nodes count)
+  int fragments = 0;               // the main body and the detached fragments (no debris)
   int main_body_nodes = 0;         // nodes of the heaviest component (the main body)
   double main_body_mass = 0;       // kg per m
-  int detached = 0;                // components other than the main body
-  int ejected = 0;                 // detached, centre-of-mass speed out of the face > threshold
+  int detached = 0;                // fragments other than the main body
+  int ejected = 0;                 // detached fragments moving out faster than the threshold
   double ejected_mass = 0;         // kg per m
-  double max_ejection_speed = 0;   // m/s: largest centre-of-mass speed along the normal
+  double max_ejection_speed = 0;   // m/s: largest speed over the detached fragments (0: none out)
   double mean_ejection_speed = 0;  // m/s: mass-weighted mean of the same over ejected fragments
   double ejected_kinetic_energy = 0;  // J per m: Σ ½ m v² over the nodes of ejected fragments
+  // Debris: detached components of fewer than min_fragment_nodes nodes or with no intact cell.
+  int debris = 0, debris_nodes = 0;
+  double debris_mass = 0, debris_kinetic_energy = 0;  // kg per m, J per m (moving or not)
+  int ejected_debris = 0;          // debris moving out faster than the threshold
+  double ejected_debris_mass = 0;  // kg per m
+  // Flying: every node moving out faster than the threshold, whatever it is bonded to.
+  int flying_nodes = 0;
+  double flying_mass = 0, flying_kinetic_energy = 0;  // kg per m, J per m (Σ ½ m |v|²)
+  // Crater: cells all of whose nodes are now past the original face (area, m²); depth (m):
+  // face − the smallest reference x·n of a node now past it (0 when none).
+  double crater_area = 0, crater_depth = 0;
+  // The heaviest ejected fragment (zeros when none): mass, nodes, area (m²), speed.
+  double largest_ejected_mass = 0, largest_ejected_area = 0, largest_ejected_speed = 0;
+  int largest_ejected_nodes = 0;
+  // Ejection speeds by size: ejected fragments smaller than grain_area (small) and not
+  // (large), and ejected debris; counts and mass-weighted mean speeds (0 when none).
+  double grain_area = 0;           // m²: the class boundary used
+  int ejected_small = 0, ejected_large = 0;
+  double mean_speed_small = 0, mean_speed_large = 0, mean_speed_debris = 0;
   double failure_area = 0;         // m² (plane area): area of cells with a ruptured bond or angle
   double failure_area_fraction = 0;  // of the specimen's area
   long long tensile_cracks = 0;    // intra-granular tensile + inter-granular tensile
@@ -45,10 +84,10 @@ std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint
 
 CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken);
 
-// Everything above for one state (positions are not needed: fragments follow the bonds).
-// The main body is the heaviest fragment (ties: the lowest label); max_ejection_speed is the
-// largest centre-of-mass speed along the normal over the detached fragments (0 when none
-// moves out). Throws std::invalid_argument when the state does not match the model.
+// Everything above for one state (fragments follow the bonds; positions serve the crater). The
+// main body is the heaviest component (ties: the lowest label), never debris. Areas are the
+// lumped node areas, Σ V/N over a node's cells. Throws std::invalid_argument when the state
+// does not match the model.
 FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o);
 
 }  // namespace gbdvib

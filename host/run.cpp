@@ -281,6 +281,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
         row.ejected_fragments = fr.ejected;
         row.ejected_mass = fr.ejected_mass;
         row.ejected_kinetic_energy = fr.ejected_kinetic_energy;
+        row.flying_kinetic_energy = fr.flying_kinetic_energy;
       }
       series.row(row);
       ls.series.push_back(row);

@@ -27,6 +27,7 @@ struct SeriesRow {
   long long ejected_fragments = 0;  // SFUT after the release (host/fragments.hpp), else 0
   double ejected_mass = 0;      // kg per m
   double ejected_kinetic_energy = 0;  // J per m
+  double flying_kinetic_energy = 0;   // J per m: every node moving out faster than the threshold
 };
 
 // One headline number of a run, for summaries and study tables: name (with its unit in it,

@@ -31,8 +31,11 @@ std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const Fr
   f.push_back({"failure_area_fraction", b.failure_area_fraction});
   f.push_back({"fragments", double(b.fragments)});
   if (cs.test == TestKind::sfut) {
-    double max_ke = 0.0;
-    for (const SeriesRow& row : r.series) max_ke = std::max(max_ke, row.ejected_kinetic_energy);
+    double max_ke = 0.0, max_flying_ke = 0.0;
+    for (const SeriesRow& row : r.series) {
+      max_ke = std::max(max_ke, row.ejected_kinetic_energy);
+      max_flying_ke = std::max(max_flying_ke, row.flying_kinetic_energy);
+    }
     f.push_back({"release_stress_MPa", r.release_stress * 1e-6});
     f.push_back({"release_strain", r.release_strain});
     f.push_back({"release_strain_energy_J_per_m", r.release_strain_energy});
@@ -42,8 +45,31 @@ std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const Fr
     f.push_back({"mean_ejection_speed_m_s", b.mean_ejection_speed});
     f.push_back({"ejected_kinetic_energy_J_per_m", b.ejected_kinetic_energy});
     f.push_back({"max_ejected_kinetic_energy_J_per_m", max_ke});
-    f.push_back({"ejected_kinetic_energy_ratio",
-                 r.release_strain_energy > 0 ? b.ejected_kinetic_energy / r.release_strain_energy : 0.0});
+    const auto of_release_U = [&](double e) { return r.release_strain_energy > 0 ? e / r.release_strain_energy : 0.0; };
+    f.push_back({"ejected_kinetic_energy_ratio", of_release_U(b.ejected_kinetic_energy)});
+    // What flies (docs/model.md, "Fragments and burst figures"): debris apart from fragments,
+    // every node moving out whatever it is bonded to, the crater, fragments by size.
+    f.push_back({"debris_count", double(b.debris)});
+    f.push_back({"debris_mass_kg_per_m", b.debris_mass});
+    f.push_back({"debris_kinetic_energy_J_per_m", b.debris_kinetic_energy});
+    f.push_back({"ejected_debris", double(b.ejected_debris)});
+    f.push_back({"ejected_debris_mass_kg_per_m", b.ejected_debris_mass});
+    f.push_back({"flying_mass_kg_per_m", b.flying_mass});
+    f.push_back({"flying_kinetic_energy_J_per_m", b.flying_kinetic_energy});
+    f.push_back({"max_flying_kinetic_energy_J_per_m", max_flying_ke});
+    f.push_back({"flying_kinetic_energy_ratio", of_release_U(b.flying_kinetic_energy)});
+    f.push_back({"crater_area_mm2", b.crater_area * 1e6});
+    f.push_back({"crater_depth_mm", b.crater_depth * 1e3});
+    f.push_back({"largest_ejected_fragment_mass_kg_per_m", b.largest_ejected_mass});
+    f.push_back({"largest_ejected_fragment_nodes", double(b.largest_ejected_nodes)});
+    f.push_back({"largest_ejected_fragment_area_mm2", b.largest_ejected_area * 1e6});
+    f.push_back({"largest_ejected_fragment_speed_m_s", b.largest_ejected_speed});
+    f.push_back({"ejected_small_fragments", double(b.ejected_small)});
+    f.push_back({"ejected_large_fragments", double(b.ejected_large)});
+    f.push_back({"mean_ejection_speed_small_m_s", b.mean_speed_small});
+    f.push_back({"mean_ejection_speed_large_m_s", b.mean_speed_large});
+    f.push_back({"mean_ejection_speed_debris_m_s", b.mean_speed_debris});
+    f.push_back({"size_class_grain_area_mm2", b.grain_area * 1e6});
   }
   f.push_back({"energy_balance_error", r.balance_error});
   f.push_back({"steps", double(r.steps)});

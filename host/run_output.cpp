@@ -13,7 +13,8 @@ SeriesWriter::SeriesWriter(const std::string& path) {
                "strain_energy_J_per_m,kinetic_energy_J_per_m,external_work_J_per_m,"
                "damping_dissipation_J_per_m,rupture_energy_J_per_m,balance_residual_J_per_m,"
                "intra_tensile,intra_shear,inter_tensile,inter_shear,phase,broken_cells,"
-               "ejected_fragments,ejected_mass_kg_per_m,ejected_kinetic_energy_J_per_m\n");
+               "ejected_fragments,ejected_mass_kg_per_m,ejected_kinetic_energy_J_per_m,"
+               "flying_kinetic_energy_J_per_m\n");
 }
 
 SeriesWriter::~SeriesWriter() {
@@ -22,10 +23,11 @@ SeriesWriter::~SeriesWriter() {
 
 void SeriesWriter::row(const SeriesRow& r) {
   if (!f_) return;
-  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld,%s,%lld,%lld,%.9e,%.9e\n",
+  std::fprintf(f_, "%.9e,%.9e,%.9e,%lld,%lld,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%lld,%lld,%lld,%lld,%s,%lld,%lld,%.9e,%.9e,%.9e\n",
                r.time, r.strain, r.stress * 1e-6, r.broken_bonds, r.broken_angles, r.U, r.K, r.W, r.D, r.R,
                r.W - (r.U + r.K + r.D + r.R), r.intra_tensile, r.intra_shear, r.inter_tensile, r.inter_shear,
-               phase_name(r.phase), r.broken_cells, r.ejected_fragments, r.ejected_mass, r.ejected_kinetic_energy);
+               phase_name(r.phase), r.broken_cells, r.ejected_fragments, r.ejected_mass, r.ejected_kinetic_energy,
+               r.flying_kinetic_energy);
 }
 
 void SeriesWriter::flush() {
@@ -76,10 +78,15 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
                   "\"ejected\": %d, \"ejected_mass_kg_per_m\": %.9g, \"max_ejection_speed_m_s\": %.9g, "
                   "\"mean_ejection_speed_m_s\": %.9g, \"ejected_kinetic_energy_J_per_m\": %.9g, "
                   "\"ejection_speed_threshold_m_s\": %.9g, \"failure_area_mm2\": %.9g, \"failure_area_fraction\": %.9g, "
-                  "\"tensile_cracks\": %lld, \"shear_cracks\": %lld, \"tensile_shear_ratio\": %.9g},\n",
+                  "\"tensile_cracks\": %lld, \"shear_cracks\": %lld, \"tensile_shear_ratio\": %.9g, "
+                  "\"components\": %d, \"debris\": %d, \"debris_mass_kg_per_m\": %.9g, "
+                  "\"flying_mass_kg_per_m\": %.9g, \"flying_kinetic_energy_J_per_m\": %.9g, "
+                  "\"crater_area_mm2\": %.9g, \"crater_depth_mm\": %.9g},\n",
                b.fragments, b.main_body_mass, b.detached, b.ejected, b.ejected_mass, b.max_ejection_speed,
                b.mean_ejection_speed, b.ejected_kinetic_energy, cs.sfut.ejection_speed, b.failure_area * 1e6,
-               b.failure_area_fraction, b.tensile_cracks, b.shear_cracks, b.tensile_shear_ratio);
+               b.failure_area_fraction, b.tensile_cracks, b.shear_cracks, b.tensile_shear_ratio, b.components,
+               b.debris, b.debris_mass, b.flying_mass, b.flying_kinetic_energy, b.crater_area * 1e6,
+               b.crater_depth * 1e3);
   std::fprintf(f, "  \"figures\": {");
   for (std::size_t k = 0; k < r.figures.size(); ++k)
     std::fprintf(f, "%s\"%s\": %.9g", k ? ", " : "", r.figures[k].name.c_str(), r.figures[k].value);
