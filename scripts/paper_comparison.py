@@ -309,6 +309,21 @@ def calibration(lines):
         '<img src="images/calibrated_tension_failure.png" width="32%"> '
         '<img src="images/calibrated_tension_failure_slow.png" width="32%"> '
         '<img src="images/calibrated_ucs_failure.png" width="32%">', ""]
+    sfut = os.path.join(CALIBRATION, "sfut_seed1_summary.json")
+    if os.path.exists(sfut):
+        f = json.load(open(sfut))["figures"]
+        lines += [
+            "The SFUT of the calibrated granite (`build/gbdvib run cases/paper/calibrated/sfut.toml`, 150 × 60 mm, "
+            "1 mm, seed 1; `bench/results/calibration/sfut_seed1_summary.json`): released at "
+            f"{f['release_stress_MPa']:.1f} MPa (0.8 × the calibrated UCS), peak {f['peak_stress_MPa']:.1f} MPa after the "
+            f"release; {f['ejected_fragments']:.0f} fragments ejected ({1e3 * f['ejected_mass_kg_per_m']:.0f} g/m, up to "
+            f"{f['max_ejection_speed_m_s']:.1f} m/s), the kinetic energy of what flies out of the face peaking at "
+            f"{f['max_flying_kinetic_energy_J_per_m']:.0f} J/m ({f['max_ejected_kinetic_energy_J_per_m']:.0f} J/m in "
+            f"detached fragments), {f['debris_count']:.0f} pieces of debris, a crater of {f['crater_area_mm2']:.0f} mm² "
+            f"reaching {f['crater_depth_mm']:.1f} mm into the specimen. Unlike the paper's loading stage, bonds break "
+            "before the release (1,796 at 150 MPa, the early inter-granular tensile cracks above), and the damage "
+            f"spreads through {100 * f['failure_area_fraction']:.0f} % of the specimen rather than a V-shaped crater.", "",
+            '<img src="images/calibrated_sfut_end.png" width="48%">', ""]
 
 
 def mesh_check(lines):
