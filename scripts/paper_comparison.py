@@ -358,21 +358,9 @@ def mesh_check(lines):
     lines.append("")
 
 
-def main():
-    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
-    lines = ["# The paper's figures beside ours", "",
-             "Written by `scripts/paper_comparison.py` from the study outputs in `out/study/` "
-             f"({date.today().isoformat()}, {machine()}). Each of our figures names the command that produced it; "
-             "the spread is the sample standard deviation over the seeds. Where ours disagrees with the paper, "
-             "the table shows it: no parameter was tuned toward the paper's figures.", ""]
-    calibration(lines)
-    lab_tests(root, lines)
-    confined(root, lines)
-    trends(root, lines)
-    at = mesh_dependence(lines) or {}
-    names = ["paper_lab_tests", "paper_confined_series"] + [t[1] for t in TRENDS]
-    lattice_studies = [n for n in names if mesh_of(root, n)[0] and mesh_of(root, n)[0] != {"delaunay"}]
+def differs(at, lattice_studies):
+    """The closing bullets: where ours differs from the paper, and the measured causes."""
+    lines = []
     res = ""
     if "1" in at and "0.25" in at:
         res = (f" On the 40 × 20 mm specimen the mean UCS at 0.2 m/s is {at['1']:.0f} MPa at 1 mm and {at['0.25']:.0f} "
@@ -431,6 +419,25 @@ def main():
         "to make before reading more into the trends.",
         "",
     ]
+    return lines
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
+    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
+    lines = ["# The paper's figures beside ours", "",
+             "Written by `scripts/paper_comparison.py` from the study outputs in `out/study/` "
+             f"({date.today().isoformat()}, {machine()}). Each of our figures names the command that produced it; "
+             "the spread is the sample standard deviation over the seeds. Where ours disagrees with the paper, "
+             "the table shows it: no parameter was tuned toward the paper's figures.", ""]
+    calibration(lines)
+    lab_tests(root, lines)
+    confined(root, lines)
+    trends(root, lines)
+    at = mesh_dependence(lines) or {}
+    names = ["paper_lab_tests", "paper_confined_series"] + [t[1] for t in TRENDS]
+    lattice_studies = [n for n in names if mesh_of(root, n)[0] and mesh_of(root, n)[0] != {"delaunay"}]
+    lines += differs(at, lattice_studies)
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"paper_comparison: wrote {out}")
