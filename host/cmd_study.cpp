@@ -38,9 +38,16 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
 
 }  // namespace
 
-int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run) {
-  const StudyPlan plan = load_study(study_path);  // every run validated before any starts
+int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run, const std::string& shard) {
   StudyOptions opt;
+  if (!shard.empty()) {
+    std::string why;
+    if (!parse_shard(shard, opt.shard, opt.shards, why)) {
+      std::fprintf(stderr, "error: %s\n", why.c_str());
+      return 2;
+    }
+  }
+  const StudyPlan plan = load_study(study_path);  // every run validated before any starts
   opt.out_dir = out_dir;
   opt.handle_signals = true;
   if (dry_run) return print_plan(plan, study_out_dir(plan, opt));

@@ -87,6 +87,9 @@ int main(int argc, char** argv) {
   study->add_option("study", study_path, "study file (TOML) with [study] and [[study.parameter]]")->required();
   study->add_option("--out", out, "output folder (default out/study/<study-name>)");
   study->add_flag("--dry-run", dry_run, "validate every run and print the plan; run nothing");
+  std::string shard;
+  study->add_option("--shard", shard, "K/N: run only the runs K, K+N, ... (several processes or a job array run "
+                                      "a study together; the tables hold every finished run)");
 
   auto* calibrate = app.add_subcommand(
       "calibrate", "fit the material's parameters to targets, stage by stage; finished runs are read, not rerun");
@@ -118,7 +121,7 @@ int main(int argc, char** argv) {
       pictures_opt.animation = !no_animation;
       return gbdvib::cmd_pictures(pictures_dir, pictures_opt);
     }
-    if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run);
+    if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard);
     if (calibrate->parsed()) return gbdvib::cmd_calibrate(calibration_path, out, jobs, dry_run);
     return cmd_run(case_path, sets, out, restart);
   } catch (const gbdvib::CaseError& e) {

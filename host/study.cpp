@@ -2,6 +2,8 @@
 // runs, running what is not finished, and the tables written from the runs' row.toml files.
 #include "study.hpp"
 
+#include <unistd.h>
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -371,6 +373,18 @@ int StudyOutcome::exit_code() const {
   return failed > 0 || blew_up > 0 ? 1 : 0;
 }
 
+bool parse_shard(const std::string& text, int& shard, int& shards, std::string& why) {
+  int k = 0, n = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 || k > n) {
+    why = "--shard " + text + ": must be K/N with 1 <= K <= N (this process runs the study's runs K, K + N, ...)";
+    return false;
+  }
+  shard = k;
+  shards = n;
+  return true;
+}
+
 std::string study_out_dir(const StudyPlan& plan, const StudyOptions& opt) {
   return opt.out_dir.empty() ? "out/study/" + plan.name : opt.out_dir;
 }
@@ -458,8 +472,17 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
       break;
     }
     const std::string dir = run_dir(out.out_dir, run);
-    say(opt.log, "study %s: run %zu/%zu %s ...", plan.name.c_str(), i + 1, total, run.label.c_str());
     StudyRow row;
+    if (int(i % std::size_t(opt.shards)) != opt.shard - 1) {  // another shard's run
+      if (read_finished_row(dir, run.digest, row)) {
+        ++out.other_finished;
+        out.rows.push_back(std::move(row));
+      } else {
+        ++out.other_pending;
+      }
+      continue;
+    }
+    say(opt.log, "study %s: run %zu/%zu %s ...", plan.name.c_str(), i + 1, total, run.label.c_str());
     if (read_finished_row(dir, run.digest, row)) {
       ++out.skipped;
       if (row.status == "blow-up") ++out.blew_up;
@@ -518,6 +541,11 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     out.rows.push_back(std::move(row));
   }
 
+  if (opt.shards > 1)
+    say(opt.log, "study %s: shard %d/%d; of the other shards' %d runs, %d are finished and %d not yet: the tables "
+                 "hold every finished run\n",
+        plan.name.c_str(), opt.shard, opt.shards, out.other_finished + out.other_pending, out.other_finished,
+        out.other_pending);
   write_study_csv(out.out_dir + "/study.csv", plan, out.rows);
   write_summary_csv(out.out_dir + "/study_summary.csv", plan, out.rows);
   say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
@@ -557,7 +585,7 @@ const StudyRow* row_of(const std::vector<StudyRow>& rows, const std::string& lab
 std::string number_cell(double x) { return std::isnan(x) ? "" : shortest(x); }
 
 std::FILE* open_table(const std::string& path, std::string& tmp) {
-  tmp = path + ".tmp";
+  tmp = path + ".tmp." + std::to_string(::getpid());  // shards may write the same table at once
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write the study table");
   return f;

@@ -71,10 +71,15 @@ struct StudyOptions {
   bool handle_signals = false;  // SIGINT/SIGTERM end the running run and the study (the CLI)
   std::FILE* log = stdout;      // the progress lines; nullptr: none
   long long interrupt_at_step = 0;  // > 0: every run behaves as if SIGINT came after this step (tests)
+  // --shard K/N: this process runs only the plan's runs i (from 0) with i mod N = K − 1; the
+  // others' finished rows are read from disk, so the tables (written from the row files, in
+  // plan order) are the same bytes whichever process writes them last, and whatever N.
+  int shard = 1, shards = 1;
 };
 
 struct StudyOutcome {
   int ran = 0, skipped = 0, failed = 0, blew_up = 0;
+  int other_finished = 0, other_pending = 0;  // runs of other shards: on disk, or not yet
   int interrupted_by = 0;       // the signal that stopped the study, or 0
   std::vector<StudyRow> rows;   // the runs that have a result, in plan order
   std::string out_dir;
@@ -82,6 +87,8 @@ struct StudyOutcome {
 };
 
 std::string study_out_dir(const StudyPlan& plan, const StudyOptions& opt);
+// Parses "K/N" (1 ≤ K ≤ N); false with `why` set otherwise.
+bool parse_shard(const std::string& text, int& shard, int& shards, std::string& why);
 std::string run_dir(const std::string& out_dir, const StudyRun& run);
 
 // Reads DIR/runs/<label>/row.toml: true, with `row` filled, when it exists and holds `digest`.

@@ -40,6 +40,11 @@ rc=$?
   [ -s blow/last_good_state.h5 ] && grep -q '"status": "blow-up"' blow/summary.json &&
   ok "safety factor 1.5: blow-up guard, exit 3, last good state written" || { bad "blow-up guard (rc $rc)"; cat blow.txt; }
 
+# gbdvib study --shard: a bad K/N stops with exit 2 before anything, naming what is allowed.
+"$exe" study "$src/cases/paper/studies/lab_tests.toml" --shard 3/2 --out shard_bad >shard_bad.txt 2>&1
+[ $? = 2 ] && grep -q "must be K/N" shard_bad.txt && [ ! -e shard_bad ] && ok "study --shard 3/2: exit 2, nothing written" ||
+  { bad "study --shard 3/2"; cat shard_bad.txt; }
+
 # gbdvib calibrate (docs/calibration.md): a bad file stops with exit 2 before any run, naming the
 # file, key, value and what is allowed; the paper's file dry-runs; SIGTERM stops a calibration,
 # its run leaves a checkpoint, and the same command continues it to the bits of a calibration

@@ -443,3 +443,59 @@ values = [0.0, 10.0, 20.0, 40.0]
 }
 
 }  // namespace
+
+TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
+  // --shard K/N: three processes' worth of shards over one folder, then the same study unsharded
+  // in another folder. Each shard runs only its runs; the last one's tables hold every run; a
+  // pass over the folder that runs nothing writes the same bytes; and the figures equal the
+  // unsharded study's, every column but the wall time.
+  const std::string study = "[study]\nbase = \"base.toml\"\nset = [\"stop.steps=300\"]\n[[study.parameter]]\n"
+                            "key = \"loading.platen_velocity_m_s\"\nvalues = [0.05, 0.1, 0.15, 0.2, 0.25]\n";
+  const StudyPlan plan = plan_of("shards", kHomogeneous, study);
+  ASSERT_EQ(plan.runs.size(), 5u);
+  StudyOptions opt;
+  opt.log = nullptr;
+  opt.out_dir = (temp_dir() / "shards" / "sharded").string();
+  opt.shards = 3;
+  int ran = 0;
+  for (int k = 1; k <= 3; ++k) {
+    opt.shard = k;
+    const StudyOutcome o = run_study(plan, opt);
+    EXPECT_EQ(o.ran, k == 1 ? 2 : k == 2 ? 2 : 1) << "shard " << k;  // runs 0, 3 | 1, 4 | 2
+    EXPECT_EQ(o.other_finished, ran) << "shard " << k;
+    EXPECT_EQ(o.other_pending, 5 - ran - o.ran) << "shard " << k;
+    ran += o.ran;
+    EXPECT_EQ(csv(fs::path(opt.out_dir) / "study.csv").size(), std::size_t(1 + ran));  // header + finished rows
+  }
+  const std::string sharded_csv = read(fs::path(opt.out_dir) / "study.csv");
+  const std::string sharded_summary = read(fs::path(opt.out_dir) / "study_summary.csv");
+  opt.shard = opt.shards = 1;
+  const StudyOutcome again = run_study(plan, opt);
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(again.skipped, 5);
+  EXPECT_EQ(read(fs::path(opt.out_dir) / "study.csv"), sharded_csv);
+  EXPECT_EQ(read(fs::path(opt.out_dir) / "study_summary.csv"), sharded_summary);
+
+  StudyOptions whole;
+  whole.log = nullptr;
+  whole.out_dir = (temp_dir() / "shards" / "whole").string();
+  EXPECT_EQ(run_study(plan, whole).ran, 5);
+  const Table a = csv(fs::path(opt.out_dir) / "study.csv"), b = csv(fs::path(whole.out_dir) / "study.csv");
+  ASSERT_EQ(a.size(), b.size());
+  const std::size_t wall = column(a, "wall_time_s");
+  for (std::size_t r = 0; r < a.size(); ++r)
+    for (std::size_t c = 0; c < a[r].size(); ++c)
+      if (c != wall || r == 0) EXPECT_EQ(a[r][c], b[r][c]) << "row " << r << " column " << a[0][c];
+}
+
+TEST(StudyShard, ParsesKOverN) {
+  int k = 0, n = 0;
+  std::string why;
+  EXPECT_TRUE(parse_shard("2/5", k, n, why));
+  EXPECT_EQ(k, 2);
+  EXPECT_EQ(n, 5);
+  for (const char* bad : {"0/3", "4/3", "3", "1/0", "a/b", "1/2x", "-1/2"}) {
+    EXPECT_FALSE(parse_shard(bad, k, n, why)) << bad;
+    EXPECT_NE(why.find("must be K/N"), std::string::npos) << why;
+  }
+}
