@@ -377,13 +377,13 @@ def differs(at, lattice_studies):
                           "Every study above ran on the Delaunay mesh. The old frontal-Delaunay lattice, whose "
                           "orientation alone moved the UCS by a factor of two between mesh sizes (the table above), "
                           "gave stronger specimens and the ejections reported before this page was regenerated."),
-        "- **The study tables below are of the readings before the calibration work**: A_c as the boundary "
+        "- **The study tables above are of the readings before the calibration work**: A_c as the boundary "
         "length in the cell over N_cra, E_gb over whole interface bonds, no platen ramp, the paper's elasticity "
         "formulas. Since then the defaults are the tributary A_c and the boundary layer (docs/model.md has the "
         "measurements) and the calibrated granite reads the continuum elasticity; rerun the studies "
         "(`gbdvib study cases/paper/studies/<name>.toml`) and this script to see them on today's readings.",
         "- **What the calibration could not reach, and why (measured).** The calibrated granite (first section) "
-        "meets E, σ_t, the UCS within 3.0 % and the Hoek–Brown σc; not m_i (3.8 against 23.2) nor the onsets of "
+        "meets E, σ_t and the Hoek–Brown σc, and its UCS is 3.0 % high (the edge of its 3 % tolerance); not m_i (3.8 against 23.2) nor the onsets of "
         "the first cracks. Its confined strength rises only 2.6 MPa per MPa of σ3 (σ1 190 / 218 / 248 / 295 MPa "
         "at σ3 0 / 10 / 20 / 40, seeds 1–3), where the experiments' fit needs about 7.5 at 40 MPa. At every σ3 the "
         "most numerous cracks are inter-granular tensile ones (3,200–5,500 a run) and the intra-granular ones are "
@@ -410,7 +410,9 @@ def differs(at, lattice_studies):
         "lattice, whose bonds along the load made the specimen much stronger than the release stress, the same "
         "studies ejected fragments. A burst needs stored energy beyond what the failure dissipates; at the quick "
         "mesh, where the interface cells are 65 % of the specimen, there is little to spare. The paper's 0.25 mm "
-        "SFUT (about 380,000 cells) is the run to make next, on a GPU.",
+        "SFUT (about 380,000 cells) is the run to make next, on a GPU. The calibrated granite, stronger and "
+        "stiffer, does burst at the quick mesh (first section: 7 fragments ejected, up to 12 m/s), but with "
+        "bonds broken before the release and damage through most of the specimen.",
         "- **The trends.** The verdicts above compare two microstructures per value against the seed spread. "
         "Where one comes out in the paper's direction it is on burst figures of a few J/m at most, from one or no "
         "ejected fragment a run; weak heterogeneity (seeds near a grid) gives the stronger specimen here, and "
