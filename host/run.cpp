@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "checkpoint.hpp"
@@ -184,17 +185,33 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   SeriesRow now{};  // the latest row
   if (!ls.series.empty()) now = ls.series.back();
 
-  const auto event = [&](const char* name) {
-    if (!files) return;
-    const StateSnapshot st = engine->current_state(ls.step, ls.t);
-    if (snaps && (cs.snapshot_events || std::string(name) == "interval"))
-      snaps->write(st, SnapshotMeta{name, now.strain, now.stress});
+  const auto write_event = [&](const char* name, const StateSnapshot& st, const SnapshotMeta& meta) {
+    if (snaps && (cs.snapshot_events || std::string(name) == "interval")) snaps->write(st, meta);
     if (cs.pictures && std::string(name) != "interval") {
       FailurePictureOptions po;
       po.case_name = cs.name;
-      draw_failure_png(out(failure_picture_name(name, st.step)), model, st, SnapshotMeta{name, now.strain, now.stress},
-                       po);
+      draw_failure_png(out(failure_picture_name(name, st.step)), model, st, meta, po);
     }
+  };
+  const auto event = [&](const char* name) {
+    if (!files) return;
+    write_event(name, engine->current_state(ls.step, ls.t), SnapshotMeta{name, now.strain, now.stress});
+  };
+  // The post_peak event is decided after the peak: the candidate is the first sample 3 % below
+  // the running peak once 0.5 % of the cells hold a rupture (a few grazing interface bonds fail at
+  // a small stress, and the early loading wave would pass for a peak without it); a later rise
+  // above that peak drops it (it was a dip on the way up); it is written when the stress falls
+  // to stop.post_peak_fraction of the peak, or when the run ends. Not in the checkpoint: a run
+  // restarted between the two takes its first sample below 97 % of the peak as the candidate.
+  bool pp_candidate = false;
+  double pp_peak = 0.0;
+  std::optional<StateSnapshot> pp_state;
+  SnapshotMeta pp_meta;
+  const auto decide_post_peak = [&]() {
+    if (!pp_candidate || ls.post_peak_event) return;
+    ls.post_peak_event = true;
+    if (files && pp_state) write_event("post_peak", *pp_state, pp_meta);
+    pp_state.reset();
   };
   const auto checkpoint = [&]() {
     if (!files) return;
@@ -291,13 +308,18 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       engine->peak(ls.peak, ls.strain_at_peak);  // over every step so far, this one included
       if (release_now) event("release");
       const bool past_peak = ls.bb + ls.ba > 0 && row.strain > ls.strain_at_peak;
-      // The first sample 3 % below the peak, once 0.5 % of the cells hold a rupture: the
-      // pattern at the peak. (A few grazing interface bonds fail at a small stress, and the
-      // early loading wave would pass for a peak without the second condition.)
-      if (!ls.post_peak_event && past_peak && row.stress < 0.97 * ls.peak &&
-          double(row.broken_cells) >= 0.005 * double(res.cells)) {
-        ls.post_peak_event = true;
-        event("post_peak");
+      if (!ls.post_peak_event) {
+        if (pp_candidate && ls.peak > pp_peak) {  // risen past that peak: it was not the peak
+          pp_candidate = false;
+          pp_state.reset();
+        }
+        if (!pp_candidate && past_peak && row.stress < 0.97 * ls.peak &&
+            double(row.broken_cells) >= 0.005 * double(res.cells)) {
+          pp_candidate = true;
+          pp_peak = ls.peak;
+          pp_meta = SnapshotMeta{"post_peak", row.strain, row.stress};
+          if (files) pp_state = engine->current_state(ls.step, ls.t);
+        }
       }
       if (cs.snapshot_every_strain > 0 && row.strain >= ls.next_snapshot_strain) {
         event("interval");
@@ -314,6 +336,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
         break;
       }
       if (!ls.failed && past_peak && row.stress < cs.stop_post_peak_fraction * ls.peak) {
+        decide_post_peak();
         ls.failed = true;
         ls.failure_time = ls.t;
         if (!sfut || !ls.released || cs.sfut.after_failure_time <= 0) {
@@ -348,6 +371,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       break;
     }
   }
+  if (!res.blew_up && !res.interrupted_by) decide_post_peak();  // the run ended: what is known decides
   res.steps = ls.step;
   res.loop_wall_s = seconds_since(t_loop);
   progress.update(ls.phase, ls.step, ls.t, now.strain, now.stress, now.broken_cells, fraction_done(),

@@ -7,10 +7,14 @@
 // frontal lattice, with bonds along the load, made a few intra-granular tensile ones.)
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "host/case_file.hpp"
 #include "host/run.hpp"
+#include "temp_dir.hpp"
 
 using namespace gbdvib;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -61,4 +65,32 @@ TEST(Granite, UniaxialCompressionToFailure) {
   // compression breaks more than tension, with more intra-granular cracks (the paper, 3.3)
   const SeriesRow& end = r.series.back();
   EXPECT_GT(end.intra_tensile + end.intra_shear, end.inter_tensile + end.inter_shear);
+}
+
+TEST(Granite, PostPeakEventComesAfterTheTruePeak) {
+  // The case: the paper's tension at 0.2 m/s with a sudden start and the old readings
+  // (boundary contact area, whole-bond E_gb), 100 × 50 mm at 1 mm. Early grazing-corner cracks
+  // pass the 0.5 %-of-cells gate and the start-up wave dips 3 % below its own crest long before
+  // the peak: the event taken at the first such dip was at step 1,201 (the peak near step
+  // 2,870). Decided after the peak, it must come after it.
+  const fs::path out = gbdvib::testing::program_temp_dir("gbdvib_granite_") / "post_peak";
+  const CaseSpec cs = load_case(std::string(GBDVIB_SOURCE_DIR) + "/cases/paper/tension.toml",
+                                {"loading.ramp_time_s=0", "loading.platen_velocity_m_s=0.2",
+                                 "grain_boundary.contact_area=\"boundary\"", "grain_boundary.stiffness=\"cell\"",
+                                 "output.progress=false", "output.snapshot_events=false"});
+  RunOptions opt;
+  opt.out_dir = out.string();
+  const RunResult r = run_case(cs, opt);
+  ASSERT_FALSE(r.blew_up) << r.diagnosis;
+  long long post_peak_step = -1;
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("failure_post_peak_", 0) == 0) post_peak_step = std::stoll(name.substr(18, 9));
+  }
+  ASSERT_GE(post_peak_step, 0) << "no post_peak picture";
+  // no ramp: the platen displacement is v t, the strain v t / H
+  const double peak_step = r.strain_at_peak * cs.height / (cs.platen_velocity * r.dt);
+  std::printf("peak %.3f MPa at step %.0f; post_peak picture at step %lld\n", r.peak_stress * 1e-6, peak_step,
+              post_peak_step);
+  EXPECT_GT(double(post_peak_step), peak_step);
 }
