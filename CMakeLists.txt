@@ -77,6 +77,8 @@ add_library(gbdvib_core
   host/study.cpp
   host/cmd_study.cpp
   host/calibrate.cpp
+  host/calibrate_file.cpp
+  host/calibrate_output.cpp
   host/calibrate_runner.cpp
   host/cmd_calibrate.cpp
   host/run_output.cpp

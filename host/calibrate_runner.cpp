@@ -162,13 +162,13 @@ class Runner {
   std::vector<StudyRow> run(const std::vector<CalibrationRun>& runs, const std::vector<std::string>& params,
                             std::size_t& fresh) {
     std::vector<StudyRow> rows(runs.size());
-    std::vector<std::size_t> todo;
+    std::vector<std::size_t> unfinished;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const std::string dir = dir_of(runs[i]);
-      if (!read_finished_row(dir, runs[i].digest, rows[i])) todo.push_back(i);
+      if (!read_finished_row(dir, runs[i].digest, rows[i])) unfinished.push_back(i);
       else if (!mine_.count(dir)) read_.insert(dir);
     }
-    fresh = todo.size();
+    fresh = unfinished.size();
     struct Child {
       pid_t pid;
       std::size_t run;
@@ -178,10 +178,10 @@ class Runner {
     std::size_t next = 0;
     int signal = 0;
     bool forwarded = false;
-    while (next < todo.size() || !running.empty()) {
+    while (next < unfinished.size() || !running.empty()) {
       if (opt_.handle_signals && interrupt_signal()) signal = interrupt_signal();
-      while (!signal && running.size() < std::size_t(std::max(1, opt_.jobs)) && next < todo.size()) {
-        const std::size_t i = todo[next++];
+      while (!signal && running.size() < std::size_t(std::max(1, opt_.jobs)) && next < unfinished.size()) {
+        const std::size_t i = unfinished[next++];
         running.push_back({spawn(runs[i]), i, Clock::now()});
       }
       if (signal && !forwarded) {  // a SIGTERM to this process alone reaches the runs too
