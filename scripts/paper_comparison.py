@@ -377,11 +377,11 @@ def differs(at, lattice_studies):
                           "Every study above ran on the Delaunay mesh. The old frontal-Delaunay lattice, whose "
                           "orientation alone moved the UCS by a factor of two between mesh sizes (the table above), "
                           "gave stronger specimens and the ejections reported before this page was regenerated."),
-        "- **The study tables above are of the readings before the calibration work**: A_c as the boundary "
-        "length in the cell over N_cra, E_gb over whole interface bonds, no platen ramp, the paper's elasticity "
-        "formulas. Since then the defaults are the tributary A_c and the boundary layer (docs/model.md has the "
-        "measurements) and the calibrated granite reads the continuum elasticity; rerun the studies "
-        "(`gbdvib study cases/paper/studies/<name>.toml`) and this script to see them on today's readings.",
+        "- **Readings.** The lab tests and the confined series above run on today's defaults (the tributary A_c, "
+        "the boundary layer, a 0.2 ms platen ramp; docs/model.md has the measurements); the SFUT trend tables "
+        "are of the readings before them (A_c as the boundary length in the cell over N_cra, E_gb over whole "
+        "interface bonds, no ramp) and are to be rerun (`gbdvib study cases/paper/studies/sfut_*.toml`). Both use "
+        "the paper's parameters as printed; the calibrated granite (first section) reads the continuum elasticity.",
         "- **What the calibration could not reach, and why (measured).** The calibrated granite (first section) "
         "meets E, σ_t and the Hoek–Brown σc, and its UCS is 3.0 % high (the edge of its 3 % tolerance); not m_i (3.8 against 23.2) nor the onsets of "
         "the first cracks. Its confined strength rises only 2.6 MPa per MPa of σ3 (σ1 190 / 218 / 248 / 295 MPa "

@@ -783,6 +783,9 @@ def gpu_section():
         "(`--threads 1` only sets OMP_NUM_THREADS for the host side; the kernels run on the GPU.)", ""]
 
 
+STALE = ("**Stale accuracy figures.** The accuracy tables (ensemble, one knob at a time, the defaults' error) were measured with the readings before 2026-12-16: the boundary contact area, E_gb over whole interface bonds, no platen ramp. The defaults are now the tributary contact area, the boundary layer and a 0.2 ms ramp in every lab case (docs/model.md); tests/test_defaults_accuracy.cpp pins the old readings until `build/bench/bench_ensemble` and `build/bench/bench_accuracy` are rerun. The stability, kernel and skip figures do not depend on these readings.")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--results", default=os.path.join(ROOT, "bench", "results"))
@@ -793,7 +796,8 @@ def main():
     perf_plots.main()
     lines = ["# Performance: run time against error, stability, kernels, skips", "",
              "Written by `scripts/perf_page.py` from the benches' outputs in `bench/results/` (do not edit by hand: "
-             "rerun the benches and the script). Tracker issue 6: fast and accurate, measured.", ""]
+             "rerun the benches and the script). Tracker issue 6: fast and accurate, measured.", "",
+             STALE, ""]
     body = machine_section(a.results) + ensemble_section(a.results) + accuracy_section(a.results)
     body += stability_section(a.results)
     body += kernels_section(a.results) + skips_section(a.results) + gpu_section()
