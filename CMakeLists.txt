@@ -72,6 +72,8 @@ add_library(gbdvib_core
   host/energy_guard.cpp
   host/run_figures.cpp
   host/fragments.cpp
+  host/cell_energy.cpp
+  host/fragment_energy.cpp
   host/hoek_brown.cpp
   host/config_file.cpp
   host/study.cpp

@@ -140,6 +140,11 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     w.dataset("held_mask", e.held_mask, 0, "bit 0 x, bit 1 y");
     w.dataset("engine", std::vector<double>{double(st.step), st.time, e.damping, e.load_scale,
                                             double(e.crack_faces)}, 0, "step, time (s), damping, load scale, crack faces");
+    if (!s.release_cell_strain.empty()) {  // SFUT after its release: the baseline of what flies
+      w.dataset("release_cell_strain", s.release_cell_strain, 0, "J/m");
+      w.dataset("release_cell_rupture", s.release_cell_rupture, 0, "J/m");
+      w.dataset("release_cell_friction", s.release_cell_friction, 0, "J/m");
+    }
     w.close();
     // On disk before it replaces the previous checkpoint.
     const int fd = ::open(tmp.c_str(), O_RDONLY);
@@ -191,6 +196,18 @@ void read_checkpoint(const std::string& path, const std::string& case_digest, En
   e.damping = eng[2];
   e.load_scale = eng[3];
   e.crack_faces = eng[4] != 0;
+  // Optional: written after an SFUT's release (absent in checkpoints from before the account)
+  s.release_cell_strain.clear();
+  s.release_cell_rupture.clear();
+  s.release_cell_friction.clear();
+  if (f.exists("release_cell_strain")) {
+    s.release_cell_strain = read_ds<double>(f, "release_cell_strain");
+    s.release_cell_rupture = read_ds<double>(f, "release_cell_rupture");
+    s.release_cell_friction = read_ds<double>(f, "release_cell_friction");
+    if (s.release_cell_strain.size() != st.broken.size() || s.release_cell_rupture.size() != st.broken.size() ||
+        s.release_cell_friction.size() != st.broken.size())
+      throw std::runtime_error(path + ": the release's cell accounts do not match its cells");
+  }
 }
 
 }  // namespace gbdvib

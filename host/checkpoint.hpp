@@ -21,6 +21,9 @@ struct LoopState {
   bool released = false;
   long long release_step = 0;
   double release_time = 0, release_stress = 0, release_strain = 0, release_U = 0;
+  // SFUT: per cell at the release, the strain energy, rupture energy and crack-face friction
+  // (the baseline of the account of what flies, host/fragment_energy.hpp); empty before it.
+  std::vector<double> release_cell_strain, release_cell_rupture, release_cell_friction;
   bool post_peak_event = false;  // the "post_peak" snapshot was taken
   bool failed = false;
   double failure_time = 0;

@@ -117,7 +117,7 @@ void for_each_cell(const HostModel& m, const std::vector<std::uint32_t>& broken,
 
 }  // namespace
 
-FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o) {
+Components find_components(const HostModel& m, const StateSnapshot& st) {
   const std::size_t nn = m.num_nodes();
   if (st.vx.size() != nn || st.vy.size() != nn || m.mass.size() != nn)
     throw std::invalid_argument("fragments: the state's velocities do not match the model's " + std::to_string(nn) +
@@ -125,60 +125,75 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
   if (st.x.size() != nn || st.y.size() != nn)
     throw std::invalid_argument("fragments: the state's positions do not match the model's " + std::to_string(nn) +
                                 " nodes");
+  Components k;
+  k.label = fragment_labels(m, st.broken);
+  int nc = 0;
+  for (int l : k.label) nc = std::max(nc, l + 1);
+  k.pieces.assign(nc, Component{});
+
+  // Per node its lumped area (Σ V/N over its cells); per component whether it holds an intact
+  // cell (no ruptured bond: all its nodes are then in the component).
+  k.node_area.assign(nn, 0.0);
+  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
+    const double v = b.volume[c];
+    k.total_area += v;
+    if (!(mask & ((1u << b.bonds_per_cell()) - 1u))) k.pieces[k.label[nd[0]]].intact = true;
+    for (int a = 0; a < b.N; ++a) k.node_area[nd[a]] += v / b.N;
+  });
+  // Per component: node count, mass and momentum (kg per m, kg·m/s per m), kinetic energy, area.
+  for (std::size_t n = 0; n < nn; ++n) {
+    Component& f = k.pieces[k.label[n]];
+    const double mn = m.mass[n], vx = st.vx[n], vy = st.vy[n];
+    ++f.nodes;
+    f.mass += mn;
+    f.px += mn * vx;
+    f.py += mn * vy;
+    f.kinetic += 0.5 * mn * (vx * vx + vy * vy);
+    f.area += k.node_area[n];
+  }
+  for (int f = 0; f < nc; ++f)  // ties keep the lowest label
+    if (k.main_body < 0 || k.pieces[f].mass > k.pieces[k.main_body].mass) k.main_body = f;
+  return k;
+}
+
+bool is_debris(const Component& c, const FragmentOptions& o) { return c.nodes < o.min_fragment_nodes || !c.intact; }
+
+double Component::speed_along(double nx, double ny) const { return mass > 0 ? (px * nx + py * ny) / mass : 0.0; }
+
+FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o) {
+  const Components k = find_components(m, st);
+  const std::size_t nn = m.num_nodes();
   const double nlen = std::hypot(o.normal_x, o.normal_y);
   if (!(nlen > 0)) throw std::invalid_argument("fragments: the free face's normal is zero");
   const double nx = o.normal_x / nlen, ny = o.normal_y / nlen;
 
   FragmentStats s;
-  const std::vector<int> label = fragment_labels(m, st.broken);
-  for (int l : label) s.components = std::max(s.components, l + 1);
+  s.components = int(k.pieces.size());
   const int nc = s.components;
-
-  // Per node its lumped area (Σ V/N over its cells); per component whether it holds an intact
-  // cell (no ruptured bond: all its nodes are then in the component). The specimen's area and
-  // the failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
+  const double total = k.total_area;
+  // The failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
   const std::uint32_t rupture_bits = (1u << shear_bit0) - 1u;
-  std::vector<double> node_area(nn, 0.0);
-  std::vector<char> intact(nc, 0);
-  double total = 0.0;
-  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
-    const double v = b.volume[c];
-    total += v;
-    if (mask & rupture_bits) s.failure_area += v;
-    if (!(mask & ((1u << b.bonds_per_cell()) - 1u))) intact[label[nd[0]]] = 1;
-    for (int a = 0; a < b.N; ++a) node_area[nd[a]] += v / b.N;
+  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int*) {
+    if (mask & rupture_bits) s.failure_area += b.volume[c];
   });
   if (total > 0) s.failure_area_fraction = s.failure_area / total;
   const std::size_t ncell = m.num_cells();
   const std::size_t grains = std::max<std::size_t>(1, m.grain_mineral.size());
   s.grain_area = o.grain_area > 0 ? o.grain_area : total / double(grains);
 
-  // Per component: node count, mass and momentum (kg per m, kg·m/s per m), kinetic energy,
-  // area. Per node: flying when it moves out of the face faster than the threshold.
-  std::vector<int> count(nc, 0);
-  std::vector<double> mass(nc, 0.0), px(nc, 0.0), py(nc, 0.0), ke(nc, 0.0), area(nc, 0.0);
+  // Per node: flying when it moves out of the face faster than the threshold.
   for (std::size_t n = 0; n < nn; ++n) {
-    const int f = label[n];
     const double mn = m.mass[n], vx = st.vx[n], vy = st.vy[n];
-    const double ken = 0.5 * mn * (vx * vx + vy * vy);
-    ++count[f];
-    mass[f] += mn;
-    px[f] += mn * vx;
-    py[f] += mn * vy;
-    ke[f] += ken;
-    area[f] += node_area[n];
     if (mn > 0 && vx * nx + vy * ny > o.speed_threshold) {
       ++s.flying_nodes;
       s.flying_mass += mn;
-      s.flying_kinetic_energy += ken;
+      s.flying_kinetic_energy += 0.5 * mn * (vx * vx + vy * vy);
     }
   }
-  int main_body = -1;
-  for (int f = 0; f < nc; ++f)
-    if (main_body < 0 || mass[f] > mass[main_body]) main_body = f;  // ties keep the lowest label
+  const int main_body = k.main_body;
   if (main_body >= 0) {
-    s.main_body_nodes = count[main_body];
-    s.main_body_mass = mass[main_body];
+    s.main_body_nodes = k.pieces[main_body].nodes;
+    s.main_body_mass = k.pieces[main_body].mass;
     s.fragments = 1;
   }
 
@@ -187,43 +202,44 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
   double speed_debris = 0.0;
   for (int f = 0; f < nc; ++f) {
     if (f == main_body) continue;
-    const bool debris = count[f] < o.min_fragment_nodes || !intact[f];
+    const Component& p = k.pieces[f];
+    const bool debris = is_debris(p, o);
     // A massless node (in no cell) moves nothing: debris at rest.
-    const double vn = mass[f] > 0 ? (px[f] * nx + py[f] * ny) / mass[f] : 0.0;  // centre of mass
-    const bool out = mass[f] > 0 && vn > o.speed_threshold;
+    const double vn = p.speed_along(nx, ny);  // centre of mass
+    const bool out = p.mass > 0 && vn > o.speed_threshold;
     if (debris) {
       ++s.debris;
-      s.debris_nodes += count[f];
-      s.debris_mass += mass[f];
-      s.debris_kinetic_energy += ke[f];
+      s.debris_nodes += p.nodes;
+      s.debris_mass += p.mass;
+      s.debris_kinetic_energy += p.kinetic;
       if (out) {
         ++s.ejected_debris;
-        s.ejected_debris_mass += mass[f];
-        speed_debris += mass[f] * vn;
+        s.ejected_debris_mass += p.mass;
+        speed_debris += p.mass * vn;
       }
       continue;
     }
     ++s.detached;
     ++s.fragments;
-    if (mass[f] > 0) s.max_ejection_speed = std::max(s.max_ejection_speed, vn);
+    if (p.mass > 0) s.max_ejection_speed = std::max(s.max_ejection_speed, vn);
     if (!out) continue;
     ++s.ejected;
-    s.ejected_mass += mass[f];
-    s.ejected_kinetic_energy += ke[f];
-    speed_mass += mass[f] * vn;
-    if (area[f] < s.grain_area) {
+    s.ejected_mass += p.mass;
+    s.ejected_kinetic_energy += p.kinetic;
+    speed_mass += p.mass * vn;
+    if (p.area < s.grain_area) {
       ++s.ejected_small;
-      speed_small += mass[f] * vn;
-      mass_small += mass[f];
+      speed_small += p.mass * vn;
+      mass_small += p.mass;
     } else {
       ++s.ejected_large;
-      speed_large += mass[f] * vn;
-      mass_large += mass[f];
+      speed_large += p.mass * vn;
+      mass_large += p.mass;
     }
-    if (mass[f] > s.largest_ejected_mass) {  // ties keep the lowest label
-      s.largest_ejected_mass = mass[f];
-      s.largest_ejected_nodes = count[f];
-      s.largest_ejected_area = area[f];
+    if (p.mass > s.largest_ejected_mass) {  // ties keep the lowest label
+      s.largest_ejected_mass = p.mass;
+      s.largest_ejected_nodes = p.nodes;
+      s.largest_ejected_area = p.area;
       s.largest_ejected_speed = vn;
     }
   }

@@ -84,6 +84,27 @@ std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint
 
 CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken);
 
+// One connected component over intact bonds: its nodes, mass (kg per m), momentum (kg·m/s per
+// m), kinetic energy Σ ½ m |v|² (J per m), lumped area (m²), and whether it holds an intact
+// cell (one with no ruptured bond).
+struct Component {
+  int nodes = 0;
+  double mass = 0, px = 0, py = 0, kinetic = 0, area = 0;
+  bool intact = false;
+  double speed_along(double nx, double ny) const;  // centre-of-mass speed along a unit vector (m/s)
+};
+struct Components {
+  std::vector<int> label;          // per node: its component (ordered by the lowest node id)
+  std::vector<Component> pieces;   // per label
+  int main_body = -1;              // the heaviest (ties: the lowest label); -1 for an empty model
+  std::vector<double> node_area;   // per node: Σ V/N over its cells (m²)
+  double total_area = 0;           // m²
+};
+// Throws std::invalid_argument when the state does not match the model.
+Components find_components(const HostModel& m, const StateSnapshot& st);
+// Debris: fewer than o.min_fragment_nodes nodes, or no intact cell.
+bool is_debris(const Component& c, const FragmentOptions& o);
+
 // Everything above for one state (fragments follow the bonds; positions serve the crater). The
 // main body is the heaviest component (ties: the lowest label), never debris. Areas are the
 // lumped node areas, Σ V/N over a node's cells. Throws std::invalid_argument when the state

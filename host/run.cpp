@@ -18,6 +18,8 @@
 #include "checkpoint.hpp"
 #include "energy_guard.hpp"
 #include "failure_picture.hpp"
+#include "cell_energy.hpp"
+#include "fragment_energy.hpp"
 #include "fragments.hpp"
 #include "grain_model.hpp"
 #include "interrupt.hpp"
@@ -290,6 +292,11 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
         ls.release_strain = row.strain;
         ls.release_U = row.U;
         ls.next_frame_time = ls.t;
+        // The baseline of the account of what flies: where the energy is at the release.
+        const EngineCheckpoint at = engine->checkpoint(ls.step, ls.t);
+        ls.release_cell_strain = cell_strain_energy(model, at.state, cs.grain_boundary, at.crack_faces);
+        ls.release_cell_rupture = at.released;
+        ls.release_cell_friction = at.friction;
       }
       if (sfut && !ls.released && row.stress >= 0.9 * release_target) ls.near_release = true;
       if (sfut && ls.released) {
@@ -410,7 +417,22 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   res.state_digest = state_digest(final_state);
   fo.speed_threshold = cs.sfut.ejection_speed;
   const FragmentStats burst = analyse_fragments(model, final_state, fo);
+  FlyingEnergy flying;
+  if (sfut && ls.released && !res.blew_up && !ls.release_cell_strain.empty()) {
+    const EngineCheckpoint end = engine->checkpoint(ls.step, ls.t);
+    const CellAccounts at{ls.release_cell_strain, ls.release_cell_rupture, ls.release_cell_friction};
+    const CellAccounts now{cell_strain_energy(model, final_state, cs.grain_boundary, end.crack_faces), end.released,
+                           end.friction};
+    flying = flying_energy(model, final_state, find_components(model, final_state), fo, at, now);
+    res.flying_valid = true;
+    res.flying_pieces = int(flying.pieces.size());
+    res.flying_unexplained = flying.unexplained;
+    res.flying_max_ratio = flying.max_ratio;
+    res.flying_kinetic = flying.kinetic;
+    res.flying_reach = flying.reach_at_release;
+  }
   if (files) {
+    if (res.flying_valid) write_flying_energy_csv(out("fragments.csv"), flying);
     write_state(out(res.blew_up ? "last_good_state.h5" : "final_state.h5"), model, final_state);
     if (!res.blew_up && !res.interrupted_by) event("end");
   }

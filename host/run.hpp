@@ -59,6 +59,11 @@ struct RunResult {
   long long release_step = 0;
   double release_time = 0, release_stress = 0, release_strain = 0;  // s, Pa, 1
   double release_strain_energy = 0;  // U at the release (J per m)
+  // The energy of what flies at the end (host/fragment_energy.hpp): its pieces and how many
+  // carry more kinetic energy than their reach held at the release; valid when `flying_valid`.
+  bool flying_valid = false;
+  int flying_pieces = 0, flying_unexplained = 0;
+  double flying_max_ratio = 0, flying_kinetic = 0, flying_reach = 0;  // 1, J per m, J per m
   std::string restarted_from;   // the checkpoint this run continued, if any
   std::vector<Figure> figures;  // the headline numbers, in a fixed order per test kind
 };

@@ -30,6 +30,8 @@ gbdvib_test(test_granite)
 gbdvib_test(test_grains_output)
 gbdvib_test(test_state_file)
 gbdvib_test(test_fragments)
+gbdvib_test(test_cell_energy)
+gbdvib_test(test_fragment_energy)
 gbdvib_test(test_hoek_brown)
 gbdvib_test(test_study)
 # gbdvib calibrate: its runs are child processes of the gbdvib binary.

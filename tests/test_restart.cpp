@@ -146,4 +146,9 @@ TEST(RestartSfut, BitwiseAfterTheRelease) {
   EXPECT_EQ(c.state_digest, r.state_digest);
   EXPECT_EQ(c.release_step, r.release_step);
   EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
+  // The release's cell accounts travel in the checkpoint: the account of what flies is the same.
+  ASSERT_TRUE(r.flying_valid);
+  EXPECT_EQ(c.flying_pieces, r.flying_pieces);
+  EXPECT_EQ(c.flying_reach, r.flying_reach);
+  EXPECT_TRUE(slurp(b.out_dir + "/fragments.csv") == slurp(ref.out_dir + "/fragments.csv")) << "fragments.csv differ";
 }
