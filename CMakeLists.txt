@@ -58,6 +58,7 @@ add_library(gbdvib_core
   host/text_file.cpp
   host/picture.cpp
   host/snapshots.cpp
+  host/xdmf_writer.cpp
   host/failure_picture.cpp
   host/cmd_pictures.cpp
   host/cmd_grains.cpp

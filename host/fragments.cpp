@@ -80,23 +80,31 @@ std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint
   return label;
 }
 
+CrackCounts cell_cracks(std::uint32_t mask, std::uint32_t iface, int nb) {
+  const std::uint32_t bond_bits = (1u << nb) - 1u;
+  const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
+  const std::uint32_t inter = mask & iface & bond_bits;
+  const std::uint32_t shear = (mask >> shear_bit0) & inter;
+  CrackCounts k;
+  k.intra_tensile = __builtin_popcount(mask & bond_bits & ~iface);
+  k.intra_shear = __builtin_popcount(mask & angle_bits);
+  k.inter_tensile = __builtin_popcount(inter & ~shear);
+  k.inter_shear = __builtin_popcount(shear);
+  return k;
+}
+
 CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken) {
   check_masks(m, broken);
   CrackCounts k;
   std::size_t offset = 0;
   for (const CellBlockHost* b : m.blocks()) {
-    const int nb = b->bonds_per_cell();
-    const std::uint32_t bond_bits = (1u << nb) - 1u;
-    const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
     for (std::size_t c = 0; c < b->ncell; ++c) {
-      const std::uint32_t mask = broken[offset + c];
       const std::uint32_t iface = b->iface.empty() ? 0u : b->iface[c];  // grain blocks carry none
-      const std::uint32_t inter = mask & iface & bond_bits;
-      const std::uint32_t shear = (mask >> shear_bit0) & inter;
-      k.intra_tensile += __builtin_popcount(mask & bond_bits & ~iface);
-      k.intra_shear += __builtin_popcount(mask & angle_bits);
-      k.inter_tensile += __builtin_popcount(inter & ~shear);
-      k.inter_shear += __builtin_popcount(shear);
+      const CrackCounts n = cell_cracks(broken[offset + c], iface, b->bonds_per_cell());
+      k.intra_tensile += n.intra_tensile;
+      k.intra_shear += n.intra_shear;
+      k.inter_tensile += n.inter_tensile;
+      k.inter_shear += n.inter_shear;
     }
     offset += b->ncell;
   }

@@ -83,6 +83,9 @@ struct FragmentStats {
 std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint32_t>& broken);
 
 CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken);
+// The same for one cell: its rupture mask, its interface-bond mask (0 in a grain block) and
+// its bonds per cell.
+CrackCounts cell_cracks(std::uint32_t mask, std::uint32_t iface, int bonds_per_cell);
 
 // Everything above for one state (fragments follow the bonds; positions serve the crater). The
 // main body is the heaviest component (ties: the lowest label), never debris. Areas are the

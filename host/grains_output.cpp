@@ -12,6 +12,7 @@
 #include "grain_stats.hpp"
 #include "h5_writer.hpp"
 #include "text_file.hpp"
+#include "xdmf_writer.hpp"
 
 namespace gbdvib {
 namespace {
@@ -178,7 +179,10 @@ void write_grains_xdmf(const std::string& path, const std::string& h5_name, cons
   };
   o << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
     << "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"3.0\">\n"
-    << "  <Domain>\n"
+    << "  <Domain>\n";
+  XdmfLegend minerals{"mineral", {}};
+  for (const Material& m : gm.model.materials) minerals.names.push_back(m.name);
+  o << xdmf_legend(minerals, "    ") << xdmf_legend({"interface", {"grain cell", "interface cell"}}, "    ")
     << "    <Grid Name=\"grains\" GridType=\"Uniform\">\n";
   if (mixed(mesh)) {
     o << "      <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << ncell << "\">\n";

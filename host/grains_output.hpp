@@ -41,7 +41,8 @@ void write_grains_h5(const std::string& path, const Mesh& mesh, const GrainModel
 
 // An XDMF 3 file for ParaView: one uniform grid, Triangle, Quadrilateral or Mixed topology,
 // XY geometry, cell attributes mineral, grain, interface, interface_bonds and node attribute
-// grain, each a DataItem "h5_name:/path" (h5_name relative to the XDMF file's folder).
+// grain, each a DataItem "h5_name:/path" (h5_name relative to the XDMF file's folder); the
+// names of the mineral and interface codes in Information "legend:mineral", "legend:interface".
 void write_grains_xdmf(const std::string& path, const std::string& h5_name, const Mesh& mesh,
                        const GrainModel& gm);
 

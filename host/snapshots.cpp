@@ -1,5 +1,5 @@
-// The snapshot file of a run (HDF5, layout in snapshots.hpp) and the XDMF time series beside
-// it; the per-bond states and per-cell damage derived from the rupture masks.
+// The snapshot file of a run (HDF5, layout in snapshots.hpp), its XDMF files (written by
+// xdmf_writer); the per-bond states, per-cell crack classes and damage from the rupture masks.
 #include "snapshots.hpp"
 
 #include <algorithm>
@@ -12,10 +12,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "failure_picture.hpp"
+#include "fragments.hpp"
 #include "h5_writer.hpp"
 #include "kernels/cell_forces.hpp"
 #include "kernels/cell_topology.hpp"
-#include "text_file.hpp"
+#include "xdmf_writer.hpp"
 
 namespace gbdvib {
 namespace {
@@ -68,12 +70,16 @@ Counts counts_of(const HostModel& m) {
   return k;
 }
 
+// Points and vectors as ParaView takes them: three components, z = 0.
+std::vector<double> xyz(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> v(3 * x.size(), 0.0);
+  for (std::size_t n = 0; n < x.size(); ++n) v[3 * n] = x[n], v[3 * n + 1] = y[n];
+  return v;
+}
+
 void write_mesh(H5Writer& w, const HostModel& m) {
   w.group("/mesh");
-  const std::size_t nn = m.num_nodes();
-  std::vector<double> xy(2 * nn);
-  for (std::size_t n = 0; n < nn; ++n) xy[2 * n] = m.x[n], xy[2 * n + 1] = m.y[n];
-  w.dataset("/mesh/reference_positions_m", xy, 2, "m");
+  w.dataset("/mesh/reference_positions_m", xyz(m.x, m.y), 3, "m (x, y, z = 0)");
 
   const std::vector<int> mineral = cell_minerals(m);
   std::vector<int> grain, mixed, block_cells, bond_nodes;
@@ -118,12 +124,18 @@ void write_mesh(H5Writer& w, const HostModel& m) {
   w.strings("/mesh/mineral_names", names, "1");
   w.group("/snapshots");
   w.string_attribute(w.file(), "content", "gbdvib snapshots: mesh, then one group per snapshot (snapshots.hpp)");
-  w.integer_attribute(w.file(), "format_version", 1);
+  w.integer_attribute(w.file(), "format_version", snapshot_format_version);
 }
 
-// The mesh in an existing file must be this model's.
+// The mesh in an existing file must be this model's, its format this one.
 void check_mesh(const std::string& path, const Counts& k) {
   H5Reader r(path);
+  const long long version =
+      r.has_attribute(r.file(), "format_version") ? r.integer_attribute(r.file(), "format_version") : 0;
+  if (version != snapshot_format_version)
+    throw std::runtime_error(path + ": the snapshot file is of format version " + std::to_string(version) +
+                             ", this gbdvib writes version " + std::to_string(snapshot_format_version) +
+                             " (three-component vectors); remove it or start afresh");
   std::vector<hsize_t> d;
   r.dataset<double>("/mesh/reference_positions_m", &d);
   const std::size_t nodes = d.empty() ? 0 : d[0];
@@ -193,6 +205,39 @@ std::vector<int> cell_minerals(const HostModel& m) {
   return v;
 }
 
+std::string reference_xdmf_path(const std::string& xdmf_path) {
+  const std::filesystem::path p(xdmf_path);
+  return (p.parent_path() / (p.stem().string() + "_reference" + p.extension().string())).string();
+}
+
+const char* bond_state_name(int s) {
+  switch (s) {
+    case bond_intact: return "intact";
+    case bond_intra_tensile: return "intra-granular tensile";
+    case bond_inter_tensile: return "inter-granular tensile";
+    default: return "inter-granular shear";
+  }
+}
+
+std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken) {
+  if (broken.size() != m.num_cells())
+    throw std::invalid_argument("cell_crack_classes: " + std::to_string(broken.size()) + " rupture masks for " +
+                                std::to_string(m.num_cells()) + " cells");
+  std::vector<std::uint8_t> v;
+  v.reserve(broken.size());
+  std::size_t cell = 0;
+  for (const CellBlockHost* b : m.blocks())
+    for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
+      const CrackCounts k = cell_cracks(broken[cell], b->iface.empty() ? 0u : b->iface[c], b->bonds_per_cell());
+      const long long n[4] = {k.intra_tensile, k.intra_shear, k.inter_tensile, k.inter_shear};
+      int best = -1;
+      for (int i = 0; i < 4; ++i)
+        if (n[i] > 0 && (best < 0 || n[i] > n[best])) best = i;
+      v.push_back(std::uint8_t(best + 1));
+    }
+  return v;
+}
+
 std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& broken) {
   if (broken.size() != m.num_cells())
     throw std::invalid_argument("bond_states: " + std::to_string(broken.size()) + " rupture masks for " +
@@ -232,80 +277,39 @@ std::vector<double> cell_damage(const HostModel& m, const std::vector<std::uint3
 }
 
 struct SnapshotWriter::Impl {
-  std::string h5, xdmf, h5_in_xdmf;
+  std::string h5, xdmf;
   Counts k;
+  SnapshotXdmfLayout layout;
   std::vector<double> x0, y0;
   HostModel model;  // blocks' N, ncell and iface masks, for the bond states
   std::vector<SnapshotEntry> entries;
   long long next_index = 0;
 
-  void write_xdmf() const;
+  void write_xdmf() const {
+    write_snapshots_xdmf(xdmf, layout, entries, XdmfGeometry::current);
+    write_snapshots_xdmf(reference_xdmf_path(xdmf), layout, entries, XdmfGeometry::reference);
+  }
 };
 
-void SnapshotWriter::Impl::write_xdmf() const {
-  std::ostringstream o;
-  o.precision(17);
-  const std::string h = xml_escape(h5_in_xdmf);
-  auto item = [&](const std::string& indent, const std::string& dims, const char* type, int precision,
-                  const std::string& dataset) {
-    o << indent << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << precision
-      << "\" Format=\"HDF\">" << h << ":" << dataset << "</DataItem>\n";
-  };
-  auto attribute = [&](const char* name, const char* kind, const char* center, const std::string& dims,
-                       const char* type, int precision, const std::string& dataset) {
-    o << "          <Attribute Name=\"" << name << "\" AttributeType=\"" << kind << "\" Center=\"" << center
-      << "\">\n";
-    item("            ", dims, type, precision, dataset);
-    o << "          </Attribute>\n";
-  };
-  const std::string nn = std::to_string(k.nodes), nc = std::to_string(k.cells), nb = std::to_string(k.bonds);
-  o << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
-    << "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"3.0\">\n"
-    << "  <Domain>\n"
-    << "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const SnapshotEntry& e : entries) {
-    const std::string& g = e.group;
-    o << "      <Grid Name=\"step_" << e.step << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-      << "        <Time Value=\"" << e.time << "\"/>\n"
-      << "        <Information Name=\"event\" Value=\"" << xml_escape(e.meta.event) << "\"/>\n"
-      << "        <Information Name=\"strain\" Value=\"" << e.meta.strain << "\"/>\n"
-      << "        <Information Name=\"stress_MPa\" Value=\"" << e.meta.stress * 1e-6 << "\"/>\n";
-    // the cells: triangles and quads in one Mixed topology, block order
-    o << "        <Grid Name=\"cells\" GridType=\"Uniform\">\n"
-      << "          <Topology TopologyType=\"Mixed\" NumberOfElements=\"" << nc << "\">\n";
-    item("            ", std::to_string(k.mixed), "Int", 4, "/mesh/topology_mixed");
-    o << "          </Topology>\n"
-      << "          <Geometry GeometryType=\"XY\">\n";
-    item("            ", nn + " 2", "Float", 8, g + "/positions_m");
-    o << "          </Geometry>\n";
-    attribute("displacement_m", "Vector", "Node", nn + " 2", "Float", 8, g + "/displacement_m");
-    attribute("velocity_m_s", "Vector", "Node", nn + " 2", "Float", 8, g + "/velocity_m_s");
-    attribute("damage_fraction", "Scalar", "Cell", nc, "Float", 8, g + "/damage_fraction");
-    attribute("rupture_mask_bits", "Scalar", "Cell", nc, "UInt", 4, g + "/rupture_mask");
-    attribute("mineral_index", "Scalar", "Cell", nc, "Int", 4, "/mesh/cell_mineral_index");
-    attribute("grain_index", "Scalar", "Cell", nc, "Int", 4, "/mesh/cell_grain_index");
-    attribute("interface_cell_flag", "Scalar", "Cell", nc, "UChar", 1, "/mesh/cell_interface_flag");
-    o << "        </Grid>\n";
-    // the bonds: one line per bond
-    o << "        <Grid Name=\"bonds\" GridType=\"Uniform\">\n"
-      << "          <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << nb << "\" NodesPerElement=\"2\">\n";
-    item("            ", nb + " 2", "Int", 4, "/mesh/bond_nodes");
-    o << "          </Topology>\n"
-      << "          <Geometry GeometryType=\"XY\">\n";
-    item("            ", nn + " 2", "Float", 8, g + "/positions_m");
-    o << "          </Geometry>\n";
-    attribute("bond_state_class", "Scalar", "Cell", nb, "UChar", 1, g + "/bond_state");
-    attribute("crack_face_shear_force_N_per_m", "Scalar", "Cell", nb, "Float", 8,
-              g + "/crack_face_shear_force_N_per_m");
-    attribute("interface_bond_flag", "Scalar", "Cell", nb, "UChar", 1, "/mesh/bond_interface_flag");
-    o << "        </Grid>\n"
-      << "      </Grid>\n";
-  }
-  o << "    </Grid>\n"
-    << "  </Domain>\n"
-    << "</Xdmf>\n";
-  write_text_file(xdmf, o.str());
+namespace {
+
+// The names of every coded array's values, for the XDMF's legends.
+std::vector<XdmfLegend> legends(const HostModel& m) {
+  std::vector<XdmfLegend> v(6);
+  v[0].array = "mineral_index";
+  for (const Material& mat : m.materials) v[0].names.push_back(mat.name);
+  v[1].array = "crack_class";
+  v[1].names.push_back("intact");
+  for (int c = 0; c < 4; ++c) v[1].names.push_back(crack_class_name(c));
+  v[2].array = "bond_state_class";
+  for (int s = 0; s < 4; ++s) v[2].names.push_back(bond_state_name(s));
+  v[3] = {"event_code", snapshot_event_names()};
+  v[4] = {"interface_cell_flag", {"grain cell", "interface cell"}};
+  v[5] = {"interface_bond_flag", {"grain bond", "interface bond"}};
+  return v;
 }
+
+}  // namespace
 
 SnapshotWriter::SnapshotWriter(const std::string& h5_path, const std::string& xdmf_path, const HostModel& m,
                                long long resume_after_step)
@@ -316,8 +320,13 @@ SnapshotWriter::SnapshotWriter(const std::string& h5_path, const std::string& xd
     d.xdmf = xdmf_path;
     namespace fs = std::filesystem;
     const fs::path base = fs::path(xdmf_path).parent_path();
-    d.h5_in_xdmf = fs::path(h5_path).lexically_proximate(base.empty() ? fs::path(".") : base).generic_string();
     d.k = counts_of(m);
+    d.layout.h5 = fs::path(h5_path).lexically_proximate(base.empty() ? fs::path(".") : base).generic_string();
+    d.layout.nodes = d.k.nodes;
+    d.layout.cells = d.k.cells;
+    d.layout.bonds = d.k.bonds;
+    d.layout.mixed = d.k.mixed;
+    d.layout.legends = legends(m);
     d.x0 = m.x;
     d.y0 = m.y;
     for (int b = 0; b < 4; ++b) {
@@ -382,13 +391,11 @@ void SnapshotWriter::write(const StateSnapshot& st, const SnapshotMeta& meta) {
   char name[32];
   std::snprintf(name, sizeof name, "%06lld", d.next_index);
   const std::string g = std::string("/snapshots/") + name;
-  std::vector<double> pos(2 * nn), disp(2 * nn), vel(2 * nn);
-  for (std::size_t n = 0; n < nn; ++n) {
-    pos[2 * n] = st.x[n], pos[2 * n + 1] = st.y[n];
-    disp[2 * n] = st.x[n] - d.x0[n], disp[2 * n + 1] = st.y[n] - d.y0[n];
-    vel[2 * n] = st.vx[n], vel[2 * n + 1] = st.vy[n];
-  }
+  const std::vector<double> pos = xyz(st.x, st.y), vel = xyz(st.vx, st.vy);
+  std::vector<double> disp(3 * nn, 0.0);
+  for (std::size_t n = 0; n < nn; ++n) disp[3 * n] = st.x[n] - d.x0[n], disp[3 * n + 1] = st.y[n] - d.y0[n];
   const std::vector<std::uint8_t> state = bond_states(d.model, st.broken);
+  const std::vector<std::uint8_t> crack_class = cell_crack_classes(d.model, st.broken);
   const std::vector<double> damage = cell_damage(d.model, st.broken);
   const std::vector<double> shear = st.shear_force.empty() ? std::vector<double>(d.k.bonds, 0.0) : st.shear_force;
   {
@@ -397,10 +404,13 @@ void SnapshotWriter::write(const StateSnapshot& st, const SnapshotMeta& meta) {
     w.compress_from(1);
     try {
       w.group(g.c_str());
-      w.dataset((g + "/positions_m").c_str(), pos, 2, "m");
-      w.dataset((g + "/displacement_m").c_str(), disp, 2, "m (from the reference positions)");
-      w.dataset((g + "/velocity_m_s").c_str(), vel, 2, "m/s");
+      w.dataset((g + "/positions_m").c_str(), pos, 3, "m (x, y, z = 0)");
+      w.dataset((g + "/displacement_m").c_str(), disp, 3, "m (from the reference positions; z = 0)");
+      w.dataset((g + "/velocity_m_s").c_str(), vel, 3, "m/s (z = 0)");
       w.dataset((g + "/damage_fraction").c_str(), damage, 0, "1 (fraction of the cell's bonds and angles ruptured)");
+      w.dataset((g + "/cell_crack_class").c_str(), crack_class, 0,
+                "0 intact, 1 intra-granular tensile, 2 intra-granular shear, 3 inter-granular tensile, "
+                "4 inter-granular shear (the class of most of the cell's ruptures)");
       w.dataset((g + "/rupture_mask").c_str(), st.broken, 0,
                 "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26");
       w.dataset((g + "/bond_state").c_str(), state, 0,
@@ -443,10 +453,13 @@ SnapshotReader::SnapshotReader(const std::string& h5_path) : path_(h5_path) {
     throw std::runtime_error(h5_path + ": not a gbdvib snapshot file (no /mesh or /snapshots group)");
   std::vector<hsize_t> d;
   const std::vector<double> xy = r.dataset<double>("/mesh/reference_positions_m", &d);
-  const std::size_t nn = xy.size() / 2;
+  components_ = d.size() == 2 ? std::size_t(d[1]) : 0;
+  if (components_ != 2 && components_ != 3)
+    throw std::runtime_error(h5_path + ": /mesh/reference_positions_m: not 2 or 3 components per node");
+  const std::size_t nn = xy.size() / components_;
   model_.x.resize(nn);
   model_.y.resize(nn);
-  for (std::size_t n = 0; n < nn; ++n) model_.x[n] = xy[2 * n], model_.y[n] = xy[2 * n + 1];
+  for (std::size_t n = 0; n < nn; ++n) model_.x[n] = xy[components_ * n], model_.y[n] = xy[components_ * n + 1];
   const std::vector<std::uint32_t> iface = r.dataset<std::uint32_t>("/mesh/cell_interface_bond_mask");
   std::size_t cell = 0;
   for (int k = 0; k < 4; ++k) {
@@ -482,12 +495,13 @@ StateSnapshot SnapshotReader::state(std::size_t i) const {
   const std::size_t nn = model_.num_nodes();
   const std::vector<double> pos = r.dataset<double>((e.group + "/positions_m").c_str());
   const std::vector<double> vel = r.dataset<double>((e.group + "/velocity_m_s").c_str());
-  if (pos.size() != 2 * nn || vel.size() != 2 * nn)
+  const std::size_t k = components_;
+  if (pos.size() != k * nn || vel.size() != k * nn)
     throw std::runtime_error(path_ + ": " + e.group + ": positions or velocities not one per node");
   s.x.resize(nn), s.y.resize(nn), s.vx.resize(nn), s.vy.resize(nn);
   for (std::size_t n = 0; n < nn; ++n) {
-    s.x[n] = pos[2 * n], s.y[n] = pos[2 * n + 1];
-    s.vx[n] = vel[2 * n], s.vy[n] = vel[2 * n + 1];
+    s.x[n] = pos[k * n], s.y[n] = pos[k * n + 1];
+    s.vx[n] = vel[k * n], s.vy[n] = vel[k * n + 1];
   }
   s.broken = r.dataset<std::uint32_t>((e.group + "/rupture_mask").c_str());
   if (s.broken.size() != model_.num_cells())

@@ -1,6 +1,7 @@
 // Snapshots of a run for ParaView: one HDF5 file with a group per snapshot (node positions,
 // displacements, velocities; per-cell mineral, grain, damage; per-bond state and crack class)
-// and an XDMF file beside it that ParaView opens as a time series (issue 5).
+// and XDMF files beside it that ParaView opens as a time series (xdmf_writer.hpp): on the
+// current positions (snapshots.xdmf) and on the reference ones (snapshots_reference.xdmf).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -17,8 +18,9 @@ struct SnapshotMeta {
   double stress = 0;     // axial stress (Pa)
 };
 
-// The layout of the file (every dataset carries a "unit" attribute):
-//   /mesh: reference_positions_m (nodes × 2); cells_tri, cells_quad, cells_tri_if, cells_quad_if
+// The layout of the file (every dataset carries a "unit" attribute; points and vectors have
+// three components, z = 0, as ParaView takes them; format_version 1 had two):
+//   /mesh: reference_positions_m (nodes × 3); cells_tri, cells_quad, cells_tri_if, cells_quad_if
 //     (cells × N node ids per block of HostModel::blocks()); block_cells (4); topology_mixed
 //     (XDMF Mixed list of all cells, block order); per cell in block order: cell_mineral_index,
 //     cell_grain_index (of the cell's first node), cell_interface_flag, cell_interface_bond_mask
@@ -26,15 +28,18 @@ struct SnapshotMeta {
 //     CellTopology order, cells in block order): bond_nodes (bonds × 2), bond_interface_flag;
 //     node_grain_index, grain_mineral_index, mineral_names.
 //   /snapshots/000000, 000001, …: attributes step, time_s, event, strain, stress_MPa; datasets
-//     positions_m, displacement_m, velocity_m_s (nodes × 2), damage_fraction, rupture_mask (per
-//     cell), bond_state, crack_face_shear_force_N_per_m (per bond).
+//     positions_m, displacement_m, velocity_m_s (nodes × 3), damage_fraction, cell_crack_class,
+//     rupture_mask (per cell), bond_state, crack_face_shear_force_N_per_m (per bond).
 //   root attributes: content, format_version, case (when set_case_name was called).
+
+constexpr int snapshot_format_version = 2;
 
 class SnapshotWriter {
  public:
-  // Creates (truncates) h5_path and xdmf_path. With resume_after_step >= 0 the existing file
-  // is opened instead and every snapshot of a later step is dropped (a restart continues it);
-  // a missing file is created. Throws std::runtime_error naming the file.
+  // Creates (truncates) h5_path, xdmf_path and its reference twin (reference_xdmf_path). With
+  // resume_after_step >= 0 the existing file is opened instead and every snapshot of a later
+  // step is dropped (a restart continues it); a missing file is created, one of another mesh
+  // or format version refused. Throws std::runtime_error naming the file.
   SnapshotWriter(const std::string& h5_path, const std::string& xdmf_path, const HostModel& m,
                  long long resume_after_step = -1);
   ~SnapshotWriter();
@@ -52,8 +57,20 @@ class SnapshotWriter {
   Impl* impl_;
 };
 
+// "DIR/snapshots.xdmf" → "DIR/snapshots_reference.xdmf": the XDMF on the reference positions.
+std::string reference_xdmf_path(const std::string& xdmf_path);
+
 // Per-bond state (bonds of each cell in CellTopology order, cells in block order).
 enum BondState : std::uint8_t { bond_intact = 0, bond_intra_tensile = 1, bond_inter_tensile = 2, bond_inter_shear = 3 };
+const char* bond_state_name(int state);  // "intact", "intra-granular tensile", …
+
+// Per-cell crack class: 0 intact, else 1 + the CrackClass (failure_picture.hpp) of most of the
+// cell's ruptures (ties: the lower code), so that angle ruptures (intra-granular shear), which
+// no bond shows, are seen per cell.
+enum CellCrackClass : std::uint8_t {
+  cell_intact = 0, cell_intra_tensile = 1, cell_intra_shear = 2, cell_inter_tensile = 3, cell_inter_shear = 4
+};
+std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken);
 
 // The state of every bond from the rupture masks (one per cell, block order).
 std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& broken);
@@ -71,7 +88,8 @@ struct SnapshotEntry {
 
 // Reads a snapshot file: the model as far as drawing needs it (reference positions, the blocks'
 // cells and interface masks, node grains, grain minerals, mineral names) and the snapshots in
-// step order. Throws std::runtime_error naming the file.
+// step order; points and vectors of two components (format_version 1) or three. Throws
+// std::runtime_error naming the file.
 class SnapshotReader {
  public:
   explicit SnapshotReader(const std::string& h5_path);
@@ -83,6 +101,7 @@ class SnapshotReader {
 
  private:
   std::string path_;
+  std::size_t components_ = 3;  // per point and vector: 2 in format_version 1
   HostModel model_;
   std::string case_name_;
   std::vector<SnapshotEntry> entries_;

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Checks an XDMF file against the HDF5 file it names: every HDF DataItem's dataset exists with
 the shape and number type the XDMF says, topologies and attributes agree with the grid's sizes,
-attribute names carry their unit, times do not go back, every snapshot group is listed.
+attribute names carry their unit, geometry and vectors have three components with z = 0, every
+coded array has a legend naming each of its values; a snapshot series (one Temporal collection
+per block) lists every snapshot group in each block, at times that strictly increase, under the
+same block name at every step.
 
 Usage: tests/check_xdmf.py FILE.xdmf   (exit status 0: valid; 1: the problems are printed)
 Uses Debian's python3-h5py and python3-numpy, seen by /usr/bin/python3.
@@ -18,7 +21,10 @@ DTYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32, ("Int", "4"): 
           ("Int", "8"): np.int64, ("UInt", "4"): np.uint32, ("UChar", "1"): np.uint8,
           ("Char", "1"): np.int8}
 # attribute names end in their unit; dimensionless ones in what they are
-SUFFIXES = ("_m", "_m_s", "_N_per_m", "_MPa", "_s", "_fraction", "_index", "_flag", "_bits", "_class")
+SUFFIXES = ("_m", "_m_s", "_N_per_m", "_MPa", "_s", "_fraction", "_index", "_flag", "_bits", "_class",
+            "_strain", "_code")
+# arrays of codes, each of which needs a legend:<name> Information in the Domain
+CODED = ("_class", "_flag", "_code", "mineral_index", "mineral")
 
 
 class Checker:
@@ -28,6 +34,8 @@ class Checker:
         self.files = {}
         self.problems = []
         self.items = 0
+        self.legends = {}   # array name → value names
+        self.codes = {}     # coded array name → the largest value seen
 
     def problem(self, msg):
         self.problems.append(msg)
@@ -39,6 +47,12 @@ class Checker:
 
     def data_item(self, item, where):
         """The dataset an HDF DataItem names (checked), or None."""
+        if item.get("Format") == "XML" and item.get("Dimensions") == "1":
+            try:
+                float(item.text)
+            except (TypeError, ValueError):
+                self.problem(f"{where}: inline value {item.text!r} is not a number")
+            return None
         if item.get("Format") != "HDF":
             self.problem(f"{where}: a DataItem not in HDF format")
             return None
@@ -76,8 +90,10 @@ class Checker:
             return
         gds = self.data_item(geo.find("DataItem"), f"{where}/Geometry")
         nodes = gds.shape[0] if gds is not None else None
-        if geo.get("GeometryType") == "XY" and gds is not None and gds.shape[1:] != (2,):
-            self.problem(f"{where}: XY geometry of shape {gds.shape}")
+        if geo.get("GeometryType") != "XYZ":
+            self.problem(f"{where}: {geo.get('GeometryType')} geometry, not XYZ (ParaView's filters want 3D points)")
+        elif gds is not None and (gds.shape[1:] != (3,) or np.any(gds[:, 2] != 0)):
+            self.problem(f"{where}: XYZ geometry of shape {gds.shape} or with z != 0")
         ncell = int(top.get("NumberOfElements", "-1"))
         tds = self.data_item(top.find("DataItem"), f"{where}/Topology")
         kind = top.get("TopologyType")
@@ -112,14 +128,29 @@ class Checker:
             names.add(name)
             if not name.endswith(SUFFIXES):
                 self.problem(f"{aw}: the name does not end in a unit or a dimensionless kind {SUFFIXES}")
+            if a.get("Center") == "Grid":
+                if a.find("DataItem").get("Format") != "XML":
+                    self.problem(f"{aw}: a Grid attribute not inline")
+                self.data_item(a.find("DataItem"), aw)
+                if name == "event_code":
+                    self.code_seen(name, int(float(a.find("DataItem").text)))
+                continue
             ds = self.data_item(a.find("DataItem"), aw)
             if ds is None:
                 continue
+            if a.get("AttributeType") == "Vector" and (ds.ndim != 2 or ds.shape[1] != 3 or np.any(ds[:, 2] != 0)):
+                self.problem(f"{aw}: a Vector of shape {ds.shape} or with z != 0 (ParaView's Warp By Vector "
+                             f"and Glyph want 3 components)")
+            if any(name.endswith(c) for c in CODED) and ds.size:
+                self.code_seen(name, int(ds[()].max()))
             n = nodes if a.get("Center") == "Node" else ncell
             if ds.shape[0] != n:
                 self.problem(f"{aw}: {ds.shape[0]} values for {n} {a.get('Center').lower()}s")
             if a.get("AttributeType") == "Scalar" and len(ds.shape) != 1:
                 self.problem(f"{aw}: a Scalar of shape {ds.shape}")
+
+    def code_seen(self, name, value):
+        self.codes[name] = max(self.codes.get(name, value), value)
 
     def grid(self, grid, where):
         if grid.get("GridType") == "Collection":
@@ -128,31 +159,69 @@ class Checker:
         else:
             self.uniform_grid(grid, where)
 
+    def block_series(self, series):
+        """One block's Temporal collection: per step an unnamed Spatial grid with its Time
+        holding one Uniform grid of the block's name. Returns its times."""
+        name = series.get("Name")
+        times = []
+        for k, s in enumerate(series.findall("Grid")):
+            where = f"{name}/step {k}"
+            if s.get("Name"):
+                self.problem(f"{where}: a named step grid ({s.get('Name')}): ParaView then renames the blocks")
+            t = s.find("Time")
+            if t is None:
+                self.problem(f"{where}: no Time")
+            else:
+                times.append(float(t.get("Value")))
+            inner = s.findall("Grid")
+            if len(inner) != 1 or inner[0].get("Name") != name:
+                self.problem(f"{where}: holds {[g.get('Name') for g in inner]}, not one grid named {name}")
+            self.grid(s, where)
+        if any(b <= a for a, b in zip(times, times[1:])):
+            self.problem(f"{name}: times do not strictly increase: {times}")
+        return times
+
     def run(self):
         root = ET.parse(self.path).getroot()
         if root.tag != "Xdmf":
             self.problem(f"root element {root.tag}, not Xdmf")
             return
-        series = root.find("Domain/Grid")
-        if series is None or series.get("CollectionType") != "Temporal":
-            self.problem("no Temporal collection under Domain")
+        domain = root.find("Domain")
+        for info in domain.findall("Information"):
+            if info.get("Name", "").startswith("legend:"):
+                names = [kv.split("=", 1) for kv in info.get("Value", "").split(";") if kv]
+                if [int(k) for k, _ in names] != list(range(len(names))):
+                    self.problem(f"{info.get('Name')}: codes not 0, 1, …: {info.get('Value')}")
+                self.legends[info.get("Name")[len("legend:"):]] = [v for _, v in names]
+        grids = domain.findall("Grid")
+        if not grids:
+            self.problem("no Grid under Domain")
             return
-        steps = series.findall("Grid")
+        series = [g for g in grids if g.get("CollectionType") == "Temporal"]
         times = []
-        for s in steps:
-            t = s.find("Time")
-            if t is None:
-                self.problem(f"{s.get('Name')}: no Time")
-            else:
-                times.append(float(t.get("Value")))
-            self.grid(s, s.get("Name"))
-        if any(b < a for a, b in zip(times, times[1:])):
-            self.problem(f"times go back: {times}")
+        if series:
+            steps = {g.get("Name"): self.block_series(g) for g in series}
+            times = next(iter(steps.values()))
+            if any(t != times for t in steps.values()):
+                self.problem(f"the blocks list other times: {steps}")
+            for fname, f in self.files.items():
+                if "snapshots" in f and len(f["snapshots"]) != len(times):
+                    self.problem(f"{fname} holds {len(f['snapshots'])} snapshots, the XDMF lists {len(times)}")
+        else:
+            for g in grids:
+                self.grid(g, g.get("Name"))
+        for name, top in self.codes.items():
+            if name not in self.legends:
+                self.problem(f"{name}: coded values without a legend:{name} Information")
+            elif top >= len(self.legends[name]):
+                self.problem(f"{name}: value {top} beyond its legend {self.legends[name]}")
         for fname, f in self.files.items():
-            if "snapshots" in f and len(f["snapshots"]) != len(steps):
-                self.problem(f"{fname} holds {len(f['snapshots'])} snapshots, the XDMF lists {len(steps)}")
-        print(f"{self.path}: {len(steps)} time steps ({times[0] * 1e3 if times else 0:.4g} to "
-              f"{times[-1] * 1e3 if times else 0:.4g} ms), {self.items} data items checked")
+            if "mesh/mineral_names" in f and "mineral_index" in self.legends and \
+                    [n.decode() for n in f["mesh/mineral_names"][()]] != self.legends["mineral_index"]:
+                self.problem(f"legend:mineral_index {self.legends['mineral_index']} is not {fname}'s mineral_names")
+        print(f"{self.path}: {len(times)} time steps ({times[0] * 1e3 if times else 0:.4g} to "
+              f"{times[-1] * 1e3 if times else 0:.4g} ms), {self.items} data items checked, "
+              f"legends for {sorted(self.legends)}")
 
 
 def main(path):

@@ -1,6 +1,9 @@
 // The snapshot file: every dataset and attribute read back with the HDF5 C API against the
 // model and the states written, chunked and compressed; the XDMF rewritten after each write;
-// a resume drops the later snapshots; the reader gives back what was written.
+// a resume drops the later snapshots and refuses a file of the old format; the reader gives
+// back what was written, from three-component files and from two-component (old) ones; the
+// XDMF's shape for ParaView (a temporal collection per block, constant block names, distinct
+// times, three-component vectors, field data, legends).
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -12,7 +15,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "host/h5_writer.hpp"
 #include "host/snapshots.hpp"
+#include "host/xdmf_writer.hpp"
 #include "kernels/cell_forces.hpp"
 #include "kernels/cell_topology.hpp"
 #include "snapshot_fixture.hpp"
@@ -93,15 +98,26 @@ bool chunked_and_deflated(hid_t file, const std::string& name) {
   return chunked && deflate;
 }
 
-std::size_t xdmf_times(const std::string& path) {
+std::string text_of(const std::string& path) {
   std::ifstream f(path);
   std::stringstream s;
   s << f.rdbuf();
-  const std::string t = s.str();
+  return s.str();
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
-  for (std::size_t p = t.find("<Time "); p != std::string::npos; p = t.find("<Time ", p + 1)) ++n;
-  EXPECT_NE(t.find("</Xdmf>"), std::string::npos) << path << " is not complete";
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
   return n;
+}
+
+// The snapshots an XDMF lists: its times per block (cells and bonds list the same).
+std::size_t xdmf_times(const std::string& path) {
+  const std::string t = text_of(path);
+  EXPECT_NE(t.find("</Xdmf>"), std::string::npos) << path << " is not complete";
+  const std::size_t n = count_of(t, "<Time ");
+  EXPECT_EQ(n % 2, 0u) << path;
+  return n / 2;
 }
 
 std::vector<std::string> snapshot_groups(const std::string& path) {
@@ -140,11 +156,13 @@ TEST(Snapshots, MeshGroupHoldsTheModel) {
   EXPECT_EQ(string_attr(file, "case"), "fixture case");
   std::vector<hsize_t> d;
   const auto xy = read<double>(file, "/mesh/reference_positions_m", H5T_NATIVE_DOUBLE, d);
-  ASSERT_EQ(d, (std::vector<hsize_t>{m.num_nodes(), 2}));
+  ASSERT_EQ(d, (std::vector<hsize_t>{m.num_nodes(), 3}));
   for (std::size_t n = 0; n < m.num_nodes(); ++n) {
-    ASSERT_EQ(xy[2 * n], m.x[n]);
-    ASSERT_EQ(xy[2 * n + 1], m.y[n]);
+    ASSERT_EQ(xy[3 * n], m.x[n]);
+    ASSERT_EQ(xy[3 * n + 1], m.y[n]);
+    ASSERT_EQ(xy[3 * n + 2], 0.0);
   }
+  EXPECT_EQ(integer_attr(file, "format_version"), snapshot_format_version);
   const char* names[4] = {"/mesh/cells_tri", "/mesh/cells_quad", "/mesh/cells_tri_if", "/mesh/cells_quad_if"};
   std::vector<int> expect_mixed, expect_mineral, expect_grain, expect_bonds;
   std::vector<std::uint8_t> expect_iface, expect_bond_iface;
@@ -218,19 +236,23 @@ TEST(Snapshots, EverySnapshotFieldReadsBack) {
     EXPECT_DOUBLE_EQ(number_attr(grp, "stress_MPa"), f.metas[s].stress * 1e-6);
     H5Gclose(grp);
     std::vector<hsize_t> d;
+    // three components, z = 0: ParaView's Warp By Vector and Glyph take nothing else
     const auto pos = read<double>(file, g + "/positions_m", H5T_NATIVE_DOUBLE, d);
-    ASSERT_EQ(d, (std::vector<hsize_t>{nn, 2}));
+    ASSERT_EQ(d, (std::vector<hsize_t>{nn, 3}));
     const auto disp = read<double>(file, g + "/displacement_m", H5T_NATIVE_DOUBLE, d);
-    ASSERT_EQ(d, (std::vector<hsize_t>{nn, 2}));
+    ASSERT_EQ(d, (std::vector<hsize_t>{nn, 3}));
     const auto vel = read<double>(file, g + "/velocity_m_s", H5T_NATIVE_DOUBLE, d);
-    ASSERT_EQ(d, (std::vector<hsize_t>{nn, 2}));
+    ASSERT_EQ(d, (std::vector<hsize_t>{nn, 3}));
     for (std::size_t n = 0; n < nn; ++n) {
-      ASSERT_EQ(pos[2 * n], st.x[n]);
-      ASSERT_EQ(pos[2 * n + 1], st.y[n]);
-      ASSERT_EQ(disp[2 * n], st.x[n] - m.x[n]);
-      ASSERT_EQ(disp[2 * n + 1], st.y[n] - m.y[n]);
-      ASSERT_EQ(vel[2 * n], st.vx[n]);
-      ASSERT_EQ(vel[2 * n + 1], st.vy[n]);
+      ASSERT_EQ(pos[3 * n], st.x[n]);
+      ASSERT_EQ(pos[3 * n + 1], st.y[n]);
+      ASSERT_EQ(disp[3 * n], st.x[n] - m.x[n]);
+      ASSERT_EQ(disp[3 * n + 1], st.y[n] - m.y[n]);
+      ASSERT_EQ(vel[3 * n], st.vx[n]);
+      ASSERT_EQ(vel[3 * n + 1], st.vy[n]);
+      ASSERT_EQ(pos[3 * n + 2], 0.0);
+      ASSERT_EQ(disp[3 * n + 2], 0.0);
+      ASSERT_EQ(vel[3 * n + 2], 0.0);
     }
     EXPECT_EQ(read<std::uint32_t>(file, g + "/rupture_mask", H5T_NATIVE_UINT32, d), st.broken);
     EXPECT_EQ(read<double>(file, g + "/crack_face_shear_force_N_per_m", H5T_NATIVE_DOUBLE, d), st.shear_force);
@@ -256,6 +278,17 @@ TEST(Snapshots, EverySnapshotFieldReadsBack) {
       if (st.broken[c.global]) expect_state[first + c.bond] = classes[k];
     }
     EXPECT_EQ(state, expect_state);
+    // crack classes per cell: the placed cracks' cells in their classes (the angle rupture
+    // too, which no bond state shows), every other cell intact
+    const auto crack_class = read<std::uint8_t>(file, g + "/cell_crack_class", H5T_NATIVE_UINT8, d);
+    ASSERT_EQ(d, (std::vector<hsize_t>{nc}));
+    std::vector<std::uint8_t> expect_class(nc, cell_intact);
+    for (int k = 0; k < 4; ++k)
+      if (st.broken[f.crack[k].global]) expect_class[f.crack[k].global] = std::uint8_t(1 + k);
+    EXPECT_EQ(crack_class, expect_class);
+    if (s + 1 == f.states.size()) {
+      EXPECT_EQ(crack_class[f.crack[1].global], cell_intra_shear);
+    }
     EXPECT_TRUE(chunked_and_deflated(file, g + "/positions_m"));
     EXPECT_TRUE(chunked_and_deflated(file, g + "/bond_state"));
   }
@@ -444,4 +477,113 @@ TEST(Snapshots, BondStatesFollowTheMaskBits) {
   broken[c.global] = (1u << 18) - 1u;
   EXPECT_EQ(cell_damage(m, broken)[c.global], 1.0);
   EXPECT_THROW(bond_states(m, std::vector<std::uint32_t>(3, 0u)), std::invalid_argument);
+}
+
+TEST(Snapshots, XdmfTimesAreDistinct) {
+  std::vector<SnapshotEntry> e(5);
+  const double t[5] = {0.0, 1e-3, 1e-3, 1e-3, 2e-3};  // the release and its first frame: one state
+  for (int i = 0; i < 5; ++i) e[i].time = t[i];
+  const std::vector<double> x = xdmf_times(e);
+  ASSERT_EQ(x.size(), 5u);
+  EXPECT_EQ(x[0], 0.0);
+  EXPECT_EQ(x[1], 1e-3);
+  EXPECT_EQ(x[2], x[1] + xdmf_time_offset_s);
+  EXPECT_EQ(x[3], x[2] + xdmf_time_offset_s);
+  EXPECT_EQ(x[4], 2e-3);
+  EXPECT_EQ(snapshot_event_code("interval"), 0);
+  EXPECT_EQ(snapshot_event_names()[snapshot_event_code("release")], "release");
+  EXPECT_EQ(snapshot_event_names()[snapshot_event_code("no such event")], "other");
+}
+
+// The XDMF as ParaView needs it: each block its own temporal collection of unnamed steps, one
+// grid of the block's name in each (so the name is the same at every step), 3-component
+// vectors and geometry, per-snapshot numbers as Grid attributes, legends of the codes; the
+// reference twin on the reference positions.
+TEST(Snapshots, XdmfShapedForParaView) {
+  const SnapshotFixture& f = fixture();
+  TempDir dir("snapshots_paraview");
+  {
+    SnapshotWriter w(dir / "snapshots.h5", dir / "snapshots.xdmf", f.model());
+    write_all(f, w);
+    StateSnapshot again = f.states.back();  // a second snapshot of the last state's step
+    w.write(again, SnapshotMeta{"interval", f.metas.back().strain, f.metas.back().stress});
+  }
+  const std::size_t n = f.states.size() + 1, nn = f.model().num_nodes();
+  const std::string x = text_of(dir / "snapshots.xdmf"), r = text_of(dir / "snapshots_reference.xdmf");
+  for (const std::string* t : {&x, &r}) {
+    EXPECT_EQ(count_of(*t, "<Grid Name=\"cells\" GridType=\"Collection\" CollectionType=\"Temporal\">"), 1u);
+    EXPECT_EQ(count_of(*t, "<Grid Name=\"bonds\" GridType=\"Collection\" CollectionType=\"Temporal\">"), 1u);
+    EXPECT_EQ(count_of(*t, "<Grid GridType=\"Collection\" CollectionType=\"Spatial\">"), 2 * n);  // unnamed
+    EXPECT_EQ(count_of(*t, "<Grid Name=\"cells\" GridType=\"Uniform\">"), n);
+    EXPECT_EQ(count_of(*t, "<Grid Name=\"bonds\" GridType=\"Uniform\">"), n);
+    EXPECT_EQ(count_of(*t, "<Geometry GeometryType=\"XYZ\">"), 2 * n);
+    EXPECT_EQ(count_of(*t, "Dimensions=\"" + std::to_string(nn) + " 3\""), 2 * n * 3);  // geometry, 2 vectors
+    EXPECT_EQ(count_of(*t, "Dimensions=\"" + std::to_string(nn) + " 2\""), 0u);
+    for (const char* field : {"time_s", "step_index", "axial_strain", "axial_stress_MPa", "event_code"})
+      EXPECT_EQ(count_of(*t, std::string("<Attribute Name=\"") + field + "\" AttributeType=\"Scalar\" Center=\"Grid\">"),
+                2 * n)
+          << field;
+    EXPECT_EQ(count_of(*t, "<Attribute Name=\"crack_class\""), n);
+    EXPECT_NE(t->find("<Information Name=\"legend:mineral_index\" Value=\"0=quartz;1=feldspar;2=biotite\"/>"),
+              std::string::npos);
+    EXPECT_NE(t->find("Name=\"legend:crack_class\" Value=\"0=intact;1=intra-granular tensile;2=intra-granular "
+                      "shear;3=inter-granular tensile;4=inter-granular shear\""),
+              std::string::npos);
+    EXPECT_NE(t->find("Name=\"legend:bond_state_class\""), std::string::npos);
+    EXPECT_NE(t->find("Name=\"legend:event_code\" Value=\"0=interval;"), std::string::npos);
+  }
+  EXPECT_EQ(count_of(x, ":/snapshots/000000/positions_m</DataItem>"), 2u);
+  EXPECT_EQ(count_of(x, ":/mesh/reference_positions_m</DataItem>"), 0u);
+  EXPECT_EQ(count_of(r, ":/mesh/reference_positions_m</DataItem>"), 2 * n);
+  EXPECT_EQ(count_of(r, "/positions_m</DataItem>"), 0u);  // no current positions
+  // the last two snapshots are of one step: listed 1 ns apart
+  std::ostringstream last, after;
+  last.precision(17), after.precision(17);
+  last << "<Time Value=\"" << f.states.back().time << "\"/>";
+  after << "<Time Value=\"" << f.states.back().time + xdmf_time_offset_s << "\"/>";
+  EXPECT_EQ(count_of(x, last.str()), 2u);
+  EXPECT_EQ(count_of(x, after.str()), 2u);
+}
+
+// A file of format_version 1 (two-component points and vectors): read, but not continued.
+TEST(Snapshots, TwoComponentFilesAreReadNotResumed) {
+  const SnapshotFixture& f = fixture();
+  const HostModel& m = f.model();
+  TempDir dir("snapshots_v1");
+  const std::string h5 = dir / "snapshots.h5", xdmf = dir / "snapshots.xdmf";
+  {
+    SnapshotWriter w(h5, xdmf, m);
+    write_all(f, w);
+  }
+  {
+    const SnapshotReader r3(h5);
+    H5Writer w(h5, H5Mode::append);
+    const auto two = [&](const std::string& name) {
+      std::vector<hsize_t> d;
+      const std::vector<double> v = H5Reader(h5).dataset<double>(name.c_str(), &d);
+      std::vector<double> xy;
+      for (std::size_t i = 0; i < d[0]; ++i) xy.insert(xy.end(), {v[3 * i], v[3 * i + 1]});
+      H5Ldelete(w.file(), name.c_str(), H5P_DEFAULT);
+      w.dataset(name.c_str(), xy, 2, "m");
+    };
+    two("/mesh/reference_positions_m");
+    for (const SnapshotEntry& e : r3.entries())
+      for (const char* ds : {"/positions_m", "/displacement_m", "/velocity_m_s"}) two(e.group + ds);
+    H5Adelete(w.file(), "format_version");
+    w.integer_attribute(w.file(), "format_version", 1);
+  }
+  const SnapshotReader r(h5);
+  EXPECT_EQ(r.model().x, m.x);
+  EXPECT_EQ(r.model().y, m.y);
+  ASSERT_EQ(r.entries().size(), f.states.size());
+  for (std::size_t s = 0; s < f.states.size(); ++s) {
+    EXPECT_EQ(r.state(s).y, f.states[s].y);
+    EXPECT_EQ(r.state(s).vx, f.states[s].vx);
+  }
+  try {
+    SnapshotWriter w(h5, xdmf, m, f.states.back().step);
+    FAIL() << "a version 1 file was continued";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("format version 1"), std::string::npos) << e.what();
+  }
 }
