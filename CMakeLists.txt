@@ -60,6 +60,11 @@ add_library(gbdvib_core
   host/snapshots.cpp
   host/xdmf_writer.cpp
   host/failure_picture.cpp
+  host/failure_scene.cpp
+  host/picture_fields.cpp
+  host/picture_legend.cpp
+  host/picture_inset.cpp
+  host/fragment_marks.cpp
   host/cmd_pictures.cpp
   host/cmd_grains.cpp
   host/mesh.cpp

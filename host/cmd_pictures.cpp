@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "failure_picture.hpp"
+#include "picture_inset.hpp"
 #include "snapshots.hpp"
 
 namespace gbdvib {
@@ -67,13 +68,21 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-int cmd_pictures(const std::string& out_dir, const PicturesOptions& o) {
+int cmd_pictures(const std::string& run_dir, const PicturesOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string h5 = (fs::path(out_dir) / "snapshots.h5").string();
+  if (!fs::is_directory(run_dir))
+    throw std::runtime_error(run_dir + ": no such run folder (pictures takes the folder a run wrote, holding snapshots.h5)");
+  const std::string h5 = (fs::path(run_dir) / "snapshots.h5").string();
   if (!fs::exists(h5))
     throw std::runtime_error(h5 + ": no such file (a run writes it when the case asks for snapshots: "
                                   "[output] snapshot_every_steps, snapshot_every_strain or snapshot_events)");
   if (o.every < 1) throw std::invalid_argument("pictures: --every must be 1 or more");
+  const ColourBy colour_by = parse_colour_by(o.colour_by);
+  if (o.cracks_only && colour_by != ColourBy::mineral)
+    throw std::invalid_argument(std::string("pictures: --cracks-only colours no cells, so it takes no --colour-by (") +
+                                o.colour_by + ")");
+  const std::string out_dir = o.out.empty() ? run_dir : o.out;
+  fs::create_directories(out_dir);
   const SnapshotReader r(h5);
   const std::vector<SnapshotEntry>& e = r.entries();
   if (e.empty()) throw std::runtime_error(h5 + ": the file holds no snapshot yet");
@@ -81,12 +90,17 @@ int cmd_pictures(const std::string& out_dir, const PicturesOptions& o) {
   FailurePictureOptions po;
   po.width_px = o.width_px;
   po.magnification = o.magnification;
-  po.case_name = r.case_name().empty() ? folder_name(out_dir) : r.case_name();
+  po.case_name = r.case_name().empty() ? folder_name(run_dir) : r.case_name();
+  po.colour_by = colour_by;
+  po.cracks_only = o.cracks_only;
+  po.fragments.speed_threshold = o.ejection_speed;
   std::size_t events = 0;
   for (const SnapshotEntry& s : e) events += s.meta.event != "interval";
-  std::printf("pictures: %s: %zu snapshots (%zu events), steps %lld to %lld, t %.4g to %.4g ms; %zu cells, %zu nodes\n",
+  std::printf("pictures: %s: %zu snapshots (%zu events), steps %lld to %lld, t %.4g to %.4g ms; %zu cells, %zu nodes; "
+              "colour %s, into %s/\n",
               h5.c_str(), e.size(), events, e.front().step, e.back().step, e.front().time * 1e3,
-              e.back().time * 1e3, m.num_cells(), m.num_nodes());
+              e.back().time * 1e3, m.num_cells(), m.num_nodes(), o.cracks_only ? "cracks only" : colour_by_name(colour_by),
+              out_dir.c_str());
 
   // failure pictures, each in its own view
   for (std::size_t i = 0; i < e.size(); ++i) {
@@ -109,6 +123,21 @@ int cmd_pictures(const std::string& out_dir, const PicturesOptions& o) {
   for (std::size_t i = 0; i < e.size(); ++i)
     if (i % std::size_t(o.every) == 0 || i + 1 == e.size()) pick.push_back(i);
   po.view = failure_view(m, r.state(e.size() - 1), o.magnification);
+  // one colour scale for all frames: the largest value over them
+  if (is_scalar(colour_by)) {
+    po.scale_top = 0;
+    for (std::size_t i : pick) po.scale_top = std::max(po.scale_top, scale_top(colour_by, cell_values(m, r.state(i), colour_by)));
+  }
+  // the inset from the run's time series (a run without one, e.g. a copied snapshots.h5, gets none)
+  StressStrainCurve curve;
+  const std::string csv = (fs::path(run_dir) / "timeseries.csv").string();
+  if (o.inset && fs::exists(csv)) {
+    curve = read_stress_strain(csv);
+    po.curve = &curve;
+    std::printf("  frames: stress-strain inset from %s (%zu rows)\n", csv.c_str(), curve.strain.size());
+  } else if (o.inset) {
+    std::printf("  frames: no stress-strain inset (no %s)\n", csv.c_str());
+  }
   const auto tf = std::chrono::steady_clock::now();
   std::size_t shown = 0;
   for (std::size_t k = 0; k < pick.size(); ++k) {

@@ -2,7 +2,10 @@
 // filled by mineral, the cracks drawn over them by class.
 #include "failure_picture.hpp"
 
+#include "fragment_marks.hpp"
 #include "fragments.hpp"
+#include "failure_scene.hpp"
+#include "picture_legend.hpp"
 
 #include <cairo.h>
 
@@ -55,35 +58,26 @@ ViewBox reference_box(const HostModel& m) {
 
 // Every measure from the font size, which follows the width.
 struct Layout {
-  double font = 12, margin = 12, row = 18, swatch = 12, legend_x = 0, legend_y = 0;
+  double font = 12, margin = 12, row = 18, legend_x = 0, legend_y = 0, inset_w = 0, inset_h = 0;
   Frame frame;
   ViewBox view;
 };
 
-std::string count_line(int k, long long n) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s  %lld", crack_class_name(k), n);
-  return buf;
-}
 
-Layout layout(const HostModel& m, const ViewBox& view, int width_px) {
+// The legend to the right of the view; under it the inset, as wide as the legend and at least
+// 12 font sizes, 0.7 as high.
+Layout layout(const ViewBox& view, int width_px, const Legend& legend, bool inset) {
   if (view.empty()) throw std::invalid_argument("failure picture: nothing to show (an empty view)");
   Layout L;
   L.view = view;
-  L.font = std::clamp(width_px / 55.0, 10.0, 22.0);
+  L.font = failure_font(width_px);
   L.margin = std::round(L.font);
   L.row = 1.6 * L.font;
-  L.swatch = L.font;
-  Frame scratch_frame;
-  scratch_frame.width_px = scratch_frame.height_px = 1;
-  const Canvas scratch(scratch_frame);  // measures the legend's text
-  double text_w = scratch.text_width("cracks (count)", L.font);
-  for (int k = 0; k < 4; ++k) text_w = std::max(text_w, scratch.text_width(count_line(k, 99999999), L.font));
-  for (const Material& mat : m.materials) text_w = std::max(text_w, scratch.text_width(mat.name, L.font));
-  text_w = std::max(text_w, scratch.text_width("(right: interface cells)", L.font));
+  const double legend_w = std::max(legend.width(L.font), inset ? 12 * L.font : 0.0);
+  if (inset) L.inset_w = legend_w, L.inset_h = 0.7 * legend_w;
   Margins mg;
   mg.left = L.margin;
-  mg.right = L.margin + L.swatch * 2 + 0.5 * L.font + text_w + L.margin;
+  mg.right = L.margin + legend_w + L.margin;
   mg.top = L.margin + 1.8 * L.font;
   mg.bottom = L.margin + 2.2 * L.font;
   L.frame = fit_frame(view.x1 - view.x0, view.y1 - view.y0, width_px, mg);
@@ -92,9 +86,8 @@ Layout layout(const HostModel& m, const ViewBox& view, int width_px) {
   L.frame.origin_y_px += L.frame.px_per_m * view.y0;
   L.legend_x = L.frame.x_px(view.x1) + L.margin;
   L.legend_y = L.frame.y_px(view.y1);
-  // header + 4 classes, then half a row, header, one row per mineral and the note
-  const double rows = 5 + (m.materials.empty() ? 0.0 : m.materials.size() + 2.5);
-  L.frame.height_px = std::max(L.frame.height_px, int(std::ceil(L.legend_y + rows * L.row + L.margin)));
+  const double below = legend.height(L.font) + (inset ? 0.5 * L.row + L.inset_h : 0.0);
+  L.frame.height_px = std::max(L.frame.height_px, int(std::ceil(L.legend_y + below + L.margin)));
   return L;
 }
 
@@ -110,11 +103,58 @@ bool torn(const HostModel& m, const StateSnapshot& st, const int* nd, int N) {
   return false;
 }
 
-ViewBox view_of(const HostModel& m, const StateSnapshot& st, const FailurePictureOptions& o) {
-  return o.view.empty() ? failure_view(m, st, o.magnification) : o.view;
+
+
+// The arrows' scale (m drawn per m/s): the fastest ejected piece's arrow 0.15 of the specimen's
+// width long; 0 when nothing is ejected.
+double arrow_scale(const HostModel& m, const Scene& sc) {
+  double vmax = 0;
+  for (const EjectedPiece& p : sc.marks.ejected) vmax = std::max(vmax, std::hypot(p.vx, p.vy));
+  const ViewBox ref = reference_box(m);
+  return vmax > 0 ? 0.15 * (ref.x1 - ref.x0) / vmax : 0.0;
+}
+
+// o.view, or failure_view() widened to the arrows' tips (within the same bounds), so that the
+// arrow of a piece leaving the free face is not cut off there.
+ViewBox view_of(const HostModel& m, const StateSnapshot& st, const FailurePictureOptions& o, const Scene& sc) {
+  if (!o.view.empty()) return o.view;
+  ViewBox v = failure_view(m, st, o.magnification);
+  if (!o.mark_ejected) return v;
+  const ViewBox ref = reference_box(m);
+  const double s = arrow_scale(m, sc), w = ref.x1 - ref.x0, h = ref.y1 - ref.y0;
+  for (const EjectedPiece& p : sc.marks.ejected) {
+    const double x = p.x + s * p.vx, y = p.y + s * p.vy;
+    v.x0 = std::max(std::min(v.x0, x), ref.x0 - 0.5 * w), v.x1 = std::min(std::max(v.x1, x), ref.x1 + 0.5 * w);
+    v.y0 = std::max(std::min(v.y0, y), ref.y0 - 0.5 * h), v.y1 = std::min(std::max(v.y1, y), ref.y1 + 0.5 * h);
+  }
+  return v;
+}
+
+// An arrow in pixels from (x0, y0) to (x1, y1), the head h long.
+void arrow_px(Canvas& cv, double x0, double y0, double x1, double y1, double width, double h) {
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  if (!(len > 0)) return;
+  const double ux = (x1 - x0) / len, uy = (y1 - y0) / len;
+  h = std::min(h, 0.6 * len);
+  cairo_move_to(cv.cr(), x0, y0);
+  cairo_line_to(cv.cr(), x1 - h * ux, y1 - h * uy);
+  cv.stroke(width);
+  cairo_move_to(cv.cr(), x1, y1);
+  cairo_line_to(cv.cr(), x1 - h * ux - 0.5 * h * uy, y1 - h * uy + 0.5 * h * ux);
+  cairo_line_to(cv.cr(), x1 - h * ux + 0.5 * h * uy, y1 - h * uy - 0.5 * h * ux);
+  cairo_close_path(cv.cr());
+  cv.fill();
 }
 
 }  // namespace
+
+std::array<double, 3> fragment_colour(int rank) {
+  static const std::array<double, 3> c[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
+                                            {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                                            {0.89, 0.47, 0.76}, {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81},
+                                            {0.40, 0.20, 0.60}};
+  return c[((rank % 10) + 10) % 10];
+}
 
 // The counting of host/fragments.cpp (one implementation), in the legend's order.
 CrackClassCounts count_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken) {
@@ -179,13 +219,16 @@ ViewBox failure_view(const HostModel& m, const StateSnapshot& st, double mag) {
 
 Frame failure_picture_frame(const HostModel& m, const StateSnapshot& st, const FailurePictureOptions& o) {
   check_snapshot(m, st);
-  return layout(m, view_of(m, st, o), o.width_px).frame;
+  const Scene sc = scene_of(m, st, o);
+  return layout(view_of(m, st, o, sc), o.width_px, sc.legend, o.curve && !o.curve->empty()).frame;
 }
 
 void draw_failure_png(const std::string& path, const HostModel& m, const StateSnapshot& st, const SnapshotMeta& meta,
                       const FailurePictureOptions& o) {
   check_snapshot(m, st);
-  const Layout L = layout(m, view_of(m, st, o), o.width_px);
+  const Scene sc = scene_of(m, st, o);
+  const bool inset = o.curve && !o.curve->empty();
+  const Layout L = layout(view_of(m, st, o, sc), o.width_px, sc.legend, inset);
   const Frame& f = L.frame;
   const ViewBox& v = L.view;
   Canvas cv(f);
@@ -204,36 +247,30 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
   cv.stroke(1.0);
   cairo_set_dash(cv.cr(), nullptr, 0, 0);
 
-  // cells: one path per colour (mineral, grain or interface cell), so cells of one colour
-  // show no anti-aliasing seams between them
-  const std::vector<int> mineral = cell_minerals(m);
-  std::vector<int> key(mineral.size());
-  int max_key = 0;
-  {
-    std::size_t cell = 0;
-    for (int b = 0; b < 4; ++b)
-      for (std::size_t c = 0; c < m.blocks()[b]->ncell; ++c, ++cell) {
-        key[cell] = 2 * std::max(mineral[cell], 0) + (b >= 2 ? 1 : 0);
-        max_key = std::max(max_key, key[cell]);
-      }
-  }
-  std::vector<char> used(max_key + 1, 0);
-  for (int k : key) used[k] = 1;
+  // cells: one path per colour key, so cells of one colour show no anti-aliasing seams between them
+  const CellColours cc = cell_colours(m, sc, o);
+  std::vector<char> used(cc.colour.size(), 0);
+  for (int k : cc.key) used[k] = 1;
   double px[4], py[4];
-  for (int k = 0; k <= max_key; ++k) {
+  const auto cell_path = [&](const CellBlockHost& b, std::size_t c) {
+    for (int a = 0; a < b.N; ++a) px[a] = d.x(b.nodes[c * b.N + a]), py[a] = d.y(b.nodes[c * b.N + a]);
+    cv.polygon(px, py, std::size_t(b.N));
+  };
+  for (std::size_t k = 0; k < cc.colour.size(); ++k) {
     if (!used[k]) continue;
     std::size_t cell = 0;
     for (const CellBlockHost* b : m.blocks())
       for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
-        if (key[cell] != k) continue;
         // A cell torn apart (an edge more than 3 times its reference length) is a gap between
         // fragments, not material: drawn, it would stretch across the picture.
-        if (torn(m, st, &b->nodes[c * b->N], b->N)) continue;
-        for (int a = 0; a < b->N; ++a) px[a] = d.x(b->nodes[c * b->N + a]), py[a] = d.y(b->nodes[c * b->N + a]);
-        cv.polygon(px, py, std::size_t(b->N));
+        if (cc.key[cell] != int(k) || torn(m, st, &b->nodes[c * b->N], b->N)) continue;
+        cell_path(*b, c);
       }
-    cv.colour(k % 2 ? interface_colour(k / 2) : mineral_colour(k / 2));
-    cv.fill();
+    // a hairline of the fill's own colour over its edges: cells of different colours meet
+    // without the light anti-aliasing seam between them
+    cv.colour(cc.colour[k]);
+    cairo_fill_preserve(cv.cr());
+    cv.stroke(0.6);
   }
 
   // cracks: ruptured bonds as the bond's segment (up to 3 l0 long), ruptured angles (intra-granular shear) as the
@@ -247,10 +284,9 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
       len += std::hypot(m.x[j] - m.x[i], m.y[j] - m.y[i]);
     }
   const double bond_px = nlen ? f.px_per_m * len / nlen : 10.0;
-  const double line_w = std::clamp(0.2 * bond_px, 1.0, 3.0);
-  const CrackClassCounts counts = count_crack_classes(m, st.broken);
+  const double line_w = std::clamp(0.2 * bond_px, 1.0, 3.0) * (o.cracks_only ? 1.5 : 1.0);
   for (int k : {crack_intra_shear, crack_intra_tensile, crack_inter_tensile, crack_inter_shear}) {
-    if (counts.n[k] == 0) continue;
+    if (!sc.cracks || sc.counts.n[k] == 0) continue;
     std::size_t cell = 0;
     for (const CellBlockHost* b : m.blocks()) {
       const int nb = b->bonds_per_cell(), na = b->angles_per_cell();
@@ -286,53 +322,56 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
     cv.colour(crack_colour(k));
     cv.stroke(k == crack_intra_shear ? std::max(0.8, 0.5 * line_w) : line_w);
   }
+
+  // ejected pieces: the fragments' cells outlined, debris as dots, an arrow per piece from its
+  // centre of mass along its velocity, the fastest 0.15 of the specimen's width long
+  if (o.mark_ejected && !sc.marks.ejected.empty()) {
+    std::vector<char> out(sc.marks.kind.size(), 0);
+    for (const EjectedPiece& p : sc.marks.ejected) out[p.label] = p.kind == PieceKind::fragment;
+    for (const CellBlockHost* b : m.blocks())
+      for (std::size_t c = 0; c < b->ncell; ++c)
+        if (out[sc.marks.label[b->nodes[c * b->N]]] && !torn(m, st, &b->nodes[c * b->N], b->N)) cell_path(*b, c);
+    cv.colour({0, 0, 0});
+    cv.stroke(std::max(1.0, 0.5 * line_w));
+    const double scale = arrow_scale(m, sc) * f.px_per_m;  // px per m/s
+    for (const EjectedPiece& p : sc.marks.ejected) {
+      // drawn where the magnified picture has it: reference + magnification × displacement of
+      // the centre of mass, which for a rigid piece is its mean node position
+      double cx = 0, cy = 0, mass = 0;
+      if (o.magnification != 1.0) {
+        for (std::size_t n = 0; n < m.num_nodes(); ++n)
+          if (sc.marks.label[n] == p.label) cx += m.mass[n] * d.x(int(n)), cy += m.mass[n] * d.y(int(n)), mass += m.mass[n];
+        cx /= mass, cy /= mass;
+      } else {
+        cx = p.x, cy = p.y;
+      }
+      const double x0 = f.x_px(cx), y0 = f.y_px(cy);
+      cv.colour({0, 0, 0});
+      if (p.kind == PieceKind::debris) {
+        cairo_arc(cv.cr(), x0, y0, std::max(1.5, 0.2 * L.font), 0, 2 * M_PI);
+        cv.fill();
+      }
+      arrow_px(cv, x0, y0, x0 + scale * p.vx, y0 - scale * p.vy, std::max(1.5, 0.15 * L.font), 0.6 * L.font);
+    }
+  }
   cairo_restore(cv.cr());
 
   // title
   char title[512];
   char mag[48] = "";
   if (o.magnification != 1.0) std::snprintf(mag, sizeof mag, ", displacements x %g", o.magnification);
-  std::snprintf(title, sizeof title, "%s%s%s, strain %.4f %%, stress %.2f MPa, t %.4g ms, step %lld%s",
+  const std::string mode = o.cracks_only ? ", cracks only" : o.colour_by == ColourBy::mineral ? "" : std::string(", by ") + colour_by_name(o.colour_by);
+  std::snprintf(title, sizeof title, "%s%s%s, strain %.4f %%, stress %.2f MPa, t %.4g ms, step %lld%s%s",
                 o.case_name.c_str(), o.case_name.empty() ? "" : ": ", meta.event.c_str(), 100 * meta.strain,
-                meta.stress * 1e-6, st.time * 1e3, st.step, mag);
+                meta.stress * 1e-6, st.time * 1e3, st.step, mag, mode.c_str());
   const double avail = f.width_px - 2 * L.margin, tw = cv.text_width(title, L.font);
   cv.colour({0, 0, 0});
   cv.text(L.margin, L.margin + L.font, title, tw > avail ? L.font * avail / tw : L.font);
 
-  // legend: the crack classes with their counts, then the minerals
-  double y = L.legend_y;
-  cv.text(L.legend_x, y + L.font, "cracks (count)", L.font);
-  y += L.row;
-  for (int k = 0; k < 4; ++k, y += L.row) {
-    const double ym = y + 0.5 + 0.5 * L.swatch;
-    cairo_move_to(cv.cr(), L.legend_x, ym);
-    cairo_line_to(cv.cr(), L.legend_x + 2 * L.swatch, ym);
-    cv.colour(crack_colour(k));
-    cv.stroke(std::max(2.0, line_w));
-    cv.colour({0, 0, 0});
-    cv.text(L.legend_x + 2 * L.swatch + 0.5 * L.font, ym + 0.36 * L.font, count_line(k, counts.n[k]), L.font);
-  }
-  if (!m.materials.empty()) {
-    y += 0.5 * L.row;
-    cv.text(L.legend_x, y + L.font, "minerals", L.font);
-    y += L.row;
-    for (std::size_t i = 0; i < m.materials.size(); ++i, y += L.row) {
-      const double x0 = L.legend_x + 0.5, y0 = y + 0.5;
-      cv.rectangle_px(x0, y0, L.swatch, L.swatch);
-      cv.colour(mineral_colour(int(i)));
-      cv.fill();
-      cv.rectangle_px(x0 + L.swatch, y0, L.swatch, L.swatch);
-      cv.colour(interface_colour(int(i)));
-      cv.fill();
-      cv.rectangle_px(x0, y0, 2 * L.swatch, L.swatch);
-      cv.colour({0.12, 0.12, 0.12});
-      cv.stroke(1.0);
-      cv.colour({0, 0, 0});
-      cv.text(L.legend_x + 2 * L.swatch + 0.5 * L.font, y0 + 0.5 * L.swatch + 0.36 * L.font, m.materials[i].name,
-              L.font);
-    }
-    cv.text(L.legend_x, y + L.font, "(right: interface cells)", L.font);
-  }
+  const double below = sc.legend.draw(cv, L.legend_x, L.legend_y, L.font);
+  if (inset)
+    draw_stress_strain_inset(cv, L.legend_x, below + 0.5 * L.row, L.inset_w, L.inset_h, *o.curve, meta.strain,
+                             meta.stress * 1e-6, L.font);
 
   // scale bar under the view's left corner, at most 0.3 of its width
   cv.scale_bar(f.x_px(v.x0), f.y_px(v.y0) + 0.8 * L.font, 0.3 * f.px_per_m * (v.x1 - v.x0), L.font);

@@ -1,6 +1,8 @@
 // The failure pattern picture (PNG, on the Cairo core of picture.hpp): the deformed specimen
-// with its cells in their minerals' colours and the ruptured bonds and angles drawn by crack
-// class, a title (case, event, strain, stress) and a legend with the counts.
+// with its cells coloured by mineral, damage, displacement, velocity or fragment (or pale, the
+// cracks alone), the ruptured bonds and angles drawn by crack class, the ejected fragments
+// outlined with their velocity arrows, a title (case, event, strain, stress), a legend with
+// the counts and, in frames, a stress–strain inset.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -8,8 +10,11 @@
 #include <vector>
 
 #include "kernels/engine.hpp"
+#include "fragments.hpp"
 #include "model.hpp"
 #include "picture.hpp"
+#include "picture_fields.hpp"
+#include "picture_inset.hpp"
 #include "snapshots.hpp"
 
 namespace gbdvib {
@@ -29,6 +34,14 @@ const char* crack_class_name(int crack_class);  // "intra-granular tensile", …
 // of the mineral's colour, a lighter one for a dark mineral (biotite), so grain boundaries show.
 std::array<double, 3> interface_colour(int mineral);
 
+// The fills of the fragment colouring: the main body, debris, and the detached fragments by
+// their mass rank (0 the heaviest; ten saturated colours, repeated), apart from the greys and
+// each other; the cracks-only view fills every cell pale.
+constexpr std::array<double, 3> main_body_colour{0.80, 0.80, 0.80};
+constexpr std::array<double, 3> debris_colour{0.15, 0.15, 0.15};
+constexpr std::array<double, 3> cracks_only_fill{0.93, 0.93, 0.93};
+std::array<double, 3> fragment_colour(int rank);
+
 // The region of the specimen plane a picture shows (m).
 struct ViewBox {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -41,6 +54,19 @@ struct FailurePictureOptions {
   std::string case_name;       // the title's first word (empty: none)
   // What is shown; empty: failure_view() of the snapshot. A series of frames passes one view.
   ViewBox view;
+  ColourBy colour_by = ColourBy::mineral;
+  // The cells in one pale grey, only the cracks in colour (and drawn wider); with
+  // ColourBy::mineral only (draw_failure_png refuses another mode).
+  bool cracks_only = false;
+  // The top of the colour scale of a scalar mode, in the value's SI unit; 0: the snapshot's own
+  // largest value. A series of frames passes one, so that a colour means one value in all.
+  double scale_top = 0;
+  // Ejected pieces (mark_fragments): outlined fragments with their velocity arrows, dots for
+  // debris. The run's free face and threshold; mark_ejected false draws none.
+  FragmentOptions fragments;
+  bool mark_ejected = true;
+  // The run's stress–strain curve for the inset, this snapshot marked on it; null: no inset.
+  const StressStrainCurve* curve = nullptr;
 };
 
 // The reference specimen and the drawn (magnified) positions, but at most half the specimen's

@@ -105,8 +105,16 @@ int main(int argc, char** argv) {
       "pictures", "draw a run's pictures from OUT_DIR/snapshots.h5: failure_<event>_<step>.png, frames/, animation.mp4");
   std::string pictures_dir;
   gbdvib::PicturesOptions pictures_opt;
-  bool no_animation = false;
-  pictures->add_option("out_dir", pictures_dir, "the run's output folder (holding snapshots.h5)")->required();
+  bool no_animation = false, no_inset = false;
+  pictures->add_option("run_dir", pictures_dir, "the run's output folder (holding snapshots.h5)")->required();
+  pictures->add_option("--out", pictures_opt.out, "folder for the pictures (default: the run's folder)");
+  pictures->add_option("--colour-by", pictures_opt.colour_by,
+                       "cells coloured by mineral (default), damage, displacement, velocity or fragment");
+  pictures->add_flag("--cracks-only", pictures_opt.cracks_only, "cells pale grey, only the cracks in colour");
+  pictures->add_option("--ejection-speed", pictures_opt.ejection_speed,
+                       "m/s out of the free face (+x) above which a piece is marked ejected (default 1)")
+      ->check(CLI::PositiveNumber);
+  pictures->add_flag("--no-inset", no_inset, "frames without the stress-strain inset");
   pictures->add_option("--every", pictures_opt.every, "frames of every K-th snapshot (default 1)")->check(CLI::PositiveNumber);
   pictures->add_flag("--no-animation", no_animation, "no animation.mp4 (ffmpeg not needed)");
   pictures->add_option("--width", pictures_opt.width_px, "picture width in px (default 1000)")->check(CLI::Range(200, 8000));
@@ -119,6 +127,7 @@ int main(int argc, char** argv) {
     if (grains->parsed()) return gbdvib::cmd_grains(case_path, sets, out);
     if (pictures->parsed()) {
       pictures_opt.animation = !no_animation;
+      pictures_opt.inset = !no_inset;
       return gbdvib::cmd_pictures(pictures_dir, pictures_opt);
     }
     if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard);

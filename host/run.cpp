@@ -190,6 +190,9 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     if (cs.pictures && std::string(name) != "interval") {
       FailurePictureOptions po;
       po.case_name = cs.name;
+      // the burst's ejected pieces, by the run's own threshold; other tests have no free face
+      po.fragments = fo;
+      po.mark_ejected = cs.test == TestKind::sfut;
       draw_failure_png(out(failure_picture_name(name, st.step)), model, st, meta, po);
     }
   };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bitset>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -119,6 +120,8 @@ void write_mesh(H5Writer& w, const HostModel& m) {
   w.dataset("/mesh/bond_interface_flag", bond_iface, 0, "1: interface bond (joins two grains)");
   w.dataset("/mesh/node_grain_index", m.node_grain, 0, "grain index");
   w.dataset("/mesh/grain_mineral_index", m.grain_mineral, 0, "mineral index");
+  // the lumped masses, so that a reader finds fragments' centres of mass and speeds as the run does
+  w.dataset("/mesh/node_mass_kg_per_m", m.mass, 0, "kg per m of thickness (lumped)");
   std::vector<std::string> names;
   for (const Material& mat : m.materials) names.push_back(mat.name);
   w.strings("/mesh/mineral_names", names, "1");
@@ -447,6 +450,26 @@ void SnapshotWriter::write(const StateSnapshot& st, const SnapshotMeta& meta) {
   d.write_xdmf();
 }
 
+namespace {
+
+// Per node Σ A/N over its cells (m², reference positions): the weights of a file without masses.
+std::vector<double> lumped_areas(const HostModel& m) {
+  std::vector<double> a(m.num_nodes(), 0.0);
+  for (const CellBlockHost* b : m.blocks())
+    for (std::size_t c = 0; c < b->ncell; ++c) {
+      const int* nd = &b->nodes[c * b->N];
+      double area = 0;
+      for (int k = 0; k < b->N; ++k) {
+        const int i = nd[k], j = nd[(k + 1) % b->N];
+        area += 0.5 * (m.x[i] * m.y[j] - m.x[j] * m.y[i]);
+      }
+      for (int k = 0; k < b->N; ++k) a[nd[k]] += std::fabs(area) / b->N;
+    }
+  return a;
+}
+
+}  // namespace
+
 SnapshotReader::SnapshotReader(const std::string& h5_path) : path_(h5_path) {
   H5Reader r(h5_path);
   if (!r.exists("/mesh") || !r.exists("/snapshots"))
@@ -477,6 +500,12 @@ SnapshotReader::SnapshotReader(const std::string& h5_path) : path_(h5_path) {
   model_.node_grain = r.dataset<int>("/mesh/node_grain_index");
   model_.grain_mineral = r.dataset<int>("/mesh/grain_mineral_index");
   if (model_.node_grain.size() != nn) throw std::runtime_error(h5_path + ": /mesh/node_grain_index: not one per node");
+  if (r.exists("/mesh/node_mass_kg_per_m")) {
+    model_.mass = r.dataset<double>("/mesh/node_mass_kg_per_m");
+    if (model_.mass.size() != nn) throw std::runtime_error(h5_path + ": /mesh/node_mass_kg_per_m: not one per node");
+  } else {
+    model_.mass = lumped_areas(model_);  // a file from before the masses were written: equal densities
+  }
   for (const std::string& s : r.strings("/mesh/mineral_names")) {
     Material m;
     m.name = s;

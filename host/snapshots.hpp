@@ -26,7 +26,7 @@ struct SnapshotMeta {
 //     cell_grain_index (of the cell's first node), cell_interface_flag, cell_interface_bond_mask
 //     (bit b: bond b is an interface bond); per bond (each cell's N(N−1)/2 bonds in
 //     CellTopology order, cells in block order): bond_nodes (bonds × 2), bond_interface_flag;
-//     node_grain_index, grain_mineral_index, mineral_names.
+//     node_grain_index, grain_mineral_index, node_mass_kg_per_m (lumped), mineral_names.
 //   /snapshots/000000, 000001, …: attributes step, time_s, event, strain, stress_MPa; datasets
 //     positions_m, displacement_m, velocity_m_s (nodes × 3), damage_fraction, cell_crack_class,
 //     rupture_mask (per cell), bond_state, crack_face_shear_force_N_per_m (per bond).
@@ -87,7 +87,8 @@ struct SnapshotEntry {
 };
 
 // Reads a snapshot file: the model as far as drawing needs it (reference positions, the blocks'
-// cells and interface masks, node grains, grain minerals, mineral names) and the snapshots in
+// cells and interface masks, node grains, grain minerals, mineral names, node masses: from a
+// file written before they were, the lumped cell areas in their place) and the snapshots in
 // step order; points and vectors of two components (format_version 1) or three. Throws
 // std::runtime_error naming the file.
 class SnapshotReader {

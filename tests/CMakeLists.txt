@@ -49,6 +49,7 @@ add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.s
 # `gbdvib pictures`, the last two checks on a fixture file written by make_snapshot_fixture.
 gbdvib_test(test_snapshots)
 gbdvib_test(test_failure_picture)
+gbdvib_test(test_picture_modes)
 add_executable(make_snapshot_fixture make_snapshot_fixture.cpp)
 target_link_libraries(make_snapshot_fixture PRIVATE gbdvib_core)
 set(gbdvib_snapshot_fixture ${CMAKE_CURRENT_BINARY_DIR}/snapshot_fixture)

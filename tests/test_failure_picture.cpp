@@ -1,8 +1,6 @@
 // The failure picture: size, not blank, a grain cell in its mineral's colour where it lies,
 // each crack class's colour at its crack, the counts, and a magnified displacement moving it.
-#include <cairo.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -10,50 +8,12 @@
 
 #include "host/failure_picture.hpp"
 #include "kernels/cell_topology.hpp"
+#include "png_test_util.hpp"
 #include "snapshot_fixture.hpp"
 
 using namespace gbdvib;
 using namespace gbdvib::testing;
 namespace fs = std::filesystem;
-
-namespace {
-
-const SnapshotFixture& fixture() {
-  static const SnapshotFixture f = make_snapshot_fixture();
-  return f;
-}
-
-struct Png {
-  cairo_surface_t* s = nullptr;
-  explicit Png(const std::string& path) : s(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(s); }
-  bool ok() const { return cairo_surface_status(s) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(s); }
-  int height() const { return cairo_image_surface_get_height(s); }
-  std::array<double, 3> at(int i, int j) const {
-    const unsigned char* row = cairo_image_surface_get_data(s) + j * cairo_image_surface_get_stride(s);
-    const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(row)[i];
-    return {((p >> 16) & 255) / 255.0, ((p >> 8) & 255) / 255.0, (p & 255) / 255.0};
-  }
-};
-
-bool near(const std::array<double, 3>& a, const std::array<double, 3>& b, double tol) {
-  return std::fabs(a[0] - b[0]) <= tol && std::fabs(a[1] - b[1]) <= tol && std::fabs(a[2] - b[2]) <= tol;
-}
-
-// Some pixel within r of (x, y) has colour c.
-bool colour_near(const Png& p, double x, double y, const std::array<double, 3>& c, int r = 1, double tol = 0.04) {
-  for (int j = int(y) - r; j <= int(y) + r; ++j)
-    for (int i = int(x) - r; i <= int(x) + r; ++i)
-      if (i >= 0 && j >= 0 && i < p.width() && j < p.height() && near(p.at(i, j), c, tol)) return true;
-  return false;
-}
-
-std::string temp_png(const std::string& name) {
-  return (fs::temp_directory_path() / ("gbdvib_test_" + name + "_" + std::to_string(::getpid()) + ".png")).string();
-}
-
-}  // namespace
 
 TEST(FailurePicture, SizeColoursAndCracksWhereExpected) {
   const SnapshotFixture& f = fixture();

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include <filesystem>
@@ -445,6 +446,7 @@ TEST(Snapshots, ReaderGivesBackModelAndStates) {
   }
   EXPECT_EQ(rm.node_grain, m.node_grain);
   EXPECT_EQ(rm.grain_mineral, m.grain_mineral);
+  EXPECT_EQ(rm.mass, m.mass);  // the fragments' centres of mass and speeds, as the run has them
   ASSERT_EQ(rm.materials.size(), 3u);
   EXPECT_EQ(rm.materials[2].name, "biotite");
   EXPECT_EQ(cell_minerals(rm), cell_minerals(m));
@@ -567,6 +569,7 @@ TEST(Snapshots, TwoComponentFilesAreReadNotResumed) {
       w.dataset(name.c_str(), xy, 2, "m");
     };
     two("/mesh/reference_positions_m");
+    H5Ldelete(w.file(), "/mesh/node_mass_kg_per_m", H5P_DEFAULT);  // written since format 2
     for (const SnapshotEntry& e : r3.entries())
       for (const char* ds : {"/positions_m", "/displacement_m", "/velocity_m_s"}) two(e.group + ds);
     H5Adelete(w.file(), "format_version");
@@ -575,6 +578,12 @@ TEST(Snapshots, TwoComponentFilesAreReadNotResumed) {
   const SnapshotReader r(h5);
   EXPECT_EQ(r.model().x, m.x);
   EXPECT_EQ(r.model().y, m.y);
+  // no masses in the file: the lumped areas weigh the nodes, over all nodes the specimen's area
+  ASSERT_EQ(r.model().mass.size(), m.num_nodes());
+  double area = 0;
+  for (double a : r.model().mass) area += a;
+  EXPECT_NEAR(area, f.cs.thickness * f.cs.height, 1e-15);
+  EXPECT_GT(*std::min_element(r.model().mass.begin(), r.model().mass.end()), 0.0);
   ASSERT_EQ(r.entries().size(), f.states.size());
   for (std::size_t s = 0; s < f.states.size(); ++s) {
     EXPECT_EQ(r.state(s).y, f.states[s].y);
