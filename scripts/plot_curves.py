@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""Draws a run's curves from its timeseries.csv: axial stress and broken bonds/angles against
-axial strain (the paper's Fig. 5a style) with the run's events marked, the energy account
-against time and, for a rock-burst run (columns ejected_kinetic_energy_J_per_m and
-ejected_fragments), the kinetic energy of the ejected fragments against time with the release
-(the first row of phase "unloading") marked.
+"""Draws a run's curves from its timeseries.csv: axial stress and the cracks of the four classes
+(intra-/inter-granular, tensile/shear) against axial strain (the paper's Figs. 5a and 6a), the
+case and mesh in the title (from summary.json), the peak and the release marked apart (each
+its own marker, colour and line, so that an SFUT whose release is its peak shows both); the
+energy account against time and, for a rock-burst run (columns ejected_kinetic_energy_J_per_m
+and ejected_fragments), the kinetic energy of the ejected fragments against time with the
+release (the first row of phase "unloading") marked.
 
 Usage: scripts/plot_curves.py OUT_DIR   (writes OUT_DIR/curves.png)
 Events come from OUT_DIR/snapshots.h5 (its non-interval snapshots) when it is there, else from
@@ -11,6 +13,7 @@ the curve itself (peak, release, end). Uses Debian's python3-matplotlib (and pyt
 the events), seen by /usr/bin/python3.
 """
 import csv
+import json
 import os
 import sys
 
@@ -20,6 +23,39 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 EVENT_MARKERS = {"peak": "v", "post_peak": "s", "release": "D", "failure": "X", "end": "o", "interrupt": "P"}
+# peak and release stand apart: their own colour, a vertical line each, the release's marker
+# hollow and larger, so that it rings the peak's where the two coincide
+EVENT_STYLE = {"peak": dict(color="tab:red", markersize=8, markerfacecolor="tab:red", linestyle=":"),
+               "release": dict(color="tab:blue", markersize=12, markerfacecolor="none", linestyle="--")}
+# the four crack classes, in the colours of `gbdvib pictures` (host/failure_picture.cpp)
+CRACK_CLASSES = [("intra_tensile", "intra-granular tensile", (0.89, 0.10, 0.11)),
+                 ("intra_shear", "intra-granular shear", (1.00, 0.50, 0.00)),
+                 ("inter_tensile", "inter-granular tensile", (0.10, 0.30, 0.95)),
+                 ("inter_shear", "inter-granular shear", (0.75, 0.00, 0.75))]
+
+
+def title_of(out_dir):
+    """"case: mesh" from the run's summary.json (its resolved case and cell counts), else the
+    folder's name."""
+    name = out_dir.rstrip("/").split("/")[-1]
+    try:
+        with open(os.path.join(out_dir, "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return name
+    case = s.get("resolved_case", {}) or {}
+    name = (case.get("case", {}) or {}).get("name") or case.get("name") or name
+    mesh = case.get("mesh", {}) or {}
+    parts = []
+    if mesh.get("file"):
+        parts.append(f"mesh {os.path.basename(str(mesh['file']))}")
+    elif "size_mm" in mesh:
+        parts.append(f"mesh {mesh['size_mm']:g} mm")
+    if "cells" in s:
+        parts.append(f"{s['cells']} cells")
+    if s.get("mesh_algorithm") and not mesh.get("file"):
+        parts.append(str(s["mesh_algorithm"]))
+    return f"{name}: " + ", ".join(parts) if parts else name
 
 
 def release_time(rows):
@@ -61,7 +97,8 @@ def events_of(out_dir, rows, col):
     return sorted(ev, key=lambda e: e[1])
 
 
-def main(out_dir):
+def curves_figure(out_dir):
+    """The figure of curves.png (the tests look into its axes)."""
     with open(f"{out_dir}/timeseries.csv") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -80,17 +117,29 @@ def main(out_dir):
 
     ax.plot(strain, col("axial_stress_MPa"), color="k", label="axial stress")
     for name, e, s in events_of(out_dir, rows, col):
-        ax.plot([100 * e], [s], linestyle="none", marker=EVENT_MARKERS.get(name, "*"), markersize=7,
-                markerfacecolor="gold", markeredgecolor="k", label=f"{name} ({s:.1f} MPa)")
+        style = EVENT_STYLE.get(name, dict(color="0.3", markersize=7, markerfacecolor="gold", linestyle=None))
+        ax.plot([100 * e], [s], linestyle="none", marker=EVENT_MARKERS.get(name, "*"), markersize=style["markersize"],
+                markerfacecolor=style["markerfacecolor"], markeredgecolor=style["color"] if name in EVENT_STYLE else "k",
+                markeredgewidth=1.5, label=f"{name} ({100 * e:.3g} %, {s:.1f} MPa)")
+        if style["linestyle"]:
+            ax.axvline(100 * e, color=style["color"], linestyle=style["linestyle"], linewidth=1)
     ax.set_xlabel("axial strain (%)")
     ax.set_ylabel("axial stress (MPa)")
     ab = ax.twinx()
-    ab.plot(strain, col("broken_bonds"), color="tab:red", label="broken bonds (ε_r)")
-    ab.plot(strain, col("broken_angles"), color="tab:blue", label="broken angles (ε_θ)")
-    ab.set_ylabel("broken bonds / angles (count)")
-    lines = ax.get_lines() + ab.get_lines()
-    ax.legend(lines, [l.get_label() for l in lines], loc="upper left", fontsize=7)
-    ax.set_title(out_dir.rstrip("/").split("/")[-1])
+    if all(k in rows[0] for k, _, _ in CRACK_CLASSES):
+        for key, label, colour in CRACK_CLASSES:
+            ab.plot(strain, col(key), color=colour, label=label)
+        ab.set_ylabel("cracks (count)")
+    else:  # a time series from before the classes were written
+        ab.plot(strain, col("broken_bonds"), color="tab:red", label="broken bonds (ε_r)")
+        ab.plot(strain, col("broken_angles"), color="tab:blue", label="broken angles (ε_θ)")
+        ab.set_ylabel("broken bonds / angles (count)")
+    # the stress, its markers and the legend above the crack counts (a twin axis draws on top)
+    ax.set_zorder(ab.get_zorder() + 1)
+    ax.patch.set_visible(False)
+    lines = [l for l in ax.get_lines() if not l.get_label().startswith("_")] + ab.get_lines()
+    ax.legend(lines, [l.get_label() for l in lines], loc="best", fontsize=7, framealpha=0.9)
+    ax.set_title(title_of(out_dir), fontsize=10)
 
     for key, label in [("external_work_J_per_m", "external work"), ("strain_energy_J_per_m", "strain"),
                        ("kinetic_energy_J_per_m", "kinetic"), ("damping_dissipation_J_per_m", "damping"),
@@ -120,7 +169,11 @@ def main(out_dir):
         ak.set_title("kinetic energy of ejected fragments against time")
 
     fig.tight_layout()
-    fig.savefig(f"{out_dir}/curves.png", dpi=110)
+    return fig
+
+
+def main(out_dir):
+    curves_figure(out_dir).savefig(f"{out_dir}/curves.png", dpi=110)
     print(f"wrote {out_dir}/curves.png")
 
 

@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """Draws a parameter study from `gbdvib study`'s tables: per figure, its mean ± one standard
-deviation over the seeds against the parameter's value (each run as a dot), and a grid of the
-runs' final failure pictures.
+deviation over the seeds against the parameter's value (each run as a dot), the runs'
+stress–strain curves overlaid (the paper's Fig. 7a), one colour per combination, and a grid of
+the runs' final failure pictures.
 
 Usage: scripts/plot_study.py DIR
 Reads DIR/study_summary.csv (combination, the parameter keys, runs, n, <figure>_mean,
 <figure>_std) and DIR/study.csv (label, the parameter keys, seed, status, the figures); writes
-DIR/study_<figure>.png per figure and DIR/failure_grid.png from DIR/runs/<label>/failure_end_*.png
-(runs without one show an empty cell). Uses Debian's python3-matplotlib, seen by /usr/bin/python3.
+DIR/study_<figure>.png per figure, DIR/study_stress_strain.png from DIR/runs/<label>/timeseries.csv
+(runs without one are left out, and said so) and DIR/failure_grid.png from
+DIR/runs/<label>/failure_end_*.png (runs without one show an empty cell). Uses Debian's python3-matplotlib, seen by /usr/bin/python3.
 """
 import csv
 import glob
@@ -120,6 +122,67 @@ def plot_figures(d, summary_head, summary, runs):
     return written
 
 
+def overlay_figure(d, runs_head, runs):
+    """Every run's stress against strain in one plot, a colour per combination (its parameters'
+    values), a line style per seed within it; the peaks as dots. Returns (figure or None, the
+    labels of the runs left out for want of a time series)."""
+    keys = parameter_keys(runs_head, "label", ["seed", "status"])
+    combos, curves, missing = [], [], []
+    for r in runs:
+        path = os.path.join(d, "runs", r["label"], "timeseries.csv")
+        if not os.path.exists(path):
+            missing.append(r["label"])
+            continue
+        with open(path, newline="") as f:
+            rows = [x for x in csv.DictReader(f) if number(x.get("axial_strain")) is not None
+                    and number(x.get("axial_stress_MPa")) is not None]
+        if not rows:
+            missing.append(r["label"])
+            continue
+        combo = tuple(r[k] for k in keys)
+        if combo not in combos:
+            combos.append(combo)
+        curves.append((r, combo, [100 * float(x["axial_strain"]) for x in rows],
+                       [float(x["axial_stress_MPa"]) for x in rows]))
+    if not curves:
+        return None, missing
+    fig, ax = plt.subplots(figsize=(6.8, 4.6))
+    styles = ["-", "--", ":", "-."]
+    labelled, seen = set(), {}
+    for r, combo, e, s in curves:
+        n = combos.index(combo)
+        k = seen.get(combo, 0)
+        seen[combo] = k + 1
+        label = ", ".join(f"{key}={v}" for key, v in zip(keys, combo)) or "runs"
+        ax.plot(e, s, color=f"C{n % 10}", linestyle=styles[k % len(styles)], linewidth=1.2,
+                label=label if combo not in labelled else None)
+        labelled.add(combo)
+        i = max(range(len(s)), key=s.__getitem__)
+        ax.plot([e[i]], [s[i]], linestyle="none", marker="o", markersize=4, color=f"C{n % 10}")
+    ax.set_xlabel("axial strain (%)")
+    ax.set_ylabel("axial stress (MPa)")
+    ax.set_title(f"{os.path.basename(os.path.abspath(d))}: stress–strain of {len(curves)} runs "
+                 f"(line styles: seeds; dots: peaks)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig, missing
+
+
+def stress_strain_overlay(d, runs_head, runs):
+    fig, missing = overlay_figure(d, runs_head, runs)
+    if missing:
+        print(f"plot_study: no timeseries.csv for {len(missing)} of {len(runs)} runs ({', '.join(missing[:3])}"
+              f"{', …' if len(missing) > 3 else ''}): left out of study_stress_strain.png")
+    if fig is None:
+        print(f"plot_study: no runs/<label>/timeseries.csv in {d}: no study_stress_strain.png")
+        return None
+    out = os.path.join(d, "study_stress_strain.png")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
 def failure_grid(d, runs_head, runs):
     keys = parameter_keys(runs_head, "label", ["seed", "status"])
     combos = {}  # combination (the parameters' values) → its runs, in the table's order
@@ -167,9 +230,9 @@ def main(d):
     runs_head, runs = read_table(os.path.join(d, "study.csv"))
     for out in plot_figures(d, summary_head, summary, runs):
         print(f"wrote {out}")
-    out = failure_grid(d, runs_head, runs)
-    if out:
-        print(f"wrote {out}")
+    for out in (stress_strain_overlay(d, runs_head, runs), failure_grid(d, runs_head, runs)):
+        if out:
+            print(f"wrote {out}")
 
 
 if __name__ == "__main__":

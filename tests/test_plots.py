@@ -1,12 +1,17 @@
 #!/usr/bin/python3
 """The plot scripts on made-up tables: plot_curves.py on an old time series (no phase, no
-ejection columns) and on a rock-burst one (with snapshot events from an HDF5 file), and
-plot_study.py on a two-parameter study with failure pictures and on a one-parameter study of
-text values. Each must exit 0 and write its PNGs.
+ejection columns) and on a rock-burst one (with snapshot events from an HDF5 file): the four
+crack classes against strain are the table's columns, the title names the case and mesh of
+summary.json, peak and release are marked apart; plot_study.py on a two-parameter study with
+failure pictures and time series (the stress–strain overlay: a curve per run that has one, a
+colour per combination) and on a one-parameter study of text values. Each must exit 0 and
+write its PNGs.
 
 Usage: tests/test_plots.py SOURCE_DIR   (run by /usr/bin/python3, which sees Debian's modules)
 """
 import csv
+import importlib.util
+import json
 import os
 import subprocess
 import sys
@@ -37,6 +42,14 @@ def run(script, arg):
     if p.returncode != 0:
         print(p.stdout + p.stderr)
     return p.returncode == 0
+
+
+def load(src, name):
+    """scripts/<name>.py as a module, to look into the figures it draws."""
+    spec = importlib.util.spec_from_file_location(name, os.path.join(src, "scripts", name + ".py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def series(path, head, n=40, release=30):
@@ -77,6 +90,31 @@ def curves(src, tmp):
     w = plt.imread(os.path.join(new, "curves.png")).shape[1]
     w_old = plt.imread(os.path.join(old, "curves.png")).shape[1]
     check(w > 1.3 * w_old, "plot_curves.py: the rock-burst picture has the third panel")
+    # the strain panel: the four classes as the table has them, the case and mesh in the title,
+    # peak and release apart
+    with open(os.path.join(new, "summary.json"), "w") as f:
+        json.dump({"cells": 1234, "mesh_algorithm": "frontal",
+                   "resolved_case": {"name": "burst_case", "mesh": {"size_mm": 0.5}}}, f)
+    fig = load(src, "plot_curves").curves_figure(new)
+    title = fig.axes[0].get_title()
+    check("burst_case" in title and "mesh 0.5 mm" in title and "1234 cells" in title,
+          f"plot_curves.py: case and mesh in the title ({title!r})")
+    lines = {l.get_label(): l for ax in fig.axes for l in ax.get_lines()}
+    with open(os.path.join(new, "timeseries.csv")) as f:
+        rows = list(csv.DictReader(f))
+    for key, label in [("intra_tensile", "intra-granular tensile"), ("intra_shear", "intra-granular shear"),
+                       ("inter_tensile", "inter-granular tensile"), ("inter_shear", "inter-granular shear")]:
+        l = lines.get(label)
+        check(l is not None and list(l.get_ydata()) == [float(r[key]) for r in rows] and
+              list(l.get_xdata()) == [100 * float(r["axial_strain"]) for r in rows],
+              f"plot_curves.py: {label} against strain is the column {key}")
+    peak = next((l for k, l in lines.items() if k.startswith("peak (")), None)
+    rel = next((l for k, l in lines.items() if k.startswith("release (")), None)
+    check(peak is not None and rel is not None and list(peak.get_xdata()) == [0.25] and
+          list(rel.get_xdata()) == [0.3] and peak.get_marker() != rel.get_marker() and
+          peak.get_markeredgecolor() != rel.get_markeredgecolor(),
+          "plot_curves.py: peak (0.25 %) and release (0.3 %) marked apart, each its own marker and colour")
+    plt.close(fig)
     ucs = os.path.join(tmp, "ucs_new")
     os.makedirs(ucs)
     series(os.path.join(ucs, "timeseries.csv"), NEW, release=10**9)  # the columns, all zero; no release
@@ -116,6 +154,8 @@ def study(src, tmp):
     for r in runs[:-2]:  # the last two runs have no picture
         rd = os.path.join(d, "runs", r[0])
         os.makedirs(rd)
+        if r[0] != runs[0][0]:  # the first run has no time series
+            series(os.path.join(rd, "timeseries.csv"), OLD, n=10 + int(r[3]))
         fig, ax = plt.subplots(figsize=(1, 2))
         ax.imshow([[r[1], 1 - r[1]], [r[2] / 10, 0.5]])
         fig.savefig(os.path.join(rd, "failure_end_000001000.png"), dpi=40)
@@ -124,6 +164,25 @@ def study(src, tmp):
     check(ok and all(os.path.exists(os.path.join(d, f"study_{g}.png")) for g in figs),
           "plot_study.py: a study_<figure>.png per figure")
     check(os.path.exists(os.path.join(d, "failure_grid.png")), "plot_study.py: failure_grid.png")
+    check(os.path.exists(os.path.join(d, "study_stress_strain.png")), "plot_study.py: study_stress_strain.png")
+    ps = load(src, "plot_study")
+    head, table = ps.read_table(os.path.join(d, "study.csv"))
+    fig, missing = ps.overlay_figure(d, head, table)
+    curves_drawn = [l for l in fig.axes[0].get_lines() if l.get_linestyle() != "None"]
+    with_series = [r[0] for r in runs[1:-2]]
+    check(len(curves_drawn) == len(with_series) and
+          sorted(len(l.get_xdata()) for l in curves_drawn) == sorted(10 + int(r[3]) for r in runs[1:-2]),
+          f"plot_study.py: a stress-strain curve per run with a time series ({len(curves_drawn)} drawn)")
+    check(sorted(missing) == sorted([runs[0][0]] + [r[0] for r in runs[-2:]]),
+          f"plot_study.py: the runs without a time series said ({missing})")
+    colours = {(r[1], r[2]): set() for r in runs}
+    for l, label in zip(curves_drawn, with_series):
+        r = next(x for x in runs if x[0] == label)
+        colours[(r[1], r[2])].add(l.get_color())
+    check(all(len(c) <= 1 for c in colours.values()) and
+          len({next(iter(c)) for c in colours.values() if c}) == len([c for c in colours.values() if c]),
+          "plot_study.py: one colour per combination, the combinations apart")
+    plt.close(fig)
 
     # one text-valued parameter, one seed each (no spread), no pictures
     d2 = os.path.join(tmp, "study_text")
