@@ -67,6 +67,8 @@ add_library(gbdvib_core
   host/fragment_marks.cpp
   host/cmd_pictures.cpp
   host/cmd_grains.cpp
+  host/grain_sizes.cpp
+  host/grains_picture.cpp
   host/mesh.cpp
   host/mesh_order.cpp
   host/model_build.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "grain_test_case.hpp"
 #include "host/grain_model.hpp"
 #include "host/mesh.hpp"
 #include "host/snapshots.hpp"
@@ -72,14 +73,10 @@ inline int find_interface_bond(const CellBlockHost& b, std::size_t from, std::si
 inline SnapshotFixture make_snapshot_fixture() {
   SnapshotFixture f;
   CaseSpec& cs = f.cs;
+  cs = small_case();  // the grain tests' minerals and specimen, coarser grains and mesh
   cs.name = "snapshot_fixture";
-  cs.height = 0.020;
-  cs.thickness = 0.010;
+  cs.source_file.clear();
   cs.mesh_size = 1e-3;
-  Material q{"quartz", 20.26e9, 0.15, 2650, 2.4e-3, 1.92e-3}, fe{"feldspar", 8.45e9, 0.2, 2600, 3.6e-3, 3.06e-3},
-      bi{"biotite", 7.11e9, 0.3, 2600, 4.1e-3, 3.28e-3};
-  cs.minerals = {q, fe, bi};
-  cs.mineral_fractions = {0.30, 0.45, 0.25};
   cs.grains.mean_size = 4e-3;
   cs.grains.seed = 7;
   f.mesh = mixed_mesh(cs.thickness, cs.height, cs.mesh_size);

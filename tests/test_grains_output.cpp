@@ -21,30 +21,17 @@
 #include "host/grain_stats.hpp"
 #include "host/grains_output.hpp"
 #include "host/picture.hpp"
+#include "grain_test_case.hpp"
 #include "temp_dir.hpp"
 
 using namespace gbdvib;
 using gbdvib::testing::TempDir;
+using gbdvib::testing::Built;
+using gbdvib::testing::build_grains;
+using gbdvib::testing::small_case;
 namespace fs = std::filesystem;
 
 namespace {
-
-CaseSpec small_case(CellShape shape = CellShape::triangle) {
-  CaseSpec cs;
-  cs.name = "small_grains";
-  cs.source_file = "small_grains.toml";
-  cs.height = 0.020;
-  cs.thickness = 0.010;
-  cs.mesh_size = 0.5e-3;
-  cs.shape = shape;
-  Material q{"quartz", 20.26e9, 0.15, 2650, 2.4e-3, 1.92e-3}, f{"feldspar", 8.45e9, 0.2, 2600, 3.6e-3, 3.06e-3},
-      b{"biotite", 7.11e9, 0.3, 2600, 4.1e-3, 3.28e-3};
-  cs.minerals = {q, f, b};
-  cs.mineral_fractions = {0.30, 0.45, 0.25};
-  cs.grains.mean_size = 2e-3;
-  cs.grains.seed = 5;
-  return cs;
-}
 
 // ---- HDF5 reading (C API) ----
 
@@ -129,19 +116,10 @@ std::string slurp(const std::string& p) {
 
 // ---- shared model ----
 
-struct Built {
-  CaseSpec cs;
-  Mesh mesh;
-  GrainModel gm;
-};
 
 const Built& tri_case() {
   static const Built b = [] {
-    Built r;
-    r.cs = small_case();
-    r.mesh = mesh_rectangle(r.cs.thickness, r.cs.height, r.cs.mesh_size, r.cs.shape);
-    r.gm = build_case_model(r.cs, r.mesh);
-    return r;
+    return build_grains(small_case());
   }();
   return b;
 }
@@ -371,10 +349,7 @@ static void write_and_check(const Built& b, const char* folder, const char* topo
 }
 
 TEST(GrainsOutput, H5RoundTripQuadsAndMixed) {
-  Built q;
-  q.cs = small_case(CellShape::quad);
-  q.mesh = mesh_rectangle(q.cs.thickness, q.cs.height, q.cs.mesh_size, CellShape::quad);
-  q.gm = build_case_model(q.cs, q.mesh);
+  const Built q = build_grains(small_case(CellShape::quad));
   ASSERT_EQ(q.mesh.num_tri(), 0u);
   write_and_check(q, "grains_h5_quad", "Quadrilateral");
   const Built mx = mixed_case();
@@ -466,7 +441,7 @@ TEST(GrainsOutput, PictureSizeAndColours) {
   cairo_surface_destroy(s);
 }
 
-TEST(GrainsCommand, WritesTheThreeFiles) {
+TEST(GrainsCommand, WritesItsFiles) {
   TempDir dir("grains_cmd");
   const std::string toml = dir / "tiny.toml";
   {
@@ -481,7 +456,30 @@ TEST(GrainsCommand, WritesTheThreeFiles) {
   }
   const std::string out = dir / "out";
   EXPECT_EQ(cmd_grains(toml, {}, out), 0);
-  for (const char* f : {"grains.h5", "grains.xdmf", "grains.png"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  for (const char* f : {"grains.h5", "grains.xdmf", "grains.png", "grains_mesh.png", "grains_statistics.txt",
+                        "grain_sizes.csv"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  // the statistics file: the distribution's counts, ideal and meshed, each add up to the grains
+  std::ifstream st(out + "/grains_statistics.txt");
+  std::string line;
+  int rows = 0, ideal = 0, meshed = 0;
+  bool in_table = false;
+  while (std::getline(st, line)) {
+    if (line.find("grain-size distribution") != std::string::npos) in_table = true;
+    if (!in_table || line.find("D (mm)") != std::string::npos || line.find("distribution") != std::string::npos) continue;
+    std::istringstream w(line);
+    std::vector<std::string> words;
+    for (std::string x; w >> x;) words.push_back(x);
+    ASSERT_GE(words.size(), 3u) << line;
+    ideal += std::stoi(words[words.size() - 2]), meshed += std::stoi(words.back()), ++rows;
+  }
+  std::ifstream csv(out + "/grain_sizes.csv");
+  int grains = -1;  // the header
+  while (std::getline(csv, line)) ++grains;
+  EXPECT_EQ(rows, 9);
+  EXPECT_GT(grains, 5);
+  EXPECT_EQ(ideal, grains);
+  EXPECT_EQ(meshed, grains);
   EXPECT_FALSE(dir.has_tmp_files());
 }
 
