@@ -58,9 +58,17 @@ add_library(gbdvib_core
   host/text_file.cpp
   host/picture.cpp
   host/snapshots.cpp
+  host/xdmf_writer.cpp
   host/failure_picture.cpp
+  host/failure_scene.cpp
+  host/picture_fields.cpp
+  host/picture_legend.cpp
+  host/picture_inset.cpp
+  host/fragment_marks.cpp
   host/cmd_pictures.cpp
   host/cmd_grains.cpp
+  host/grain_sizes.cpp
+  host/grains_picture.cpp
   host/mesh.cpp
   host/mesh_order.cpp
   host/model_build.cpp

@@ -28,6 +28,7 @@ gbdvib_test(test_grains)
 gbdvib_test(test_grain_model)
 gbdvib_test(test_granite)
 gbdvib_test(test_grains_output)
+gbdvib_test(test_grains_picture)
 gbdvib_test(test_state_file)
 gbdvib_test(test_fragments)
 gbdvib_test(test_cell_energy)
@@ -51,6 +52,7 @@ add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.s
 # `gbdvib pictures`, the last two checks on a fixture file written by make_snapshot_fixture.
 gbdvib_test(test_snapshots)
 gbdvib_test(test_failure_picture)
+gbdvib_test(test_picture_modes)
 add_executable(make_snapshot_fixture make_snapshot_fixture.cpp)
 target_link_libraries(make_snapshot_fixture PRIVATE gbdvib_core)
 set(gbdvib_snapshot_fixture ${CMAKE_CURRENT_BINARY_DIR}/snapshot_fixture)
@@ -67,3 +69,8 @@ add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 # what docs/performance.md claims.
 gbdvib_test(test_skips_bitwise)
 gbdvib_test(test_defaults_accuracy)
+# ParaView (pvpython under xvfb-run) on the snapshot fixture: its readers and filters, and
+# scripts/paraview_open.py's pictures; skipped (exit 77) where ParaView or xvfb-run is missing.
+add_test(NAME scripts.paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_paraview.sh ${gbdvib_snapshot_fixture}
+  ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts.paraview PROPERTIES FIXTURES_REQUIRED snapshot_file SKIP_RETURN_CODE 77)
