@@ -84,7 +84,10 @@ FlyingEnergy flying_energy(const HostModel& m, const StateSnapshot& st, const Co
   for (PieceEnergy& q : e.pieces) {
     q.ratio = q.reach_at_release > 0 ? q.kinetic / q.reach_at_release
                                      : (q.kinetic > 0 ? std::numeric_limits<double>::infinity() : 0.0);
-    if (q.ratio > 1.0) ++e.unexplained;
+    if (q.ratio > 1.0) {
+      ++e.unexplained;
+      if (!q.debris) ++e.unexplained_fragments;
+    }
     if (std::isfinite(q.ratio) && q.ratio > e.max_ratio) e.max_ratio = q.ratio;
     e.kinetic += q.kinetic;
     e.reach_at_release += q.reach_at_release;

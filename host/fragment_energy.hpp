@@ -39,6 +39,7 @@ struct PieceEnergy {
 struct FlyingEnergy {
   std::vector<PieceEnergy> pieces;  // detached pieces moving out faster than the threshold, by label
   int unexplained = 0;              // pieces with ratio > 1 (the infinite ones included)
+  int unexplained_fragments = 0;    // of those, the fragments (not debris)
   double max_ratio = 0;             // the largest finite ratio
   double kinetic = 0, reach_at_release = 0;  // sums over the pieces (J per m)
 };

@@ -1,5 +1,5 @@
-// Per-component mass, momentum and centre of mass over fragment_labels, classified by the rules
-// of analyse_fragments (host/fragments.cpp), for the pictures' marks.
+// The components of find_components (host/fragments.cpp) with their centres of mass, classified
+// by the same rules as the burst figures (is_debris), for the pictures' marks.
 #include "fragment_marks.hpp"
 
 #include <algorithm>
@@ -20,34 +20,24 @@ FragmentMarks mark_fragments(const HostModel& m, const StateSnapshot& st, const 
                                 std::to_string(nn) + " nodes");
   const double len = std::hypot(o.normal_x, o.normal_y);
   if (!(len > 0)) throw std::invalid_argument("fragment marks: the free face's normal is zero");
+  // The components, their mass, momentum and intact cells as the burst figures count them.
+  const Components k = find_components(m, st);
   FragmentMarks fm;
-  fm.label = fragment_labels(m, st.broken);
-  int nc = 0;
-  for (int l : fm.label) nc = std::max(nc, l + 1);
-
-  // A component holds an intact cell when one of its cells has no ruptured bond (all the
-  // cell's nodes are then in it).
-  std::vector<char> intact(nc, 0);
-  std::size_t cell = 0;
-  for (const CellBlockHost* b : m.blocks()) {
-    const std::uint32_t bonds = (1u << b->bonds_per_cell()) - 1u;
-    for (std::size_t c = 0; c < b->ncell; ++c, ++cell)
-      if (!(st.broken[cell] & bonds)) intact[fm.label[b->nodes[c * b->N]]] = 1;
-  }
+  fm.label = k.label;
+  fm.main_body = k.main_body;
+  const int nc = int(k.pieces.size());
   std::vector<EjectedPiece> piece(nc);
-  for (std::size_t n = 0; n < nn; ++n) {
+  for (std::size_t n = 0; n < nn; ++n) {  // centres of mass (the components keep no positions)
     EjectedPiece& p = piece[fm.label[n]];
-    const double mn = m.mass[n];
-    ++p.nodes;
-    p.mass += mn;
-    p.x += mn * st.x[n], p.y += mn * st.y[n];
-    p.vx += mn * st.vx[n], p.vy += mn * st.vy[n];
+    p.x += m.mass[n] * st.x[n], p.y += m.mass[n] * st.y[n];
   }
   for (int f = 0; f < nc; ++f) {
+    const Component& c = k.pieces[f];
     EjectedPiece& p = piece[f];
     p.label = f;
-    if (p.mass > 0) p.x /= p.mass, p.y /= p.mass, p.vx /= p.mass, p.vy /= p.mass;
-    if (fm.main_body < 0 || p.mass > piece[fm.main_body].mass) fm.main_body = f;  // ties: the lowest label
+    p.nodes = c.nodes;
+    p.mass = c.mass;
+    if (c.mass > 0) p.x /= c.mass, p.y /= c.mass, p.vx = c.px / c.mass, p.vy = c.py / c.mass;
   }
   fm.kind.assign(nc, PieceKind::fragment);
   fm.rank.assign(nc, -1);
@@ -55,7 +45,7 @@ FragmentMarks mark_fragments(const HostModel& m, const StateSnapshot& st, const 
   for (int f = 0; f < nc; ++f) {
     EjectedPiece& p = piece[f];
     if (f == fm.main_body) p.kind = PieceKind::main_body;
-    else if (p.nodes < o.min_fragment_nodes || !intact[f]) p.kind = PieceKind::debris;
+    else if (is_debris(k.pieces[f], o)) p.kind = PieceKind::debris;
     else detached.push_back(f);
     fm.kind[f] = p.kind;
     // a massless node (in no cell) moves nothing

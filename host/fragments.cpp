@@ -143,7 +143,8 @@ Components find_components(const HostModel& m, const StateSnapshot& st) {
   // cell (no ruptured bond: all its nodes are then in the component).
   k.node_area.assign(nn, 0.0);
   for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
-    const double v = b.volume[c];
+    // a model read back from snapshots.h5 carries no cell volumes: its areas read 0
+    const double v = b.volume.empty() ? 0.0 : b.volume[c];
     k.total_area += v;
     if (!(mask & ((1u << b.bonds_per_cell()) - 1u))) k.pieces[k.label[nd[0]]].intact = true;
     for (int a = 0; a < b.N; ++a) k.node_area[nd[a]] += v / b.N;

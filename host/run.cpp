@@ -430,6 +430,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     res.flying_valid = true;
     res.flying_pieces = int(flying.pieces.size());
     res.flying_unexplained = flying.unexplained;
+    res.flying_unexplained_fragments = flying.unexplained_fragments;
     res.flying_max_ratio = flying.max_ratio;
     res.flying_kinetic = flying.kinetic;
     res.flying_reach = flying.reach_at_release;

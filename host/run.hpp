@@ -62,7 +62,7 @@ struct RunResult {
   // The energy of what flies at the end (host/fragment_energy.hpp): its pieces and how many
   // carry more kinetic energy than their reach held at the release; valid when `flying_valid`.
   bool flying_valid = false;
-  int flying_pieces = 0, flying_unexplained = 0;
+  int flying_pieces = 0, flying_unexplained = 0, flying_unexplained_fragments = 0;
   double flying_max_ratio = 0, flying_kinetic = 0, flying_reach = 0;  // 1, J per m, J per m
   std::string restarted_from;   // the checkpoint this run continued, if any
   std::vector<Figure> figures;  // the headline numbers, in a fixed order per test kind

@@ -75,6 +75,7 @@ std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const Fr
       // kinetic energy than the cells touching them held at the release.
       f.push_back({"flying_pieces", double(r.flying_pieces)});
       f.push_back({"flying_pieces_unexplained", double(r.flying_unexplained)});
+      f.push_back({"flying_fragments_unexplained", double(r.flying_unexplained_fragments)});
       f.push_back({"flying_max_kinetic_over_reach", r.flying_max_ratio});
       f.push_back({"flying_pieces_kinetic_energy_J_per_m", r.flying_kinetic});
       f.push_back({"flying_pieces_reach_at_release_J_per_m", r.flying_reach});

@@ -83,6 +83,7 @@ TEST(FlyingEnergy, CutBlockAgainstItsReachByHand) {
   const double little = 0.5 * k.kinetic(v) / cells;
   const FlyingEnergy f = flying_energy(k.m, k.st, comp, o, uniform(k.m, little, 0, 0), uniform(k.m, 0, 0, 0));
   EXPECT_EQ(f.unexplained, 1);
+  EXPECT_EQ(f.unexplained_fragments, 1);  // four nodes and more with intact cells: a fragment
   EXPECT_NEAR(f.max_ratio, 2.0, 1e-12);
   // Moving into the specimen or slower than the threshold: not in the account.
   for (double w : {-v, 0.5}) {

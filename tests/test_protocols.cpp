@@ -159,4 +159,10 @@ TEST(Protocols, GraniteSfutBurstsAndClosesItsEnergyBalance) {
   EXPECT_LT(r.balance_error, 0.02);
   EXPECT_GT(r.series.back().broken_bonds, 0);
   EXPECT_EQ(r.series.back().phase, Phase::flight) << r.stop_reason;
+  // What flies is explained by the energy within its reach at the release (docs/model.md, "The
+  // energy of what flies"): no fragment carries more; single-node debris may (they are whipped
+  // by their last bonds) and are counted apart.
+  ASSERT_TRUE(r.flying_valid);
+  ASSERT_GT(r.flying_pieces, 0);  // two fragments fly here (12 and 14 nodes, 1.8–2.4 m/s)
+  EXPECT_EQ(r.flying_unexplained_fragments, 0) << r.flying_pieces << " pieces, max ratio " << r.flying_max_ratio;
 }
