@@ -31,7 +31,7 @@ const std::vector<Section> kSchema = {
     {"grains", {"mean_size_mm", "seed", "heterogeneity", "aspect", "direction"}},
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
-      "ks_kPa_per_mm", "normal_contact", "contact_area", "stiffness", "width_mm"}},
+      "ks_kPa_per_mm", "normal_contact", "contact_area", "contact_stress", "stiffness", "width_mm"}},
     {"model", {"elasticity"}},
     {"loading",
      {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "confining_pressure_MPa",
@@ -189,6 +189,8 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   // docs/model.md, "Grains and grain boundaries": which reading of A_c and of E_gb
   b.contact_area = r.choice("contact_area", {"tributary", "boundary"}, 0) == 0 ? ContactArea::tributary
                                                                               : ContactArea::boundary;
+  b.contact_stress = r.choice("contact_stress", {"force", "traction"}, 0) == 0 ? ContactStress::force
+                                                                            : ContactStress::traction;
   b.stiffness = r.choice("stiffness", {"layer", "cell"}, 0) == 0 ? BoundaryStiffness::layer : BoundaryStiffness::cell;
   b.width = mm(r.number("width_mm", 0.25, above(0), "mm"));  // the layer reading's w
 }

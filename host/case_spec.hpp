@@ -26,6 +26,12 @@ enum class NormalContact { bond, joint };  // crack-face normal stiffness: the b
 // the length of grain boundary inside the cell over its number of interface bonds (the
 // paper's A/N_cra read literally).
 enum class ContactArea { tributary, boundary };
+// How an interface bond's force f (along its reference direction e0) is read as the stress on
+// the boundary (docs/model.md): force: its components over A_c, σ_n = f (e0·n)/A_c,
+// τ = f |e0·s|/A_c (the paper's reading); traction: the traction σ·n of a bar of section A_c
+// along e0, σ = (f/A_c) e0⊗e0, so σ_n = f (e0·n)²/A_c, τ = f |e0·n||e0·s|/A_c (the boundary cuts
+// the bar obliquely, over A_c/|e0·n|): a bond grazing the boundary puts little stress across it.
+enum class ContactStress { force, traction };
 // The stiffness of an interface bond: cell: E_gb is the modulus of the whole interface bond
 // (the boundary phase is one cell thick, so its share of the specimen goes with the mesh size);
 // layer: the boundary is a layer of width w of modulus E_gb, in series with the two minerals
@@ -41,6 +47,7 @@ struct GrainBoundary {
   double k_s = 1e3 / 1e-3;        // joint shear stiffness (Pa per m of sliding): 1 kPa/mm
   NormalContact normal_contact = NormalContact::bond;
   ContactArea contact_area = ContactArea::tributary;
+  ContactStress contact_stress = ContactStress::force;
   BoundaryStiffness stiffness = BoundaryStiffness::layer;
   double width = 0.25e-3;         // w (m) of the layer reading: the paper's mesh size
 };

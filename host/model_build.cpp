@@ -133,8 +133,11 @@ struct Builder {
       b.Ac.push_back(Ac);
       double nx, ny;
       geo->normal(ga, gbn, nx, ny);
-      b.c_n.push_back(std::abs(ex * nx + ey * ny) / l0 / Ac);
-      b.c_s.push_back(std::abs(-ex * ny + ey * nx) / l0 / Ac);
+      const double cos_n = std::abs(ex * nx + ey * ny) / l0, cos_s = std::abs(-ex * ny + ey * nx) / l0;
+      // the traction reading resolves the bar's stress on the oblique cut: one more |e0·n|
+      const double cut = gb->contact_stress == ContactStress::traction ? cos_n : 1.0;
+      b.c_n.push_back(cos_n * cut / Ac);
+      b.c_s.push_back(cos_s * cut / Ac);
       b.iface[c] |= 1u << k;
     }
     double theta0[Topo::NA], sum_sin2 = 0.0;

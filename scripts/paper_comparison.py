@@ -358,6 +358,67 @@ def mesh_check(lines):
     lines.append("")
 
 
+def hoek_brown(s3, s1):
+    """(sigma_c, m_i) of (s1 - s3)^2 = m_i sigma_c s3 + sigma_c^2 by linear least squares, as
+    host/hoek_brown.cpp fits it; None without 2 distinct s3 or a real sigma_c."""
+    if len(set(s3)) < 2:
+        return None
+    ys = [(b - a) ** 2 for a, b in zip(s3, s1)]
+    n, sx, sy = len(s3), sum(s3), sum(ys)
+    sxx, sxy = sum(a * a for a in s3), sum(a * y for a, y in zip(s3, ys))
+    slope = (n * sxy - sx * sy) / (n * sxx - sx * sx)
+    icpt = (sy - slope * sx) / n
+    if icpt <= 0:
+        return None
+    sc = math.sqrt(icpt)
+    return sc, slope / sc
+
+
+LEVERS = os.path.join(ROOT, "bench", "readings", "m_i_levers.plan")
+
+
+def m_i_levers(lines):
+    """What moves m_i: the runs of bench/readings/m_i_levers.plan (rows in readings.tsv), one
+    lever at a time from the calibrated granite, seed 1, 1 mm; sigma_1 per sigma_3 and the fit."""
+    wanted = {}
+    with open(LEVERS) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                wanted[line.split()[0]] = line.split()[2:]
+    got = {}
+    with open(os.path.join(ROOT, "bench", "results", "readings.tsv")) as f:
+        for line in f:
+            cols = line.rstrip("\n").split("\t")
+            if cols[0] in wanted:
+                figs = dict(c.split("=", 1) for c in cols[3:] if "=" in c)
+                got[cols[0]] = figs  # the last row of a label wins (a rerun)
+    groups = {}
+    for label in wanted:
+        if label not in got:
+            continue
+        base, _, tail = label.rpartition("_")
+        if tail == "tension":
+            groups.setdefault(base, {})["tension"] = got[label]
+        elif tail.startswith("s") and tail[1:].isdigit():
+            groups.setdefault(base, {}).setdefault("s", {})[int(tail[1:])] = float(got[label]["peak_stress_MPa"])
+    if not groups:
+        return
+    lines += ["| lever (from the calibrated granite; seed 1, 1 mm) | σ1 at σ3 = 0 / 10 / 20 / 40 MPa | Hoek–Brown σc (MPa) | m_i | σ_t (MPa) |",
+              "|---|---|---|---|---|"]
+    for base, g in groups.items():
+        s = g.get("s", {})
+        s1 = " / ".join(f"{s[k]:.1f}" if k in s else "–" for k in (0, 10, 20, 40))
+        fit = hoek_brown(sorted(s), [s[k] for k in sorted(s)]) if s else None
+        fc, fm = (f"{fit[0]:.1f}", f"{fit[1]:.1f}") if fit else ("–", "–")
+        t = g.get("tension")
+        st = f"{float(t['peak_stress_MPa']):.2f}" if t else "–"
+        lines.append(f"| `{base}` | {s1} | {fc} | {fm} | {st} |")
+    lines += ["", "Levers as in the plan's header: `unbreak` every ε_θ = 0.5 rad; `er05` ε_r × 0.5; `mu1` the "
+              "paper's Poisson ratios (× 1 where the calibration has × 0.42), `mu08` × 0.8; `ks1e4` / `ks1e7` "
+              "crack-face k_s 10 MPa/mm / 10 GPa/mm (calibrated 1 kPa/mm). The calibrated granite itself: "
+              "σ1 190 / 218 / 248 / 295 MPa (seeds 1–3), m_i 3.8.", ""]
+
+
 def differs(at, lattice_studies):
     """The closing bullets: where ours differs from the paper, and the measured causes."""
     lines = []
@@ -396,7 +457,20 @@ def differs(at, lattice_studies):
         "tension the first crack comes at 0.74 of σ_t (the paper: 0.85), a single bond of about 10,000 interface "
         "bonds; the count rises steeply only near the peak. A pressure-dependent intra-granular (angle) criterion "
         "or a compressive cap on the interface tensile failure would be the model changes to try; none is in the "
-        "paper.",
+        "paper. The levers the paper's laws do have were tried one at a time (the table below, "
+        "`bench/readings/m_i_levers.plan`): what raises m_i is taking the angle rupture out (ε_θ = 0.5 rad: no "
+        "angle ruptures before the peak), and it raises the UCS with it (352 → 626 MPa at σ3 0 / 40, m_i about 15, "
+        "measured the session before); the paper's Poisson ratios bring the UCS back to 157 MPa but m_i to 9; a "
+        "crack-face shear stiffness k_s near the bonds' own (10 GPa/mm, where the printed 1 kPa/mm leaves the faces' "
+        "friction idle) with them gives σ1 187 / 235 / 293 / 410 MPa (Hoek–Brown σc 170 MPa, m_i 15.3): the best "
+        "reached, 34 % below 23.2, with σ_t 8.35 MPa before σ̄_n is refitted and the first inter-granular cracks "
+        "at 0.07 of the UCS. No lever moved both m_i and the crack onsets toward the paper; reading the interface "
+        "stress as the traction of the bond's bar (`grain_boundary.contact_stress = \"traction\"`, docs/model.md) "
+        "raises σ_t and the UCS by 9 and 11 % and leaves the onsets where they were (0.70 in tension, 0.30 in the UCS). "
+        "`cases/paper/calibration/calibrate_granite_triaxial.toml` starts the calibration from that best pair, with "
+        "the paper's triaxial stage (φ and μ against the Hoek–Brown σc and m_i); it has not been run to the end.",
+        "",
+        "LEVERS_TABLE",
         "- **Modulus.** With the paper's formulas as printed the measured plane-strain modulus is 1.5–1.9 × "
         "E/(1−μ²) (docs/model.md, the rotation average derived there): the printed E are bond parameters, and "
         "the paper's 33.75 GPa from minerals averaging 11.7 GPa (2.9 ×) comes from no reading of them. The "
@@ -421,6 +495,10 @@ def differs(at, lattice_studies):
         "to make before reading more into the trends.",
         "",
     ]
+    table = []
+    m_i_levers(table)
+    k = lines.index("LEVERS_TABLE")
+    lines[k:k + 1] = table
     return lines
 
 

@@ -114,3 +114,29 @@ TEST(GrainModel, StableStepBoundCoversInterfaceCells) {
   // the joint reading of k_n can only raise the bound
   EXPECT_GE(omega_max_gershgorin(m, 1e20), wg);
 }
+
+TEST(GrainModel, ContactStressReadings) {
+  // force: c_n A_c = |e0·n| and c_s A_c = |e0·s|, the direction cosines of a unit vector in the
+  // boundary's frame (their squares add to 1); traction: one more |e0·n| on each (the bar's
+  // stress resolved on the oblique cut), so c_n A_c = (e0·n)², c_s A_c = |e0·n||e0·s|.
+  CaseSpec cs = granite_case(1.0, 0.5);
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, CellShape::triangle);
+  const HostModel f = build_case_model(cs, mesh).model;
+  cs.grain_boundary.contact_stress = ContactStress::traction;
+  const HostModel t = build_case_model(cs, mesh).model;
+  int bonds = 0, grazing = 0;
+  for (std::size_t c = 0; c < f.tri_if.ncell; ++c)
+    for (int k = 0; k < 3; ++k) {
+      if (!(f.tri_if.iface[c] >> k & 1u)) continue;
+      const std::size_t i = c * 3 + k;
+      const double Ac = f.tri_if.Ac[i], cn = f.tri_if.c_n[i] * Ac, cs_ = f.tri_if.c_s[i] * Ac;
+      ASSERT_NEAR(cn * cn + cs_ * cs_, 1.0, 1e-12);
+      ASSERT_EQ(t.tri_if.Ac[i], Ac);
+      ASSERT_NEAR(t.tri_if.c_n[i] * Ac, cn * cn, 1e-12);
+      ASSERT_NEAR(t.tri_if.c_s[i] * Ac, cn * cs_, 1e-12);
+      ++bonds;
+      grazing += cn < 0.5;  // within 30° of the boundary: the readings differ by 2× and more
+    }
+  EXPECT_GT(bonds, 100);
+  EXPECT_GT(grazing, 0);
+}
