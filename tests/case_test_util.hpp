@@ -74,6 +74,10 @@ inline void expect_grain_boundary(const gbdvib::GrainBoundary& a, const gbdvib::
   expect_same_double(a.k_n, b.k_n, exact, "k_n");
   expect_same_double(a.k_s, b.k_s, exact, "k_s");
   EXPECT_EQ(a.normal_contact, b.normal_contact);
+  EXPECT_EQ(a.contact_area, b.contact_area);
+  EXPECT_EQ(a.contact_stress, b.contact_stress);
+  EXPECT_EQ(a.stiffness, b.stiffness);
+  expect_same_double(a.width, b.width, exact, "width");
 }
 
 
