@@ -229,9 +229,16 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
 
   const long long first_step = ls.step;
   const auto t_loop = Clock::now();
+  // An end criterion seen in a sample of step n (the engine already at n + 1) ends the run at
+  // n + 1; stop.steps and stop.time_s end it before the step that would pass them. Either way
+  // the last iteration samples the final step without keeping its advance (the engine is put
+  // back), so that the last row, summary.json and final_state.h5 describe the same step.
+  std::string pending_stop;
   for (;;) {
     const long long step = ls.step;
-    const bool last = ls.t >= cs.stop_time || step >= cs.stop_steps;
+    if (pending_stop.empty() && (ls.t >= cs.stop_time || step >= cs.stop_steps))
+      pending_stop = ls.t >= cs.stop_time ? "time limit (stop.time_s)" : "step limit (stop.steps)";
+    const bool last = !pending_stop.empty();
     // The protocol's settings for the step from t to t + dt, at its midpoint.
     const double tm = ls.t + 0.5 * dt;
     if (confined) engine->set_load_scale(std::min(1.0, tm / cs.confining_ramp_time));
@@ -244,7 +251,9 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     engine->track_peak(bc.stress_sign * 0.5 / width, -bc.stress_sign * ls.disp / height);
     bool sampled = step % cs.sample_every == 0 || last;
     bool release_now = false;
-    if (sfut && !ls.released && ls.near_release) {
+    std::optional<EngineCheckpoint> final_step;  // the state to put back after the last sample
+    if (last) final_step = engine->checkpoint(ls.step, ls.t);
+    if (sfut && !ls.released && ls.near_release && !last) {
       double top, bottom;
       engine->platen_forces(top, bottom);
       if (bc.stress_sign * 0.5 * (top - bottom) / width >= release_target) release_now = sampled = true;
@@ -268,9 +277,13 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
                     s.inter_tensile, s.inter_shear};
       row.phase = ls.phase;
       row.broken_cells = s.broken_cells;
-      ls.disp += bc.top_velocity * scale * dt;
-      ls.t += dt;
-      ++ls.step;
+      if (final_step) {
+        engine->restore(*final_step);
+      } else {
+        ls.disp += bc.top_velocity * scale * dt;
+        ls.t += dt;
+        ++ls.step;
+      }
       // The guard reads ½ m v(n+½)², which grows without bound in an instability (the
       // balance's ½ m v(n−½)·v(n+½) can stay bounded even then).
       const EnergyVerdict verdict = check_energy({row.W, row.U, row.K, s.kinetic_energy_half, row.D, row.R}, floor, negative_angles);
@@ -328,30 +341,26 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       progress.update(ls.phase, ls.step, ls.t, row.strain, row.stress, row.broken_cells, fraction_done(),
                       ls.step - first_step, seconds_since(t_loop), false);
       if (last) {
-        res.stop_reason = ls.t >= cs.stop_time ? "time limit (stop.time_s)" : "step limit (stop.steps)";
+        res.stop_reason = pending_stop;
         break;
       }
-      if (row.strain >= cs.stop_strain) {
-        res.stop_reason = "strain limit (stop.strain)";
-        break;
-      }
+      if (row.strain >= cs.stop_strain) pending_stop = "strain limit (stop.strain)";
       if (!ls.failed && past_peak && row.stress < cs.stop_post_peak_fraction * ls.peak) {
         decide_post_peak();
         ls.failed = true;
         ls.failure_time = ls.t;
         if (!sfut || !ls.released || cs.sfut.after_failure_time <= 0) {
-          res.stop_reason = sfut && !ls.released
-                                ? "the specimen failed before the release (stop.post_peak_fraction of the peak)"
-                                : "stress fell below stop.post_peak_fraction of the peak";
-          break;
+          if (pending_stop.empty())
+            pending_stop = sfut && !ls.released
+                               ? "the specimen failed before the release (stop.post_peak_fraction of the peak)"
+                               : "stress fell below stop.post_peak_fraction of the peak";
+        } else {
+          ls.phase = Phase::flight;
+          event("failure");
         }
-        ls.phase = Phase::flight;
-        event("failure");
       }
-      if (ls.phase == Phase::flight && ls.t >= ls.failure_time + cs.sfut.after_failure_time) {
-        res.stop_reason = "failure, then sfut.after_failure_time of flight";
-        break;
-      }
+      if (pending_stop.empty() && ls.phase == Phase::flight && ls.t >= ls.failure_time + cs.sfut.after_failure_time)
+        pending_stop = "failure, then sfut.after_failure_time of flight";
     }
     // Between steps: snapshots and checkpoints at their intervals, a signal.
     if ((cs.snapshot_every_steps > 0 && ls.step % cs.snapshot_every_steps == 0) ||
@@ -364,7 +373,9 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
       ls.next_frame_time += frame_dt;
     }
     if (cs.checkpoint_every_steps > 0 && ls.step % cs.checkpoint_every_steps == 0) checkpoint();
-    if ((opt.handle_signals && interrupt_signal() != 0) || (opt.interrupt_at_step > 0 && ls.step == opt.interrupt_at_step)) {
+    // A run whose end is decided takes its last sample first: one step, not worth a restart.
+    if (pending_stop.empty() && ((opt.handle_signals && interrupt_signal() != 0) ||
+                                 (opt.interrupt_at_step > 0 && ls.step == opt.interrupt_at_step))) {
       res.interrupted_by = opt.handle_signals && interrupt_signal() != 0 ? interrupt_signal() : SIGINT;
       res.stop_reason = std::string("interrupted by ") + signal_name(res.interrupted_by);
       checkpoint();

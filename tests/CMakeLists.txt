@@ -42,6 +42,7 @@ add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.
   ${CMAKE_SOURCE_DIR})
 gbdvib_test(test_protocols)
 gbdvib_test(test_restart)
+gbdvib_test(test_run_end)
 # Interruption and restart end to end (tests/cli_signals.sh).
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
