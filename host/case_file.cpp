@@ -233,6 +233,7 @@ const toml::node* Reader::begin(const char* key, std::optional<Value> def,
   const bool missing = !n && !def;
   entries.push_back({std::move(k), def ? std::move(*def) : Value{std::string()}, std::move(site)});
   entries.back().ok = !missing;
+  entries.back().given = n != nullptr;
   return n;
 }
 

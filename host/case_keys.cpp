@@ -15,8 +15,10 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
+#include <tuple>
 
 #include "case_reader.hpp"
+#include "mesh.hpp"
 
 namespace gbdvib::case_detail {
 
@@ -240,6 +242,39 @@ void read_sfut(Reader& r, CaseSpec& c) {
   s.ejection_speed = r.number("ejection_speed_m_s", 1.0, above(0), "m/s");
 }
 
+// A case with mesh.file takes the specimen's height and thickness (mm, into H and T) from the
+// mesh's bounding box: the strain is the platen displacement over the height, and the grains
+// fill the thickness x height box. A geometry key given in the case that contradicts the mesh
+// is an error rather than a strain off by their ratio.
+void take_size_from_mesh(Reader& r, CaseSpec& c, double& H, double& T) {
+  MeshExtent e;
+  try {
+    e = mesh_extent(read_msh(c.mesh_file, c.mesh_file_unit));
+  } catch (const std::exception& ex) {
+    r.fail(Key{"mesh", "file"}, std::string("must be a readable gmsh .msh file: ") + ex.what());
+    return;
+  }
+  const double H_mesh = e.height() * 1e3, T_mesh = e.width() * 1e3;
+  const std::string size = fmt_number(T_mesh) + " mm wide, " + fmt_number(H_mesh) + " mm high";
+  constexpr double kTolerance = 0.005;  // relative: a mesh written with rounded coordinates
+  bool ok = true;
+  for (const auto& [key, given, from_mesh] : {std::tuple{"height_mm", H, H_mesh}, std::tuple{"thickness_mm", T, T_mesh}}) {
+    const Key k{"geometry", key};
+    if (!r.ok(k)) continue;
+    if (r.given(k) && std::abs(given - from_mesh) > kTolerance * from_mesh) {
+      r.fail(k, "contradicts mesh.file " + c.mesh_file + " (with mesh.file_unit_m = " + fmt_number(c.mesh_file_unit) +
+                    ", the mesh is " + size + "); drop geometry." + key + " (it is taken from the mesh) or give " +
+                    fmt_number(from_mesh));
+      ok = false;
+    } else {
+      r.set(k, from_mesh);
+    }
+  }
+  if (!ok) return;
+  H = H_mesh, T = T_mesh;
+  c.height = mm(H), c.thickness = mm(T);
+}
+
 }  // namespace
 
 CaseSpec resolve(Reader& r, const std::string& source_name) {
@@ -251,16 +286,13 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   if (!valid_case_name(c.name)) r.fail("must match [A-Za-z0-9_.-]+ (and not be . or ..)");
 
   r.in("geometry");
-  const double H = r.number("height_mm", 100.0, above(0), "mm");
-  const double T = r.number("thickness_mm", 50.0, above(0), "mm");
+  double H = r.number("height_mm", 100.0, above(0), "mm");
+  double T = r.number("thickness_mm", 50.0, above(0), "mm");
   c.height = mm(H);
   c.thickness = mm(T);
 
   r.in("mesh");
   const double size = r.number("size_mm", 2.0, above(0), "mm");
-  const double size_max = std::min(H, T) / 4;
-  if (r.ok({"geometry", "height_mm"}) && r.ok({"geometry", "thickness_mm"}) && size > size_max)
-    r.fail("must be > 0 and <= min(height_mm, thickness_mm)/4 = " + fmt_number(size_max) + " (mm)");
   c.mesh_size = mm(size);
   c.shape =
       r.choice("element", {"triangle", "quad"}, 0) == 0 ? CellShape::triangle : CellShape::quad;
@@ -282,6 +314,11 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
     r.set({"mesh", "file"}, c.mesh_file);
   }
   c.mesh_file_unit = r.number("file_unit_m", 1e-3, above(0), "m");
+  if (!c.mesh_file.empty() && r.ok({"mesh", "file"}) && r.ok({"mesh", "file_unit_m"})) take_size_from_mesh(r, c, H, T);
+  const double size_max = std::min(H, T) / 4;
+  // (with mesh.file, size_mm meshes nothing)
+  if (c.mesh_file.empty() && r.ok({"geometry", "height_mm"}) && r.ok({"geometry", "thickness_mm"}) && size > size_max)
+    r.fail({"mesh", "size_mm"}, "must be > 0 and <= min(height_mm, thickness_mm)/4 = " + fmt_number(size_max) + " (mm)");
 
   const bool grain_case = r.has("minerals");
   if (!grain_case) {

@@ -113,6 +113,7 @@ struct Entry {
   Value value;  // resolved, in the case file's units
   Site site;
   bool ok = true;
+  bool given = false;  // in a file or a --set (not the default)
 };
 
 // Reads typed keys of the (merged, overridden) document, one Entry each, and collects error
@@ -153,6 +154,7 @@ class Reader {
   void fail(const std::string& allowed) { fail(entries.back(), allowed); }
   void fail(const Key& k, const std::string& allowed) { fail(entry(k), allowed); }
   bool ok(const Key& k) { return entry(k).ok; }
+  bool given(const Key& k) { return entry(k).given; }
   void set(const Key& k, Value v) { entry(k).value = std::move(v); }
   const Entry& last() const { return entries.back(); }
 

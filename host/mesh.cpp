@@ -381,6 +381,15 @@ Mesh read_msh(const std::string& path, double unit_to_m) {
   });
 }
 
+MeshExtent mesh_extent(const Mesh& m) {
+  MeshExtent e;
+  if (m.x.empty()) return e;
+  const auto [x0, x1] = std::minmax_element(m.x.begin(), m.x.end());
+  const auto [y0, y1] = std::minmax_element(m.y.begin(), m.y.end());
+  e.x_min = *x0, e.x_max = *x1, e.y_min = *y0, e.y_max = *y1;
+  return e;
+}
+
 double cell_area(const Mesh& m, const std::vector<int>& cells, int n, std::size_t c) {
   return shoelace(m.x, m.y, &cells[c * static_cast<std::size_t>(n)], n);
 }

@@ -47,6 +47,14 @@ double orientation_order(const Mesh& m);
 // cell (zero area) is rejected with an error naming the file and the element.
 Mesh read_msh(const std::string& path, double unit_to_m);
 
+// The bounding box of a mesh's nodes (m).
+struct MeshExtent {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  double width() const { return x_max - x_min; }
+  double height() const { return y_max - y_min; }
+};
+MeshExtent mesh_extent(const Mesh& m);
+
 // Signed area of cell `c` of a list with `n` nodes per cell (m², positive when counter-clockwise).
 double cell_area(const Mesh& m, const std::vector<int>& cells, int n, std::size_t c);
 

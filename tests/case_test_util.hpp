@@ -24,6 +24,14 @@ const std::string kFile = "cases/x.toml";
 // at its exit.
 inline const fs::path& temp_dir() { return gbdvib::testing::program_temp_dir("gbdvib_case_file_"); }
 
+// A gmsh .msh (format 2.2) of a width x height rectangle in two triangles, in the file's units.
+inline void write_rectangle_msh(const fs::path& p, double width, double height) {
+  gbdvib::testing::write(p, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 0\n2 " + std::to_string(width) +
+                                " 0 0\n3 " + std::to_string(width) + " " + std::to_string(height) + " 0\n4 0 " +
+                                std::to_string(height) + " 0\n$EndNodes\n$Elements\n2\n1 2 2 0 1 1 2 3\n"
+                                "2 2 2 0 1 1 3 4\n$EndElements\n");
+}
+
 inline CaseSpec parse(const std::string& text, const std::vector<std::string>& sets = {}) {
   return parse_case(text, kFile, sets, temp_dir().string());
 }

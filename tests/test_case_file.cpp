@@ -280,8 +280,36 @@ TEST(CaseFile, OverridesWinOverTheFile) {
 }
 
 
+// With mesh.file the specimen's size is the mesh's: the strain's height, the grains' box.
+TEST(CaseFile, MeshFileGivesTheSpecimenSize) {
+  write_rectangle_msh(temp_dir() / "small.msh", 9.74, 19.48);
+  const CaseSpec c = parse("[mesh]\nfile = \"small.msh\"\n");
+  EXPECT_NEAR(c.height, 19.48e-3, 1e-12);
+  EXPECT_NEAR(c.thickness, 9.74e-3, 1e-12);
+  EXPECT_NE(c.resolved_toml.find("height_mm = 19.48"), std::string::npos) << c.resolved_toml;
+  // The same size given (within the tolerance) is taken.
+  EXPECT_NEAR(parse("[geometry]\nheight_mm = 19.5\n[mesh]\nfile = \"small.msh\"\n").height, 19.48e-3, 1e-12);
+}
+
+TEST(CaseFile, GeometryContradictingTheMeshFileIsRefused) {
+  write_rectangle_msh(temp_dir() / "small.msh", 9.74, 19.48);
+  const std::string mesh = (temp_dir() / "small.msh").string();
+  const auto lines = errors_of("[geometry]\nheight_mm = 100\n[mesh]\nfile = \"small.msh\"\n", {});
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find(kFile + ": geometry.height_mm = 100: contradicts mesh.file " + mesh), std::string::npos)
+      << lines[0];
+  EXPECT_NE(lines[0].find("the mesh is 9.74 mm wide, 19.48 mm high"), std::string::npos) << lines[0];
+  // A --set is named as where the value came from; both keys are reported.
+  const auto both = errors_of("[mesh]\nfile = \"small.msh\"\n", {"geometry.thickness_mm=50", "geometry.height_mm=100"});
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_NE(both[0].find("geometry.height_mm = 100: contradicts"), std::string::npos) << both[0];
+  EXPECT_NE(both[1].find("geometry.thickness_mm = 50: contradicts"), std::string::npos) << both[1];
+  // The mesh's unit is part of its size: the same file read in metres is 1000 times larger.
+  EXPECT_FALSE(errors_of("[mesh]\nfile = \"small.msh\"\nfile_unit_m = 1\n[geometry]\nheight_mm = 19.48\n", {}).empty());
+}
+
 TEST(CaseFile, ResolvedTomlRoundTrips) {
-  std::ofstream(temp_dir() / "quads.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  write_rectangle_msh(temp_dir() / "quads.msh", 0.0405, 0.08);  // file_unit_m = 1
   const CaseSpec a = parse(
       "[case]\nname = \"rt\"\n[geometry]\nheight_mm = 80\nthickness_mm = 40.5\n"
       "[mesh]\nsize_mm = 0.3\nelement = \"quad\"\nfile = \"quads.msh\"\nfile_unit_m = 1\n"

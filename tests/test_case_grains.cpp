@@ -397,7 +397,7 @@ TEST(CaseFile, IncludesNestFourDeepRelativeToEachFile) {
       << "include = \"../n3.toml\"\n[stop]\nsteps = 22\nstrain = 0.01\n";
   std::ofstream(sub / "n3.toml") << "include = \"n4.toml\"\n[mesh]\nfile = \"n.msh\"\n";
   std::ofstream(sub / "n4.toml") << "[output]\nsample_every = 44\n[stop]\nsteps = 44\n";
-  std::ofstream(sub / "n.msh") << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  write_rectangle_msh(sub / "n.msh", 50, 100);
   const CaseSpec c = parse("include = \"nest/n1.toml\"\n");
   EXPECT_EQ(c.stop_steps, 11);
   EXPECT_DOUBLE_EQ(c.stop_strain, 0.01);
