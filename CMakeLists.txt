@@ -47,6 +47,17 @@ if(GBDVIB_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# The version and source commit of the build (host/version.hpp). Written at configure time so the
+# file exists, then checked on every build: a commit or an edit since the configure changes it.
+set(gbdvib_version_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+set(gbdvib_version_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+  -DOUT=${gbdvib_version_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_commit.cmake)
+execute_process(COMMAND ${gbdvib_version_cmd})
+add_custom_target(gbdvib_source_commit COMMAND ${gbdvib_version_cmd} BYPRODUCTS ${gbdvib_version_cpp} VERBATIM)
+add_library(gbdvib_version STATIC ${gbdvib_version_cpp})
+target_include_directories(gbdvib_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(gbdvib_version gbdvib_source_commit)
+
 add_library(gbdvib_core
   host/case_file.cpp
   host/case_include.cpp
@@ -90,7 +101,7 @@ add_library(gbdvib_core
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
-  NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
+  NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES} gbdvib_version)
 target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(gbdvib host/main.cpp)

@@ -262,6 +262,8 @@ class Runner {
         row.status = code == 3 ? "blow-up" : "completed";
         row.message = code == 3 ? json_field(s, "diagnosis") : json_field(s, "stop_reason");
         row.figures = std::move(figures);
+        row.gbdvib_version = json_field(s, "gbdvib_version");  // the child's build
+        row.source_commit = json_field(s, "source_commit");
         RowRecord rec;
         rec.header = "# One run of calibration " + plan_.name + " (gbdvib calibrate): written after the run; the "
                      "calibration reads it\n# instead of running the case again while this file holds its digest.\n";

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "h5_writer.hpp"
+#include "version.hpp"
 
 namespace gbdvib {
 namespace {
@@ -121,6 +122,9 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     H5Writer w(tmp);
     w.string_attribute(w.file(), "format", "gbdvib checkpoint 1");
     w.string_attribute(w.file(), "case_digest", case_digest);
+    // Which build wrote it: a restart by another build may not give the same bits.
+    w.string_attribute(w.file(), "gbdvib_version", version());
+    w.string_attribute(w.file(), "source_commit", source_commit());
     w.dataset("loop", pack_loop(s), 0, "loop state (host/checkpoint.cpp)");
     std::vector<double> rows;
     for (const SeriesRow& r : s.series) pack_row(r, rows);

@@ -12,6 +12,7 @@
 #include "host/cmd_pictures.hpp"
 #include "host/cmd_study.hpp"
 #include "host/run.hpp"
+#include "host/version.hpp"
 
 namespace {
 
@@ -62,6 +63,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
 int main(int argc, char** argv) {
   CLI::App app{"gbdvib: grain-based discretized virtual internal bond simulator of rock fracture"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", gbdvib::version_line(), "print the version and the source commit of this build");
   std::string case_path, out;
   std::vector<std::string> sets;
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "version.hpp"
+
 namespace gbdvib {
 
 SeriesWriter::SeriesWriter(const std::string& path) {
@@ -57,6 +59,8 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::fprintf(f, "  \"status\": %s,\n",
                json_string(r.blew_up ? "blow-up" : r.interrupted_by ? "interrupted" : "completed").c_str());
   std::fprintf(f, "  \"test\": %s,\n", json_string(test_name(cs.test)).c_str());
+  std::fprintf(f, "  \"gbdvib_version\": %s,\n  \"source_commit\": %s,\n", json_string(version()).c_str(),
+               json_string(source_commit()).c_str());
   if (!r.restarted_from.empty()) std::fprintf(f, "  \"restarted_from\": %s,\n", json_string(r.restarted_from).c_str());
   std::fprintf(f, "  \"stop_reason\": %s,\n", json_string(r.stop_reason).c_str());
   if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", json_string(r.diagnosis).c_str());

@@ -20,6 +20,7 @@
 #include "config_file.hpp"
 #include "interrupt.hpp"
 #include "text_file.hpp"
+#include "version.hpp"
 
 namespace gbdvib {
 
@@ -406,6 +407,8 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
   row.status = t["status"].value_or(std::string());
   row.message = t["message"].value_or(std::string());
   row.wall_s = t["run_wall_s"].value_or(0.0);
+  row.gbdvib_version = t["gbdvib_version"].value_or(std::string());
+  row.source_commit = t["source_commit"].value_or(std::string());
   row.figures.clear();
   if (const toml::table* f = t["figures"].as_table()) {
     // toml++ keeps keys sorted; the file's line order is the run's figure order.
@@ -432,6 +435,8 @@ void write_row_file(const std::string& dir, const StudyRow& row, const RowRecord
   t += "label = " + toml_string(row.label) + "\n";
   t += "digest = " + toml_string(rec.digest) + "\n";
   t += "status = " + toml_string(row.status) + "\n";
+  t += "gbdvib_version = " + toml_string(row.gbdvib_version) + "\n";
+  t += "source_commit = " + toml_string(row.source_commit) + "\n";
   t += "message = " + toml_string(row.message) + "\n";
   if (!rec.seed.empty()) t += "seed = " + rec.seed + "\n";
   t += "run_wall_s = " + toml_float(rec.wall_s) + "\n";
@@ -528,6 +533,8 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     row.status = r.blew_up ? "blow-up" : "completed";
     row.message = r.blew_up ? r.diagnosis : r.stop_reason;
     row.figures = r.figures;
+    row.gbdvib_version = version();  // run_case ran in this process: this build
+    row.source_commit = source_commit();
     write_row(dir, plan, run, row, wall);
     // The tables are written from what row.toml holds, so a resumed study gives the same bytes.
     if (!read_finished_row(dir, run.digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
@@ -614,7 +621,7 @@ void write_study_csv(const std::string& path, const StudyPlan& plan, const std::
   std::FILE* f = open_table(path, tmp);
   std::string head = "label";
   for (const StudyParameter& p : plan.parameters) head += "," + csv_field(p.key);
-  head += ",seed,status";
+  head += ",seed,status,gbdvib_version,source_commit";
   for (const std::string& n : names) head += "," + csv_field(n);
   std::fprintf(f, "%s\n", head.c_str());
   for (const StudyRun& run : plan.runs) {
@@ -622,7 +629,7 @@ void write_study_csv(const std::string& path, const StudyPlan& plan, const std::
     if (!r) continue;  // not reached (an interrupted study)
     std::string line = csv_field(run.label);
     for (std::size_t k = 0; k < plan.parameters.size(); ++k) line += "," + csv_field(plan.parameters[k].cells[run.value[k]]);
-    line += "," + run.seed + "," + r->status;
+    line += "," + run.seed + "," + r->status + "," + csv_field(r->gbdvib_version) + "," + csv_field(r->source_commit);
     for (const std::string& n : names) {
       const Figure* g = find_figure(*r, n);
       line += "," + (g ? shortest(g->value) : std::string());

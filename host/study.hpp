@@ -64,6 +64,9 @@ struct StudyRow {
   std::string message; // stop reason, blow-up diagnosis or failure
   std::vector<Figure> figures;
   double wall_s = 0;   // run_wall_s of its row.toml: the run's wall time when it ran
+  // The build that ran it (host/version.hpp), kept in row.toml: a study resumed by a newer build
+  // still says which rows the older one gave. "" in a row from before these keys.
+  std::string gbdvib_version{}, source_commit{};
 };
 
 struct StudyOptions {

@@ -40,6 +40,9 @@ add_dependencies(test_calibrate gbdvib)
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
+# The source commit a build records (cmake/source_commit.cmake), on made-up git trees.
+add_test(NAME build.source_commit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/source_commit_test.sh
+  ${CMAKE_SOURCE_DIR}/cmake/source_commit.cmake)
 gbdvib_test(test_protocols)
 gbdvib_test(test_restart)
 gbdvib_test(test_run_end)

@@ -71,6 +71,7 @@ with h5py.File(sys.argv[1], "r") as f:
     for name in f:
         f[name][()]
     assert f["x"].shape == f["vx"].shape and f["loop"].shape == (22,)
+    assert len(f.attrs["source_commit"]) >= 7 and f.attrs["gbdvib_version"]
 PY
   then readable=$((readable + 1)); fi
 done

@@ -34,6 +34,19 @@ else
 fi
 [ -s t1/final_state.h5 ] && grep -q '"status": "completed"' t1/summary.json && ok "outputs of a run" || bad "outputs"
 
+# Provenance: --version and summary.json name this build's commit, which is the source tree's
+# HEAD (with -dirty when its tracked files differ), or "unknown" outside git.
+if head=$(git -C "$src" rev-parse HEAD 2>/dev/null); then
+  git -C "$src" diff --quiet HEAD 2>/dev/null || head=$head-dirty
+else
+  head=unknown
+fi
+"$exe" --version >version.txt 2>&1
+rc=$?
+[ $rc = 0 ] && grep -qxE "gbdvib [0-9]+\.[0-9]+\.[0-9]+ \(source $head\)" version.txt &&
+  grep -q "\"source_commit\": \"$head\"" t1/summary.json && grep -q '"gbdvib_version": "[0-9]' t1/summary.json &&
+  ok "--version and summary.json: source $head" || { bad "--version (rc $rc), want $head"; cat version.txt; }
+
 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --set solver.safety_factor=1.5 --out blow >blow.txt 2>&1
 rc=$?
 [ $rc = 3 ] && grep -q "numerical blow-up at step" blow.txt && grep -q "safety_factor" blow.txt &&

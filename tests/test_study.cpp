@@ -15,6 +15,7 @@
 
 #include "host/case_file.hpp"
 #include "host/study.hpp"
+#include "host/version.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -316,6 +317,25 @@ values = [3.0, 4.0]
   EXPECT_EQ(fs::last_write_time(row0), mtime);
   EXPECT_EQ(read(out / "study.csv"), csv1);
   EXPECT_EQ(read(out / "study_summary.csv"), sum1);
+
+  // Each row names the build that ran it, from its row.toml: a row written by another build
+  // keeps that build's commit when a later call (this build) writes the tables.
+  const std::size_t version = column(t, "gbdvib_version"), commit = column(t, "source_commit");
+  for (std::size_t r = 1; r < 5; ++r) {
+    EXPECT_EQ(t[r][version], gbdvib::version());
+    EXPECT_EQ(t[r][commit], gbdvib::source_commit());
+  }
+  {
+    std::string row = read(row0);
+    const std::string line = std::string("source_commit = \"") + gbdvib::source_commit() + "\"";
+    ASSERT_NE(row.find(line), std::string::npos) << row;
+    row.replace(row.find(line), line.size(), "source_commit = \"0123abcd-dirty\"");
+    std::ofstream(row0) << row;
+  }
+  EXPECT_EQ(run_study(plan_of("e2e", granite(1500), study), opt).skipped, 4);
+  const Table older = csv(out / "study.csv");
+  EXPECT_EQ(older[1][commit], "0123abcd-dirty");
+  EXPECT_EQ(older[2][commit], gbdvib::source_commit());
 
   // A changed base changes every run's case: all rerun.
   const StudyOutcome third = run_study(plan_of("e2e", granite(1600), study), opt);
