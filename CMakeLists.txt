@@ -93,6 +93,7 @@ add_library(gbdvib_core
   host/calibrate_runner.cpp
   host/cmd_calibrate.cpp
   host/run_output.cpp
+  host/run_folder.cpp
   host/checkpoint.cpp
   host/interrupt.cpp
   host/progress.cpp

@@ -229,6 +229,8 @@ class Runner {
     if (!restart.empty()) {
       args.push_back("--restart");
       args.push_back(restart);
+    } else {
+      args.push_back("--overwrite");  // the folder is this run's: what an earlier, failed try left goes
     }
     std::vector<char*> argv, envp;
     for (std::string& a : args) argv.push_back(a.data());

@@ -12,6 +12,7 @@
 #include "host/cmd_pictures.hpp"
 #include "host/cmd_study.hpp"
 #include "host/run.hpp"
+#include "host/run_folder.hpp"
 #include "host/version.hpp"
 
 namespace {
@@ -23,7 +24,7 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
 }
 
 int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out,
-            const std::string& restart) {
+            const std::string& restart, bool overwrite) {
   const gbdvib::CaseSpec cs = gbdvib::load_case(path, sets);  // validates before any work
   if (out.empty()) out = "out/" + cs.name;
   if (!restart.empty() && !std::filesystem::is_regular_file(restart)) {
@@ -31,6 +32,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
                          "with output.checkpoint_every_steps > 0, and when interrupted)\n", restart.c_str());
     return 2;
   }
+  gbdvib::claim_run_folder(out, overwrite, restart);  // another run's files are not mixed with this one's
   Kokkos::ScopeGuard kokkos;
   gbdvib::RunOptions opt;
   opt.out_dir = out;
@@ -73,6 +75,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "output folder");
   std::string restart;
   run->add_option("--restart", restart, "continue from a checkpoint.h5 of this case (bitwise the same as not stopping)");
+  bool overwrite = false;
+  run->add_flag("--overwrite", overwrite, "replace the run that --out holds (only gbdvib's own files there are removed)");
 
   auto* check = app.add_subcommand("check", "validate a case and print it resolved; do nothing else");
   check->add_option("case", case_path, "case file (TOML)")->required();
@@ -125,7 +129,7 @@ int main(int argc, char** argv) {
     }
     if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard);
     if (calibrate->parsed()) return gbdvib::cmd_calibrate(calibration_path, out, jobs, dry_run);
-    return cmd_run(case_path, sets, out, restart);
+    return cmd_run(case_path, sets, out, restart, overwrite);
   } catch (const gbdvib::CaseError& e) {
     for (const auto& l : e.lines) std::fprintf(stderr, "error: %s\n", l.c_str());
     return 2;

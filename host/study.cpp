@@ -19,6 +19,7 @@
 #include "checkpoint.hpp"
 #include "config_file.hpp"
 #include "interrupt.hpp"
+#include "run_folder.hpp"
 #include "text_file.hpp"
 #include "version.hpp"
 
@@ -501,6 +502,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     ro.restart = resumable_checkpoint(dir, run.cs);
     ro.interrupt_at_step = opt.interrupt_at_step;
     if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
+    else remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
     // The run's own progress line (stderr) comes between the two halves of ours.
     const bool run_progress = run.cs.progress;
     if (run_progress) say(opt.log, "\n");

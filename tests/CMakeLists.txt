@@ -46,6 +46,7 @@ add_test(NAME build.source_commit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sourc
 gbdvib_test(test_protocols)
 gbdvib_test(test_restart)
 gbdvib_test(test_run_end)
+gbdvib_test(test_run_folder)
 # Interruption and restart end to end (tests/cli_signals.sh).
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})

@@ -34,6 +34,23 @@ else
 fi
 [ -s t1/final_state.h5 ] && grep -q '"status": "completed"' t1/summary.json && ok "outputs of a run" || bad "outputs"
 
+# --out holding a run: refused (exit 2) naming the folder and --overwrite, nothing touched; with
+# --overwrite the old run's files go (a stale picture too) and foreign files stay.
+cp t1/summary.json t1_summary.json
+"$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t1 >again.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -q "^error: --out t1: holds another run (" again.txt && grep -q -- "give --overwrite" again.txt &&
+  cmp -s t1/summary.json t1_summary.json && ok "--out holding a run: exit 2, names the folder and --overwrite" ||
+  { bad "--out holding a run (rc $rc)"; cat again.txt; }
+echo mine >t1/notes.txt
+echo old >t1/failure_old_000000007.png
+OMP_NUM_THREADS=1 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t1 --overwrite >over.txt 2>&1
+rc=$?
+[ $rc = 0 ] && [ -f t1/notes.txt ] && [ ! -e t1/failure_old_000000007.png ] && [ -s t1/summary.json ] &&
+  [ "$(grep state_digest t1/summary.json)" = "$d1" ] &&
+  ok "--overwrite: the old run's files removed, foreign ones kept, the run redone" || { bad "--overwrite (rc $rc)"; cat over.txt; }
+rm t1/notes.txt
+
 # Provenance: --version and summary.json name this build's commit, which is the source tree's
 # HEAD (with -dirty when its tracked files differ), or "unknown" outside git.
 if head=$(git -C "$src" rev-parse HEAD 2>/dev/null); then

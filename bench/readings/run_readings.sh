@@ -17,7 +17,7 @@ while read -r label case rest; do
   for s in $rest; do sets+=(--set "$s"); done
   dir=$out/$label
   "${GBDVIB_BIN:-$root/build/gbdvib}" run "$root/$case" "${sets[@]}" --set output.progress=false --set output.pictures=false \
-    --set output.snapshot_events=false --out "$dir" >"$dir.log" 2>&1 || echo "$label: exit $?" >&2
+    --set output.snapshot_events=false --out "$dir" --overwrite >"$dir.log" 2>&1 || echo "$label: exit $?" >&2
   figs=$(/usr/bin/python3 -c "
 import json,sys
 s=json.load(open('$dir/summary.json'))
