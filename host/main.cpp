@@ -13,6 +13,7 @@
 #include "host/cmd_study.hpp"
 #include "host/run.hpp"
 #include "host/run_folder.hpp"
+#include "host/text_file.hpp"
 #include "host/version.hpp"
 
 namespace {
@@ -23,7 +24,16 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   return 0;
 }
 
-int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out,
+// The command that continues an interrupted run: this program as it was called, the case, every
+// --set in its order, --out and the checkpoint, each word quoted for the shell where needed.
+std::string restart_command(const std::string& exe, const std::string& path, const std::vector<std::string>& sets,
+                            const std::string& out) {
+  std::string c = gbdvib::shell_word(exe) + " run " + gbdvib::shell_word(path);
+  for (const std::string& s : sets) c += " --set " + gbdvib::shell_word(s);
+  return c + " --out " + gbdvib::shell_word(out) + " --restart " + gbdvib::shell_word(out + "/checkpoint.h5");
+}
+
+int cmd_run(const std::string& exe, const std::string& path, const std::vector<std::string>& sets, std::string out,
             const std::string& restart, bool overwrite) {
   const gbdvib::CaseSpec cs = gbdvib::load_case(path, sets);  // validates before any work
   if (out.empty()) out = "out/" + cs.name;
@@ -40,10 +50,9 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
   opt.handle_signals = true;
   const gbdvib::RunResult r = gbdvib::run_case(cs, opt);
   if (r.interrupted_by) {
-    std::fprintf(stderr, "gbdvib: %s at step %lld (t = %.6g s); the time series is flushed and the state is in "
-                         "%s/checkpoint.h5: continue with\n  gbdvib run %s --restart %s/checkpoint.h5 (and the same --set options)\n",
-                 r.stop_reason.c_str(), r.steps, r.series.empty() ? 0.0 : r.series.back().time, out.c_str(),
-                 path.c_str(), out.c_str());
+    std::fprintf(stderr, "gbdvib: %s at step %lld (t = %.9g s); the time series is flushed and the state is in "
+                         "%s/checkpoint.h5: continue with\n  %s\n",
+                 r.stop_reason.c_str(), r.steps, r.time, out.c_str(), restart_command(exe, path, sets, out).c_str());
     return 128 + r.interrupted_by;
   }
   if (r.blew_up) {
@@ -129,7 +138,7 @@ int main(int argc, char** argv) {
     }
     if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard);
     if (calibrate->parsed()) return gbdvib::cmd_calibrate(calibration_path, out, jobs, dry_run);
-    return cmd_run(case_path, sets, out, restart, overwrite);
+    return cmd_run(argv[0], case_path, sets, out, restart, overwrite);
   } catch (const gbdvib::CaseError& e) {
     for (const auto& l : e.lines) std::fprintf(stderr, "error: %s\n", l.c_str());
     return 2;

@@ -384,6 +384,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   }
   if (!res.blew_up && !res.interrupted_by) decide_post_peak();  // the run ended: what is known decides
   res.steps = ls.step;
+  res.time = ls.t;
   res.loop_wall_s = seconds_since(t_loop);
   progress.update(ls.phase, ls.step, ls.t, now.strain, now.stress, now.broken_cells, fraction_done(),
                   ls.step - first_step, res.loop_wall_s, true);

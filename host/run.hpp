@@ -47,6 +47,7 @@ struct RunResult {
   double youngs_modulus = 0;    // Pa
   std::string modulus_method;
   long long steps = 0;
+  double time = 0;              // s: the simulated time of the state the run ended in (step `steps`)
   double dt = 0, dt_bound = 0;  // s: the step used; 2/ω_max from the Gershgorin bound
   std::size_t cells = 0, nodes = 0;
   double mesh_orientation_order = 0;  // host/mesh.hpp orientation_order: 0 isotropic, 1 a lattice

@@ -101,7 +101,10 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
                cs.mesh_file.empty() ? (cs.mesh_algorithm == MeshAlgorithm::delaunay ? "delaunay" : "frontal") : "file",
                r.mesh_orientation_order);
   std::fprintf(f, "  \"steps\": %lld,\n", r.steps);
-  std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", last.time);
+  // The time of the state the summary describes: the last row's (which is the final step's) for
+  // a completed run, the checkpoint's for an interrupted one (rows are sampled), the last good
+  // sample's after a blow-up.
+  std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", r.blew_up ? last.time : r.time);
   std::fprintf(f, "  \"dt_s\": %.9g,\n  \"dt_bound_s\": %.9g,\n", r.dt, r.dt_bound);
   std::fprintf(f, "  \"angle_kernel\": %s,\n", r.angle_kernel ? "true" : "false");
   std::fprintf(f, "  \"energy_J_per_m\": {\"external_work\": %.9g, \"strain\": %.9g, \"kinetic\": %.9g, "

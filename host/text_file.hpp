@@ -24,6 +24,9 @@ std::string toml_string(const std::string& s);
 // A CSV cell: quoted (RFC 4180) when it holds a comma, a quote or a newline.
 std::string csv_field(const std::string& s);
 std::string join(const std::vector<std::string>& v, const std::string& sep);
+// A word for a POSIX shell: as it is when it holds only characters no shell reads specially,
+// else in single quotes (a quote inside as '\''); a command printed for the user to paste.
+std::string shell_word(const std::string& s);
 
 // printf to `f` (nothing when it is nullptr), flushed at once: the progress lines of a command.
 void say(std::FILE* f, const char* fmt, ...) __attribute__((format(printf, 2, 3)));

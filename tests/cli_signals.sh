@@ -24,9 +24,12 @@ wait_rows() {
   return 1
 }
 
+# The interrupted runs carry --set words a shell must have quoted (a space, double quotes): the
+# command the message prints is run as it is printed.
+quoted=(--set "stop.strain = 0.012" --set 'case.name="signals"')
 for sig in INT TERM; do
   want=$([ $sig = INT ] && echo 130 || echo 143)
-  "$exe" run "$case_file" "${small[@]}" --out "s$sig" >"s$sig.txt" 2>&1 &
+  "$exe" run "$case_file" "${small[@]}" "${quoted[@]}" --out "s$sig" >"s$sig.txt" 2>&1 &
   pid=$!
   wait_rows "s$sig" 15 || bad "SIG$sig: the run wrote no rows"
   kill -$sig $pid
@@ -39,11 +42,29 @@ for sig in INT TERM; do
     bad "SIG$sig (rc $rc)"
     cat "s$sig.txt"
   fi
-  "$exe" run "$case_file" "${small[@]}" --out "s$sig" --restart "s$sig/checkpoint.h5" >"r$sig.txt" 2>&1 ||
-    { bad "restart after SIG$sig"; cat "r$sig.txt"; }
+  # The step and time it names are the checkpoint's (not the last sampled row's), and the
+  # summary's; the checkpoint names the build.
+  said=$(sed -n 's/.* at step \([0-9]*\) (t = \([^ ]*\) s);.*/\1 \2/p' "s$sig.txt")
+  if /usr/bin/python3 - "s$sig/checkpoint.h5" "s$sig/summary.json" "$said" "$("$exe" --version)" <<'PY'
+import json, sys, h5py
+f = h5py.File(sys.argv[1], "r")
+s = json.load(open(sys.argv[2]))
+step, t = sys.argv[3].split()
+loop = f["loop"][()]
+attr = lambda k: f.attrs[k].decode() if isinstance(f.attrs[k], bytes) else f.attrs[k]
+assert int(step) == int(loop[0]) == s["steps"], (step, loop[0], s["steps"])
+assert abs(float(t) - loop[1]) <= 1e-8 * loop[1] and abs(s["simulated_time_s"] - loop[1]) <= 1e-8 * loop[1], (t, loop[1])
+assert sys.argv[4] == "gbdvib %s (source %s)" % (attr("gbdvib_version"), attr("source_commit")), sys.argv[4]
+PY
+  then ok "SIG$sig: the message's step and time are the checkpoint's and the summary's; the checkpoint names the build"
+  else bad "SIG$sig: step and time '$said'"; fi
+  command=$(sed -n '/continue with$/{n;s/^  //p}' "s$sig.txt")
+  case $command in "$exe run "*) ;; *) bad "SIG$sig: no restart command: $command" ;; esac
+  eval "$command" >"r$sig.txt" 2>&1 || { bad "restart after SIG$sig with the printed command"; cat "r$sig.txt"; }
   d0=$(grep state_digest ref/summary.json) d1=$(grep state_digest "s$sig/summary.json")
-  if [ -n "$d0" ] && [ "$d0" = "$d1" ] && cmp -s ref/timeseries.csv "s$sig/timeseries.csv"; then
-    ok "restart after SIG$sig: same state digest and time series bytes as the uninterrupted run"
+  if [ -n "$d0" ] && [ "$d0" = "$d1" ] && cmp -s ref/timeseries.csv "s$sig/timeseries.csv" &&
+    grep -q '"restarted_from"' "s$sig/summary.json"; then
+    ok "restart after SIG$sig with the printed command: same state digest and time series bytes as the uninterrupted run"
   else
     bad "restart after SIG$sig: $d0 vs $d1"
   fi
