@@ -62,6 +62,7 @@ add_library(gbdvib_core
   host/case_file.cpp
   host/case_include.cpp
   host/case_keys.cpp
+  host/case_warnings.cpp
   host/grains.cpp
   host/grain_stats.cpp
   host/grain_model.cpp

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "host/case_file.hpp"
+#include "host/case_warnings.hpp"
 #include "host/cmd_calibrate.hpp"
 #include "host/cmd_grains.hpp"
 #include "host/cmd_pictures.hpp"
@@ -18,8 +19,13 @@
 
 namespace {
 
+void print_warnings(const gbdvib::CaseSpec& cs) {
+  for (const std::string& w : gbdvib::case_warnings(cs)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
 int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   const gbdvib::CaseSpec cs = gbdvib::load_case(path, sets);
+  print_warnings(cs);
   std::cout << "# " << path << ": valid; the resolved case:\n" << cs.resolved_toml << "\n";
   return 0;
 }
@@ -43,6 +49,7 @@ int cmd_run(const std::string& exe, const std::string& path, const std::vector<s
     return 2;
   }
   gbdvib::claim_run_folder(out, overwrite, restart);  // another run's files are not mixed with this one's
+  print_warnings(cs);
   Kokkos::ScopeGuard kokkos;
   gbdvib::RunOptions opt;
   opt.out_dir = out;

@@ -219,11 +219,20 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     engine->peak(ls.peak, ls.strain_at_peak);
     write_checkpoint(out("checkpoint.h5"), digest, engine->checkpoint(ls.step, ls.t), ls);
   };
+  // The run's progress towards the end criterion nearest by this measure, and its name: the ETA
+  // says what it is the time to. The post-peak stop, which most runs end at, cannot be foreseen
+  // before the peak, so the ETA before it is an upper bound (to stop.strain, usually).
   const auto fraction_done = [&]() {
-    double f = std::max({now.strain / cs.stop_strain, ls.t / cs.stop_time, double(ls.step) / cs.stop_steps});
-    if (sfut && !ls.released && release_target > 0) f = std::max(f, 0.5 * now.stress / release_target);
+    Progress::Fraction f{now.strain / cs.stop_strain, "stop.strain"};
+    const auto take = [&](double x, const char* to) {
+      if (x > f.value) f = {x, to};
+    };
+    take(ls.t / cs.stop_time, "stop.time_s");
+    take(double(ls.step) / cs.stop_steps, "stop.steps");
+    if (sfut && !ls.released && release_target > 0)
+      take(0.5 * now.stress / release_target, "the end (the SFUT's release taken as half way)");
     if (ls.failed && cs.sfut.after_failure_time > 0)
-      f = std::max(f, 0.5 + 0.5 * (ls.t - ls.failure_time) / cs.sfut.after_failure_time);
+      take(0.5 + 0.5 * (ls.t - ls.failure_time) / cs.sfut.after_failure_time, "sfut.after_failure_time_s's end");
     return f;
   };
 

@@ -16,6 +16,7 @@ endfunction()
 
 gbdvib_test(test_case_file)
 gbdvib_test(test_case_grains)
+gbdvib_test(test_case_warnings)
 gbdvib_test(test_mesh)
 gbdvib_test(test_forces)
 gbdvib_test(test_elasticity)
