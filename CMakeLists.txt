@@ -97,6 +97,7 @@ add_library(gbdvib_core
   host/run_folder.cpp
   host/checkpoint.cpp
   host/interrupt.cpp
+  host/openmp_env.cpp
   host/progress.cpp
   kernels/solver.cpp
 )

@@ -405,7 +405,12 @@ CaseSpec parse_case(const std::string& toml_text, const std::string& source_name
   std::vector<std::string> errors;  // the files' own problems come first
   const bool readable = load_document(toml_text, source_name, base_dir, d, errors);
   errors.insert(errors.end(), override_errors.begin(), override_errors.end());
-  if (!readable) throw CaseError(std::move(errors));
+  // A file that sets nothing would run every default: far more likely a wrong or truncated file
+  // than a case.
+  if (readable && d.doc.empty())
+    errors.insert(errors.begin(), source_name + ": the case file sets no keys (it is empty, or comments only): a case "
+                                  "of all defaults is not run; start from a shipped case, e.g. cases/ucs_homogeneous.toml");
+  if (!readable || d.doc.empty()) throw CaseError(std::move(errors));
 
   Reader r(std::move(d), source_name, base_dir);
   r.errors = std::move(errors);

@@ -1,5 +1,6 @@
 // The command line: gbdvib run | check | grains | pictures | study | calibrate. Exit codes: 0 done, 1 failure,
-// 2 bad input, 3 stopped by the numerical blow-up guard, 130 / 143 interrupted by SIGINT / SIGTERM.
+// 2 bad input (the command line too), 3 stopped by the numerical blow-up guard, 130 / 143
+// interrupted by SIGINT / SIGTERM (README.md, "Exit codes", has every command's).
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <cstdio>
@@ -12,6 +13,8 @@
 #include "host/cmd_grains.hpp"
 #include "host/cmd_pictures.hpp"
 #include "host/cmd_study.hpp"
+#include "host/interrupt.hpp"
+#include "host/openmp_env.hpp"
 #include "host/run.hpp"
 #include "host/run_folder.hpp"
 #include "host/text_file.hpp"
@@ -50,6 +53,7 @@ int cmd_run(const std::string& exe, const std::string& path, const std::vector<s
   }
   gbdvib::claim_run_folder(out, overwrite, restart);  // another run's files are not mixed with this one's
   print_warnings(cs);
+  gbdvib::exit_on_interrupt();  // nothing is written before the run's loop: a signal ends it at once
   Kokkos::ScopeGuard kokkos;
   gbdvib::RunOptions opt;
   opt.out_dir = out;
@@ -79,6 +83,7 @@ int cmd_run(const std::string& exe, const std::string& path, const std::vector<s
 }  // namespace
 
 int main(int argc, char** argv) {
+  gbdvib::apply_openmp_defaults(argv);  // first: it may start the program again
   CLI::App app{"gbdvib: grain-based discretized virtual internal bond simulator of rock fracture"};
   app.require_subcommand(1);
   app.set_version_flag("--version", gbdvib::version_line(), "print the version and the source commit of this build");
@@ -135,7 +140,24 @@ int main(int argc, char** argv) {
   pictures->add_option("--magnify", pictures_opt.magnification, "displacements drawn x this (default 1)")
       ->check(CLI::PositiveNumber);
 
-  CLI11_PARSE(app, argc, argv);
+  // A word where the subcommand goes that names none: CLI11 would say "A subcommand is required".
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known |= argc > 1 && sub->get_name() == argv[1];
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::fprintf(stderr, "error: unknown subcommand '%s'; the subcommands are %s (gbdvib --help)\n", argv[1],
+                 names.c_str());
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a syntax error is bad input like any other: 2, not CLI11's own codes.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (check->parsed()) return cmd_check(case_path, sets);
     if (grains->parsed()) return gbdvib::cmd_grains(case_path, sets, out);

@@ -156,6 +156,8 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   }
 
   const bool files = !opt.out_dir.empty();
+  // From here on files are written: a signal is recorded and ends the loop with a checkpoint.
+  if (opt.handle_signals) record_interrupts();
   if (files) std::filesystem::create_directories(opt.out_dir);
   const auto out = [&](const std::string& name) { return files ? opt.out_dir + "/" + name : std::string(); };
   // A restart rewrites the rows up to the checkpoint: the file is then the same bytes as an
@@ -170,7 +172,6 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
                                              opt.restart.empty() ? -1 : ls.step);
   if (snaps) snaps->set_case_name(cs.name);
   Progress progress(cs, opt.quiet);
-  if (opt.handle_signals) install_interrupt_handlers();
 
   const double height = cs.height, width = bc.loaded_width;
   const double floor = energy_floor(model);

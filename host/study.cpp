@@ -467,7 +467,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
   out.out_dir = study_out_dir(plan, opt);
   fs::create_directories(out.out_dir + "/runs");
   const std::size_t total = plan.runs.size();
-  // run_case clears the recorded signal when it starts: a Ctrl-C between two runs is seen here.
+  // A signal between two runs is seen here; one during a run's set-up, by its time loop.
   if (opt.handle_signals) install_interrupt_handlers();
   for (std::size_t i = 0; i < total; ++i) {
     const StudyRun& run = plan.runs[i];

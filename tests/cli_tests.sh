@@ -23,6 +23,60 @@ rc=$?
 "$exe" run "$src/cases/nonexistent.toml" >missing.txt 2>&1
 [ $? = 2 ] && grep -q "nonexistent.toml" missing.txt && ok "missing case file: exit 2 naming it" || bad "missing case file"
 
+# The command line itself: every misuse is bad input, exit 2.
+"$exe" frobnicate x >unknown.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -qF "error: unknown subcommand 'frobnicate'; the subcommands are run, check, grains, study, calibrate, pictures" unknown.txt &&
+  ok "an unknown subcommand: exit 2, named, the valid ones listed" || { bad "unknown subcommand (rc $rc)"; cat unknown.txt; }
+syntax_ok=1
+for args in "" "run" "run --bogus x" "pictures"; do
+  # shellcheck disable=SC2086
+  "$exe" $args >syntax.txt 2>&1
+  rc=$?
+  [ $rc = 2 ] && [ -s syntax.txt ] || { syntax_ok=0; bad "'gbdvib $args': exit $rc, not 2"; cat syntax.txt; }
+done
+[ $syntax_ok = 1 ] && ok "no subcommand, a missing argument, an unknown option: exit 2 with CLI11's message"
+
+# An empty case file (or comments only) is refused, naming it, before anything is written.
+printf '# nothing yet\n\n' >empty.toml
+"$exe" run empty.toml --out empty_out >empty.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -qF "error: empty.toml: the case file sets no keys" empty.txt && [ ! -e empty_out ] &&
+  ok "an empty case file: exit 2 naming it, nothing written" || { bad "empty case file (rc $rc)"; cat empty.txt; }
+
+# OpenMP's binding: unset, it is set (no Kokkos warning on every run): spread over threads, or
+# off for one thread; a user's own value is kept.
+bind_of() { sed -n "s/^  OMP_PROC_BIND = '\(.*\)'/\1/p" "$1" | tail -1; }
+env -u OMP_PROC_BIND -u OMP_PLACES OMP_NUM_THREADS=2 OMP_DISPLAY_ENV=true "$exe" run "$src/cases/ucs_homogeneous.toml" \
+  "${small[@]}" --set stop.steps=5 --out omp2 >omp2.txt 2>&1
+rc2=$?
+env -u OMP_PROC_BIND -u OMP_PLACES OMP_NUM_THREADS=1 OMP_DISPLAY_ENV=true "$exe" run "$src/cases/ucs_homogeneous.toml" \
+  "${small[@]}" --set stop.steps=5 --out omp1 >omp1.txt 2>&1
+rc1=$?
+OMP_PROC_BIND=close OMP_NUM_THREADS=2 OMP_DISPLAY_ENV=true "$exe" run "$src/cases/ucs_homogeneous.toml" \
+  "${small[@]}" --set stop.steps=5 --out ompc >ompc.txt 2>&1
+rcc=$?
+if [ "$rc2$rc1$rcc" = 000 ] && ! grep -q "WARNING: OMP_PROC_BIND" omp2.txt omp1.txt && [ "$(bind_of omp2.txt)" = SPREAD ] &&
+  grep -q "^  OMP_PLACES = '{" omp2.txt && [ "$(bind_of omp1.txt)" = FALSE ] && [ "$(bind_of ompc.txt)" = CLOSE ]; then
+  ok "OMP_PROC_BIND unset: no Kokkos warning, spread (2 threads) or false (1 thread); the user's close kept"
+else
+  bad "OpenMP defaults (rc $rc2 $rc1 $rcc): $(bind_of omp2.txt) $(bind_of omp1.txt) $(bind_of ompc.txt)"; cat omp2.txt
+fi
+
+# Ctrl-C (or SIGTERM) while the mesh is made: the process ends at once, 130 / 143 like an
+# interrupted run, saying so; nothing is written (the output folder is not even made).
+for sig in INT TERM; do
+  want=$([ $sig = INT ] && echo 130 || echo 143)
+  OMP_NUM_THREADS=1 "$exe" run "$src/cases/ucs_homogeneous.toml" --set mesh.size_mm=0.1 --out "mesh$sig" >"mesh$sig.txt" 2>&1 &
+  pid=$!
+  sleep 1
+  kill -$sig $pid
+  wait $pid
+  rc=$?
+  [ $rc = "$want" ] && grep -q "interrupted by SIG$sig while setting up the run" "mesh$sig.txt" && [ ! -e "mesh$sig" ] &&
+    ok "SIG$sig while meshing: exit $want at once, nothing written" || { bad "SIG$sig while meshing (rc $rc)"; cat "mesh$sig.txt"; }
+done
+
 OMP_NUM_THREADS=1 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t1 >t1.txt 2>&1 || bad "run with 1 thread"
 OMP_NUM_THREADS=2 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t2 >t2.txt 2>&1 || bad "run with 2 threads"
 d1=$(grep state_digest t1/summary.json) d2=$(grep state_digest t2/summary.json)

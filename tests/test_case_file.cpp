@@ -16,6 +16,15 @@
 
 // ---- shape and type ----
 
+TEST(CaseFileBad, EmptyFileIsNotAllDefaults) {
+  // Empty, blank, or comments only: refused, naming the file, even with --set options.
+  for (const char* text : {"", "\n  \n", "# a case\n# to come\n"})
+    expect_one(text, {kFile + ": the case file sets no keys (it is empty, or comments only)"});
+  const auto lines = errors_of("", {"stop.steps=10"});
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NE(lines[0].find(kFile + ": the case file sets no keys"), std::string::npos) << lines[0];
+}
+
 TEST(CaseFileBad, UnknownSection) {
   expect_one("[geometri]\nheight_mm = 1\n",
              {kFile + ": geometri: unknown section", "case, geometry, mesh, material"});
