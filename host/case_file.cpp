@@ -405,12 +405,7 @@ CaseSpec parse_case(const std::string& toml_text, const std::string& source_name
   std::vector<std::string> errors;  // the files' own problems come first
   const bool readable = load_document(toml_text, source_name, base_dir, d, errors);
   errors.insert(errors.end(), override_errors.begin(), override_errors.end());
-  // A file that sets nothing would run every default: far more likely a wrong or truncated file
-  // than a case.
-  if (readable && d.doc.empty())
-    errors.insert(errors.begin(), source_name + ": the case file sets no keys (it is empty, or comments only): a case "
-                                  "of all defaults is not run; start from a shipped case, e.g. cases/ucs_homogeneous.toml");
-  if (!readable || d.doc.empty()) throw CaseError(std::move(errors));
+  if (!readable) throw CaseError(std::move(errors));
 
   Reader r(std::move(d), source_name, base_dir);
   r.errors = std::move(errors);
@@ -427,6 +422,20 @@ CaseSpec load_case(const std::string& path, const std::vector<std::string>& over
   std::string text, why;
   if (!read_text(path, text, why)) {
     std::vector<std::string> lines{path + ": cannot read the case file: " + why};
+    parse_overrides(overrides, lines);  // the malformed ones, too
+    throw CaseError(std::move(lines));
+  }
+  // A file that sets nothing would run every default: far more likely a wrong or truncated file
+  // than a case. (parse_case takes empty text: the defaults, for the tests and the resolved case.)
+  bool sets_nothing = false;
+  try {
+    sets_nothing = toml::parse(text, path).empty();
+  } catch (const toml::parse_error&) {
+    // parse_case names the syntax error
+  }
+  if (sets_nothing) {
+    std::vector<std::string> lines{path + ": the case file sets no keys (it is empty, or comments only): a case of "
+                                          "all defaults is not run; start from a shipped case, e.g. cases/ucs_homogeneous.toml"};
     parse_overrides(overrides, lines);  // the malformed ones, too
     throw CaseError(std::move(lines));
   }

@@ -18,11 +18,22 @@
 
 TEST(CaseFileBad, EmptyFileIsNotAllDefaults) {
   // Empty, blank, or comments only: refused, naming the file, even with --set options.
-  for (const char* text : {"", "\n  \n", "# a case\n# to come\n"})
-    expect_one(text, {kFile + ": the case file sets no keys (it is empty, or comments only)"});
-  const auto lines = errors_of("", {"stop.steps=10"});
-  ASSERT_EQ(lines.size(), 1u);
-  EXPECT_NE(lines[0].find(kFile + ": the case file sets no keys"), std::string::npos) << lines[0];
+  const std::string path = (temp_dir() / "empty.toml").string();
+  for (const char* text : {"", "\n  \n", "# a case\n# to come\n"}) {
+    std::ofstream(path) << text;
+    for (const std::vector<std::string>& sets : {std::vector<std::string>{}, {"stop.steps=10"}}) {
+      try {
+        gbdvib::load_case(path, sets);
+        ADD_FAILURE() << "an empty case file was taken: '" << text << "'";
+      } catch (const CaseError& e) {
+        ASSERT_EQ(e.lines.size(), 1u);
+        EXPECT_EQ(e.lines[0].find(path + ": the case file sets no keys (it is empty, or comments only)"), 0u)
+            << e.lines[0];
+      }
+    }
+  }
+  std::ofstream(path) << "# a case\n[stop]\nsteps = 10\n";  // one key: a case
+  EXPECT_EQ(gbdvib::load_case(path).stop_steps, 10);
 }
 
 TEST(CaseFileBad, UnknownSection) {
