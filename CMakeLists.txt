@@ -46,6 +46,18 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(GBDVIB_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The fuzz tree (scripts/fuzz): every object instrumented for libFuzzer's coverage and checked by
+# AddressSanitizer (leaks too) and UndefinedBehaviorSanitizer; only tests/fuzz's targets are built.
+option(GBDVIB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; a build tree of its own)" OFF)
+if(GBDVIB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GBDVIB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+      "-DCMAKE_C_COMPILER=clang, as scripts/fuzz does")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The version and source commit of the build (host/version.hpp). Written at configure time so the
 # file exists, then checked on every build: a commit or an edit since the configure changes it.

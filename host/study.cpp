@@ -256,8 +256,30 @@ class RunErrors {
   std::vector<std::pair<std::string, std::vector<std::string>>> lines_;
 };
 
+// A plan this large is a slip (a list where a range was meant, one parameter too many): every run
+// is validated here, and held, before any starts, so it would take minutes and gigabytes to say so.
+constexpr std::size_t kMaxStudyRuns = 10000;
+
+void check_size(const StudyPlan& p) {
+  std::size_t runs = p.seeds.empty() ? 1 : p.seeds.size();
+  std::string product = p.seeds.empty() ? "" : std::to_string(p.seeds.size()) + " seeds";
+  // The zip's values go together: the first parameter's count. Stops once past the limit (the
+  // product of many parameters could overflow).
+  const std::size_t factors = p.mode == StudyMode::zip ? std::min<std::size_t>(1, p.parameters.size()) : p.parameters.size();
+  std::size_t k = 0;
+  for (; k < factors && runs <= kMaxStudyRuns; ++k) {
+    runs *= std::max<std::size_t>(1, p.parameters[k].values.size());
+    product += (product.empty() ? "" : " x ") + std::to_string(p.parameters[k].values.size()) + " " + p.parameters[k].key;
+  }
+  if (runs > kMaxStudyRuns)
+    throw CaseError({p.file + ": study: more than " + std::to_string(kMaxStudyRuns) + " runs (" + product +
+                     (k < factors ? " x ..." : "") + " values): at most " + std::to_string(kMaxStudyRuns) +
+                     " in one study; split it into several"});
+}
+
 void expand(StudyPlan& p) {
   default_labels(p);
+  check_size(p);
   const auto combos = combinations(p);
   std::vector<std::string> errors;
   // The base with the fixed overrides first: a homogeneous case has no grains.seed to set.

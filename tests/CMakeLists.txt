@@ -71,3 +71,5 @@ add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 # what docs/performance.md claims.
 gbdvib_test(test_skips_bitwise)
 gbdvib_test(test_defaults_accuracy)
+# The fuzz targets: libFuzzer programs in the fuzz tree, replays of their kept inputs here.
+add_subdirectory(fuzz)

@@ -105,18 +105,21 @@ rc=$?
   ok "--overwrite: the old run's files removed, foreign ones kept, the run redone" || { bad "--overwrite (rc $rc)"; cat over.txt; }
 rm t1/notes.txt
 
-# Provenance: --version and summary.json name this build's commit, which is the source tree's
-# HEAD (with -dirty when its tracked files differ), or "unknown" outside git.
-if head=$(git -C "$src" rev-parse HEAD 2>/dev/null); then
-  git -C "$src" diff --quiet HEAD 2>/dev/null || head=$head-dirty
-else
-  head=unknown
-fi
+# Provenance: --version and summary.json name the same build, a commit of this source tree (with
+# -dirty when its tracked files had changes), or "unknown" outside git. The binary is as old as
+# its last build, so the commit may be HEAD's parent after a commit without a rebuild; that the
+# commit is HEAD's exactly when built is tests/source_commit_test.sh's check.
 "$exe" --version >version.txt 2>&1
 rc=$?
-[ $rc = 0 ] && grep -qxE "gbdvib [0-9]+\.[0-9]+\.[0-9]+ \(source $head\)" version.txt &&
-  grep -q "\"source_commit\": \"$head\"" t1/summary.json && grep -q '"gbdvib_version": "[0-9]' t1/summary.json &&
-  ok "--version and summary.json: source $head" || { bad "--version (rc $rc), want $head"; cat version.txt; }
+built=$(sed -n 's/^gbdvib [0-9]*\.[0-9]*\.[0-9]* (source \(.*\))$/\1/p' version.txt)
+if git -C "$src" rev-parse HEAD >/dev/null 2>&1; then
+  git -C "$src" cat-file -e "${built%-dirty}^{commit}" 2>/dev/null && known=1 || known=0
+else
+  [ "$built" = unknown ] && known=1 || known=0
+fi
+[ $rc = 0 ] && [ $known = 1 ] && grep -q "\"source_commit\": \"$built\"" t1/summary.json &&
+  grep -q '"gbdvib_version": "[0-9]' t1/summary.json &&
+  ok "--version and summary.json: source $built" || { bad "--version (rc $rc): '$built'"; cat version.txt; }
 
 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --set solver.safety_factor=1.5 --out blow >blow.txt 2>&1
 rc=$?

@@ -152,6 +152,25 @@ values = ["triangle", "quad"]
   EXPECT_EQ(p.runs[0].digest, case_digest(load_case((temp_dir() / "grid" / "base.toml").string(), p.runs[0].sets)));
 }
 
+// A plan past 10000 runs is refused before any run's case is read (the fuzzer's 1e5-run study
+// took minutes and gigabytes to validate: tests/fuzz/study/too_many_runs.toml); a zip counts its
+// first parameter's values.
+TEST(StudyPlan, MoreThanTenThousandRunsIsRefused) {
+  const auto values = [](int n, int from) {
+    std::string v = "[";
+    for (int i = 0; i < n; ++i) v += (i ? ", " : "") + std::to_string(from + i);
+    return v + "]";
+  };
+  const auto study = [&](int a, int b, const std::string& mode) {
+    return "[study]\nbase = \"base.toml\"\nmode = \"" + mode + "\"\n[[study.parameter]]\nkey = \"stop.steps\"\nvalues = " +
+           values(a, 1) + "\n[[study.parameter]]\nkey = \"output.sample_every\"\nvalues = " + values(b, 1) + "\n";
+  };
+  expect_one(study(101, 100, "grid"),
+             {"study.toml: study: more than 10000 runs (101 stop.steps x 100 output.sample_every values): at most "
+              "10000 in one study"});
+  EXPECT_EQ(plan_of("limit_zip", kHomogeneous, study(200, 200, "zip")).runs.size(), 200u);  // zipped: 200
+}
+
 TEST(StudyPlan, ZipTakesTheIthValuesTogetherWithLabels) {
   const StudyPlan p = plan_of("zip", kHomogeneous, R"(
 [study]
