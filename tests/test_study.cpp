@@ -152,7 +152,7 @@ values = ["triangle", "quad"]
   EXPECT_EQ(p.runs[0].digest, case_digest(load_case((temp_dir() / "grid" / "base.toml").string(), p.runs[0].sets)));
 }
 
-// A plan past 10000 runs is refused before any run's case is read (the fuzzer's 1e5-run study
+// A plan past 10000 runs is refused before any run's case is read (a 1e5-run study
 // took minutes and gigabytes to validate: tests/fuzz/study/too_many_runs.toml); a zip counts its
 // first parameter's values.
 TEST(StudyPlan, MoreThanTenThousandRunsIsRefused) {
