@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -299,7 +300,7 @@ void expand(StudyPlan& p) {
 
   const std::vector<long long> seeds = p.seeds.empty() ? std::vector<long long>{-1} : p.seeds;
   RunErrors run_errors;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;  // a vector's find made a large plan's check quadratic
   for (std::size_t c = 0; c < combos.size(); ++c) {
     std::vector<std::string> pieces;
     for (std::size_t k = 0; k < p.parameters.size(); ++k) pieces.push_back(p.parameters[k].labels[combos[c][k]]);
@@ -317,10 +318,9 @@ void expand(StudyPlan& p) {
         lp.push_back("seed=" + std::to_string(seed));
       }
       r.label = lp.empty() ? "base" : join(lp, "_");
-      if (std::find(seen.begin(), seen.end(), r.label) != seen.end())
+      if (!seen.insert(r.label).second)
         errors.push_back(p.file + ": run " + r.label + ": two runs have this label (values that read the same, "
                                   "e.g. 2 and 2.0); give the parameter labels");
-      seen.push_back(r.label);
       try {
         r.cs = load_case(p.base, r.sets);
         r.digest = case_digest(r.cs);
