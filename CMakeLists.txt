@@ -46,11 +46,35 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(GBDVIB_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The fuzz tree (scripts/fuzz): every object instrumented for libFuzzer's coverage and checked by
+# AddressSanitizer (leaks too) and UndefinedBehaviorSanitizer; only tests/fuzz's targets are built.
+option(GBDVIB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; a build tree of its own)" OFF)
+if(GBDVIB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GBDVIB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+      "-DCMAKE_C_COMPILER=clang, as scripts/fuzz does")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The version and source commit of the build (host/version.hpp). Written at configure time so the
+# file exists, then checked on every build: a commit or an edit since the configure changes it.
+set(gbdvib_version_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+set(gbdvib_version_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+  -DOUT=${gbdvib_version_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_commit.cmake)
+execute_process(COMMAND ${gbdvib_version_cmd})
+add_custom_target(gbdvib_source_commit COMMAND ${gbdvib_version_cmd} BYPRODUCTS ${gbdvib_version_cpp} VERBATIM)
+add_library(gbdvib_version STATIC ${gbdvib_version_cpp})
+target_include_directories(gbdvib_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(gbdvib_version gbdvib_source_commit)
 
 add_library(gbdvib_core
   host/case_file.cpp
   host/case_include.cpp
   host/case_keys.cpp
+  host/case_warnings.cpp
   host/grains.cpp
   host/grain_stats.cpp
   host/grain_model.cpp
@@ -92,15 +116,17 @@ add_library(gbdvib_core
   host/calibrate_runner.cpp
   host/cmd_calibrate.cpp
   host/run_output.cpp
+  host/run_folder.cpp
   host/checkpoint.cpp
   host/interrupt.cpp
+  host/openmp_env.cpp
   host/progress.cpp
   kernels/solver.cpp
 )
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
-  NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
+  NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES} gbdvib_version)
 target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(gbdvib host/main.cpp)

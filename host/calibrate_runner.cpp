@@ -229,6 +229,8 @@ class Runner {
     if (!restart.empty()) {
       args.push_back("--restart");
       args.push_back(restart);
+    } else {
+      args.push_back("--overwrite");  // the folder is this run's: what an earlier, failed try left goes
     }
     std::vector<char*> argv, envp;
     for (std::string& a : args) argv.push_back(a.data());
@@ -262,6 +264,8 @@ class Runner {
         row.status = code == 3 ? "blow-up" : "completed";
         row.message = code == 3 ? json_field(s, "diagnosis") : json_field(s, "stop_reason");
         row.figures = std::move(figures);
+        row.gbdvib_version = json_field(s, "gbdvib_version");  // the child's build
+        row.source_commit = json_field(s, "source_commit");
         RowRecord rec;
         rec.header = "# One run of calibration " + plan_.name + " (gbdvib calibrate): written after the run; the "
                      "calibration reads it\n# instead of running the case again while this file holds its digest.\n";

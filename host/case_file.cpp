@@ -233,6 +233,7 @@ const toml::node* Reader::begin(const char* key, std::optional<Value> def,
   const bool missing = !n && !def;
   entries.push_back({std::move(k), def ? std::move(*def) : Value{std::string()}, std::move(site)});
   entries.back().ok = !missing;
+  entries.back().given = n != nullptr;
   return n;
 }
 
@@ -421,6 +422,20 @@ CaseSpec load_case(const std::string& path, const std::vector<std::string>& over
   std::string text, why;
   if (!read_text(path, text, why)) {
     std::vector<std::string> lines{path + ": cannot read the case file: " + why};
+    parse_overrides(overrides, lines);  // the malformed ones, too
+    throw CaseError(std::move(lines));
+  }
+  // A file that sets nothing would run every default: far more likely a wrong or truncated file
+  // than a case. (parse_case takes empty text: the defaults, for the tests and the resolved case.)
+  bool sets_nothing = false;
+  try {
+    sets_nothing = toml::parse(text, path).empty();
+  } catch (const toml::parse_error&) {
+    // parse_case names the syntax error
+  }
+  if (sets_nothing) {
+    std::vector<std::string> lines{path + ": the case file sets no keys (it is empty, or comments only): a case of "
+                                          "all defaults is not run; start from a shipped case, e.g. cases/ucs_homogeneous.toml"};
     parse_overrides(overrides, lines);  // the malformed ones, too
     throw CaseError(std::move(lines));
   }

@@ -1,5 +1,6 @@
 // The command line: gbdvib run | check | grains | pictures | study | calibrate. Exit codes: 0 done, 1 failure,
-// 2 bad input, 3 stopped by the numerical blow-up guard, 130 / 143 interrupted by SIGINT / SIGTERM.
+// 2 bad input (the command line too), 3 stopped by the numerical blow-up guard, 130 / 143
+// interrupted by SIGINT / SIGTERM (README.md, "Exit codes", has every command's).
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
 #include <cstdio>
@@ -7,22 +8,42 @@
 #include <iostream>
 
 #include "host/case_file.hpp"
+#include "host/case_warnings.hpp"
 #include "host/cmd_calibrate.hpp"
 #include "host/cmd_grains.hpp"
 #include "host/cmd_pictures.hpp"
 #include "host/cmd_study.hpp"
+#include "host/interrupt.hpp"
+#include "host/openmp_env.hpp"
 #include "host/run.hpp"
+#include "host/run_folder.hpp"
+#include "host/text_file.hpp"
+#include "host/version.hpp"
 
 namespace {
 
+void print_warnings(const gbdvib::CaseSpec& cs) {
+  for (const std::string& w : gbdvib::case_warnings(cs)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
 int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   const gbdvib::CaseSpec cs = gbdvib::load_case(path, sets);
+  print_warnings(cs);
   std::cout << "# " << path << ": valid; the resolved case:\n" << cs.resolved_toml << "\n";
   return 0;
 }
 
-int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out,
-            const std::string& restart) {
+// The command that continues an interrupted run: this program as it was called, the case, every
+// --set in its order, --out and the checkpoint, each word quoted for the shell where needed.
+std::string restart_command(const std::string& exe, const std::string& path, const std::vector<std::string>& sets,
+                            const std::string& out) {
+  std::string c = gbdvib::shell_word(exe) + " run " + gbdvib::shell_word(path);
+  for (const std::string& s : sets) c += " --set " + gbdvib::shell_word(s);
+  return c + " --out " + gbdvib::shell_word(out) + " --restart " + gbdvib::shell_word(out + "/checkpoint.h5");
+}
+
+int cmd_run(const std::string& exe, const std::string& path, const std::vector<std::string>& sets, std::string out,
+            const std::string& restart, bool overwrite) {
   const gbdvib::CaseSpec cs = gbdvib::load_case(path, sets);  // validates before any work
   if (out.empty()) out = "out/" + cs.name;
   if (!restart.empty() && !std::filesystem::is_regular_file(restart)) {
@@ -30,6 +51,9 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
                          "with output.checkpoint_every_steps > 0, and when interrupted)\n", restart.c_str());
     return 2;
   }
+  gbdvib::claim_run_folder(out, overwrite, restart);  // another run's files are not mixed with this one's
+  print_warnings(cs);
+  gbdvib::exit_on_interrupt();  // nothing is written before the run's loop: a signal ends it at once
   Kokkos::ScopeGuard kokkos;
   gbdvib::RunOptions opt;
   opt.out_dir = out;
@@ -37,10 +61,9 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
   opt.handle_signals = true;
   const gbdvib::RunResult r = gbdvib::run_case(cs, opt);
   if (r.interrupted_by) {
-    std::fprintf(stderr, "gbdvib: %s at step %lld (t = %.6g s); the time series is flushed and the state is in "
-                         "%s/checkpoint.h5: continue with\n  gbdvib run %s --restart %s/checkpoint.h5 (and the same --set options)\n",
-                 r.stop_reason.c_str(), r.steps, r.series.empty() ? 0.0 : r.series.back().time, out.c_str(),
-                 path.c_str(), out.c_str());
+    std::fprintf(stderr, "gbdvib: %s at step %lld (t = %.9g s); the time series is flushed and the state is in "
+                         "%s/checkpoint.h5: continue with\n  %s\n",
+                 r.stop_reason.c_str(), r.steps, r.time, out.c_str(), restart_command(exe, path, sets, out).c_str());
     return 128 + r.interrupted_by;
   }
   if (r.blew_up) {
@@ -60,8 +83,10 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
 }  // namespace
 
 int main(int argc, char** argv) {
+  gbdvib::apply_openmp_defaults(argv);  // first: it may start the program again
   CLI::App app{"gbdvib: grain-based discretized virtual internal bond simulator of rock fracture"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", gbdvib::version_line(), "print the version and the source commit of this build");
   std::string case_path, out;
   std::vector<std::string> sets;
 
@@ -71,6 +96,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "output folder");
   std::string restart;
   run->add_option("--restart", restart, "continue from a checkpoint.h5 of this case (bitwise the same as not stopping)");
+  bool overwrite = false;
+  run->add_flag("--overwrite", overwrite, "replace the run that --out holds (only gbdvib's own files there are removed)");
 
   auto* check = app.add_subcommand("check", "validate a case and print it resolved; do nothing else");
   check->add_option("case", case_path, "case file (TOML)")->required();
@@ -121,7 +148,24 @@ int main(int argc, char** argv) {
   pictures->add_option("--magnify", pictures_opt.magnification, "displacements drawn x this (default 1)")
       ->check(CLI::PositiveNumber);
 
-  CLI11_PARSE(app, argc, argv);
+  // A word where the subcommand goes that names none: CLI11 would say "A subcommand is required".
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known |= argc > 1 && sub->get_name() == argv[1];
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::fprintf(stderr, "error: unknown subcommand '%s'; the subcommands are %s (gbdvib --help)\n", argv[1],
+                 names.c_str());
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a syntax error is bad input like any other: 2, not CLI11's own codes.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (check->parsed()) return cmd_check(case_path, sets);
     if (grains->parsed()) return gbdvib::cmd_grains(case_path, sets, out);
@@ -132,7 +176,7 @@ int main(int argc, char** argv) {
     }
     if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard);
     if (calibrate->parsed()) return gbdvib::cmd_calibrate(calibration_path, out, jobs, dry_run);
-    return cmd_run(case_path, sets, out, restart);
+    return cmd_run(argv[0], case_path, sets, out, restart, overwrite);
   } catch (const gbdvib::CaseError& e) {
     for (const auto& l : e.lines) std::fprintf(stderr, "error: %s\n", l.c_str());
     return 2;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "version.hpp"
+
 namespace gbdvib {
 
 SeriesWriter::SeriesWriter(const std::string& path) {
@@ -57,6 +59,8 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::fprintf(f, "  \"status\": %s,\n",
                json_string(r.blew_up ? "blow-up" : r.interrupted_by ? "interrupted" : "completed").c_str());
   std::fprintf(f, "  \"test\": %s,\n", json_string(test_name(cs.test)).c_str());
+  std::fprintf(f, "  \"gbdvib_version\": %s,\n  \"source_commit\": %s,\n", json_string(version()).c_str(),
+               json_string(source_commit()).c_str());
   if (!r.restarted_from.empty()) std::fprintf(f, "  \"restarted_from\": %s,\n", json_string(r.restarted_from).c_str());
   std::fprintf(f, "  \"stop_reason\": %s,\n", json_string(r.stop_reason).c_str());
   if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", json_string(r.diagnosis).c_str());
@@ -97,7 +101,10 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
                cs.mesh_file.empty() ? (cs.mesh_algorithm == MeshAlgorithm::delaunay ? "delaunay" : "frontal") : "file",
                r.mesh_orientation_order);
   std::fprintf(f, "  \"steps\": %lld,\n", r.steps);
-  std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", last.time);
+  // The time of the state the summary describes: the last row's (which is the final step's) for
+  // a completed run, the checkpoint's for an interrupted one (rows are sampled), the last good
+  // sample's after a blow-up.
+  std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", r.blew_up ? last.time : r.time);
   std::fprintf(f, "  \"dt_s\": %.9g,\n  \"dt_bound_s\": %.9g,\n", r.dt, r.dt_bound);
   std::fprintf(f, "  \"angle_kernel\": %s,\n", r.angle_kernel ? "true" : "false");
   std::fprintf(f, "  \"energy_J_per_m\": {\"external_work\": %.9g, \"strain\": %.9g, \"kinetic\": %.9g, "

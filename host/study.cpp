@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -19,7 +20,9 @@
 #include "checkpoint.hpp"
 #include "config_file.hpp"
 #include "interrupt.hpp"
+#include "run_folder.hpp"
 #include "text_file.hpp"
+#include "version.hpp"
 
 namespace gbdvib {
 
@@ -254,8 +257,30 @@ class RunErrors {
   std::vector<std::pair<std::string, std::vector<std::string>>> lines_;
 };
 
+// A plan this large is a slip (a list where a range was meant, one parameter too many): every run
+// is validated here, and held, before any starts, so it would take minutes and gigabytes to say so.
+constexpr std::size_t kMaxStudyRuns = 10000;
+
+void check_size(const StudyPlan& p) {
+  std::size_t runs = p.seeds.empty() ? 1 : p.seeds.size();
+  std::string product = p.seeds.empty() ? "" : std::to_string(p.seeds.size()) + " seeds";
+  // The zip's values go together: the first parameter's count. Stops once past the limit (the
+  // product of many parameters could overflow).
+  const std::size_t factors = p.mode == StudyMode::zip ? std::min<std::size_t>(1, p.parameters.size()) : p.parameters.size();
+  std::size_t k = 0;
+  for (; k < factors && runs <= kMaxStudyRuns; ++k) {
+    runs *= std::max<std::size_t>(1, p.parameters[k].values.size());
+    product += (product.empty() ? "" : " x ") + std::to_string(p.parameters[k].values.size()) + " " + p.parameters[k].key;
+  }
+  if (runs > kMaxStudyRuns)
+    throw CaseError({p.file + ": study: more than " + std::to_string(kMaxStudyRuns) + " runs (" + product +
+                     (k < factors ? " x ..." : "") + " values): at most " + std::to_string(kMaxStudyRuns) +
+                     " in one study; split it into several"});
+}
+
 void expand(StudyPlan& p) {
   default_labels(p);
+  check_size(p);
   const auto combos = combinations(p);
   std::vector<std::string> errors;
   // The base with the fixed overrides first: a homogeneous case has no grains.seed to set.
@@ -275,7 +300,7 @@ void expand(StudyPlan& p) {
 
   const std::vector<long long> seeds = p.seeds.empty() ? std::vector<long long>{-1} : p.seeds;
   RunErrors run_errors;
-  std::vector<std::string> seen;
+  std::set<std::string> seen;  // a vector's find made a large plan's check quadratic
   for (std::size_t c = 0; c < combos.size(); ++c) {
     std::vector<std::string> pieces;
     for (std::size_t k = 0; k < p.parameters.size(); ++k) pieces.push_back(p.parameters[k].labels[combos[c][k]]);
@@ -293,10 +318,9 @@ void expand(StudyPlan& p) {
         lp.push_back("seed=" + std::to_string(seed));
       }
       r.label = lp.empty() ? "base" : join(lp, "_");
-      if (std::find(seen.begin(), seen.end(), r.label) != seen.end())
+      if (!seen.insert(r.label).second)
         errors.push_back(p.file + ": run " + r.label + ": two runs have this label (values that read the same, "
                                   "e.g. 2 and 2.0); give the parameter labels");
-      seen.push_back(r.label);
       try {
         r.cs = load_case(p.base, r.sets);
         r.digest = case_digest(r.cs);
@@ -406,6 +430,8 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
   row.status = t["status"].value_or(std::string());
   row.message = t["message"].value_or(std::string());
   row.wall_s = t["run_wall_s"].value_or(0.0);
+  row.gbdvib_version = t["gbdvib_version"].value_or(std::string());
+  row.source_commit = t["source_commit"].value_or(std::string());
   row.figures.clear();
   if (const toml::table* f = t["figures"].as_table()) {
     // toml++ keeps keys sorted; the file's line order is the run's figure order.
@@ -432,6 +458,8 @@ void write_row_file(const std::string& dir, const StudyRow& row, const RowRecord
   t += "label = " + toml_string(row.label) + "\n";
   t += "digest = " + toml_string(rec.digest) + "\n";
   t += "status = " + toml_string(row.status) + "\n";
+  t += "gbdvib_version = " + toml_string(row.gbdvib_version) + "\n";
+  t += "source_commit = " + toml_string(row.source_commit) + "\n";
   t += "message = " + toml_string(row.message) + "\n";
   if (!rec.seed.empty()) t += "seed = " + rec.seed + "\n";
   t += "run_wall_s = " + toml_float(rec.wall_s) + "\n";
@@ -461,7 +489,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
   out.out_dir = study_out_dir(plan, opt);
   fs::create_directories(out.out_dir + "/runs");
   const std::size_t total = plan.runs.size();
-  // run_case clears the recorded signal when it starts: a Ctrl-C between two runs is seen here.
+  // A signal between two runs is seen here; one during a run's set-up, by its time loop.
   if (opt.handle_signals) install_interrupt_handlers();
   for (std::size_t i = 0; i < total; ++i) {
     const StudyRun& run = plan.runs[i];
@@ -496,6 +524,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     ro.restart = resumable_checkpoint(dir, run.cs);
     ro.interrupt_at_step = opt.interrupt_at_step;
     if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
+    else remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
     // The run's own progress line (stderr) comes between the two halves of ours.
     const bool run_progress = run.cs.progress;
     if (run_progress) say(opt.log, "\n");
@@ -528,6 +557,8 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     row.status = r.blew_up ? "blow-up" : "completed";
     row.message = r.blew_up ? r.diagnosis : r.stop_reason;
     row.figures = r.figures;
+    row.gbdvib_version = version();  // run_case ran in this process: this build
+    row.source_commit = source_commit();
     write_row(dir, plan, run, row, wall);
     // The tables are written from what row.toml holds, so a resumed study gives the same bytes.
     if (!read_finished_row(dir, run.digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
@@ -614,7 +645,7 @@ void write_study_csv(const std::string& path, const StudyPlan& plan, const std::
   std::FILE* f = open_table(path, tmp);
   std::string head = "label";
   for (const StudyParameter& p : plan.parameters) head += "," + csv_field(p.key);
-  head += ",seed,status";
+  head += ",seed,status,gbdvib_version,source_commit";
   for (const std::string& n : names) head += "," + csv_field(n);
   std::fprintf(f, "%s\n", head.c_str());
   for (const StudyRun& run : plan.runs) {
@@ -622,7 +653,7 @@ void write_study_csv(const std::string& path, const StudyPlan& plan, const std::
     if (!r) continue;  // not reached (an interrupted study)
     std::string line = csv_field(run.label);
     for (std::size_t k = 0; k < plan.parameters.size(); ++k) line += "," + csv_field(plan.parameters[k].cells[run.value[k]]);
-    line += "," + run.seed + "," + r->status;
+    line += "," + run.seed + "," + r->status + "," + csv_field(r->gbdvib_version) + "," + csv_field(r->source_commit);
     for (const std::string& n : names) {
       const Figure* g = find_figure(*r, n);
       line += "," + (g ? shortest(g->value) : std::string());

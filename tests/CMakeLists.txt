@@ -16,6 +16,7 @@ endfunction()
 
 gbdvib_test(test_case_file)
 gbdvib_test(test_case_grains)
+gbdvib_test(test_case_warnings)
 gbdvib_test(test_mesh)
 gbdvib_test(test_forces)
 gbdvib_test(test_elasticity)
@@ -43,8 +44,13 @@ add_dependencies(test_calibrate gbdvib)
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
+# The source commit a build records (cmake/source_commit.cmake), on made-up git trees.
+add_test(NAME build.source_commit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/source_commit_test.sh
+  ${CMAKE_SOURCE_DIR}/cmake/source_commit.cmake)
 gbdvib_test(test_protocols)
 gbdvib_test(test_restart)
+gbdvib_test(test_run_end)
+gbdvib_test(test_run_folder)
 # Interruption and restart end to end (tests/cli_signals.sh).
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
@@ -74,3 +80,5 @@ gbdvib_test(test_defaults_accuracy)
 add_test(NAME scripts.paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_paraview.sh ${gbdvib_snapshot_fixture}
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.paraview PROPERTIES FIXTURES_REQUIRED snapshot_file SKIP_RETURN_CODE 77)
+# The fuzz targets: libFuzzer programs in the fuzz tree, replays of their kept inputs here.
+add_subdirectory(fuzz)

@@ -23,6 +23,60 @@ rc=$?
 "$exe" run "$src/cases/nonexistent.toml" >missing.txt 2>&1
 [ $? = 2 ] && grep -q "nonexistent.toml" missing.txt && ok "missing case file: exit 2 naming it" || bad "missing case file"
 
+# The command line itself: every misuse is bad input, exit 2.
+"$exe" frobnicate x >unknown.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -qF "error: unknown subcommand 'frobnicate'; the subcommands are run, check, grains, study, calibrate, pictures" unknown.txt &&
+  ok "an unknown subcommand: exit 2, named, the valid ones listed" || { bad "unknown subcommand (rc $rc)"; cat unknown.txt; }
+syntax_ok=1
+for args in "" "run" "run --bogus x" "pictures"; do
+  # shellcheck disable=SC2086
+  "$exe" $args >syntax.txt 2>&1
+  rc=$?
+  [ $rc = 2 ] && [ -s syntax.txt ] || { syntax_ok=0; bad "'gbdvib $args': exit $rc, not 2"; cat syntax.txt; }
+done
+[ $syntax_ok = 1 ] && ok "no subcommand, a missing argument, an unknown option: exit 2 with CLI11's message"
+
+# An empty case file (or comments only) is refused, naming it, before anything is written.
+printf '# nothing yet\n\n' >empty.toml
+"$exe" run empty.toml --out empty_out >empty.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -qF "error: empty.toml: the case file sets no keys" empty.txt && [ ! -e empty_out ] &&
+  ok "an empty case file: exit 2 naming it, nothing written" || { bad "empty case file (rc $rc)"; cat empty.txt; }
+
+# OpenMP's binding: unset, it is set (no Kokkos warning on every run): spread over threads, or
+# off for one thread; a user's own value is kept.
+bind_of() { sed -n "s/^  OMP_PROC_BIND = '\(.*\)'/\1/p" "$1" | tail -1; }
+env -u OMP_PROC_BIND -u OMP_PLACES OMP_NUM_THREADS=2 OMP_DISPLAY_ENV=true "$exe" run "$src/cases/ucs_homogeneous.toml" \
+  "${small[@]}" --set stop.steps=5 --out omp2 >omp2.txt 2>&1
+rc2=$?
+env -u OMP_PROC_BIND -u OMP_PLACES OMP_NUM_THREADS=1 OMP_DISPLAY_ENV=true "$exe" run "$src/cases/ucs_homogeneous.toml" \
+  "${small[@]}" --set stop.steps=5 --out omp1 >omp1.txt 2>&1
+rc1=$?
+OMP_PROC_BIND=close OMP_NUM_THREADS=2 OMP_DISPLAY_ENV=true "$exe" run "$src/cases/ucs_homogeneous.toml" \
+  "${small[@]}" --set stop.steps=5 --out ompc >ompc.txt 2>&1
+rcc=$?
+if [ "$rc2$rc1$rcc" = 000 ] && ! grep -q "WARNING: OMP_PROC_BIND" omp2.txt omp1.txt && [ "$(bind_of omp2.txt)" = SPREAD ] &&
+  grep -q "^  OMP_PLACES = '{" omp2.txt && [ "$(bind_of omp1.txt)" = FALSE ] && [ "$(bind_of ompc.txt)" = CLOSE ]; then
+  ok "OMP_PROC_BIND unset: no Kokkos warning, spread (2 threads) or false (1 thread); the user's close kept"
+else
+  bad "OpenMP defaults (rc $rc2 $rc1 $rcc): $(bind_of omp2.txt) $(bind_of omp1.txt) $(bind_of ompc.txt)"; cat omp2.txt
+fi
+
+# Ctrl-C (or SIGTERM) while the mesh is made: the process ends at once, 130 / 143 like an
+# interrupted run, saying so; nothing is written (the output folder is not even made).
+for sig in INT TERM; do
+  want=$([ $sig = INT ] && echo 130 || echo 143)
+  OMP_NUM_THREADS=1 "$exe" run "$src/cases/ucs_homogeneous.toml" --set mesh.size_mm=0.1 --out "mesh$sig" >"mesh$sig.txt" 2>&1 &
+  pid=$!
+  sleep 1
+  kill -$sig $pid
+  wait $pid
+  rc=$?
+  [ $rc = "$want" ] && grep -q "interrupted by SIG$sig while setting up the run" "mesh$sig.txt" && [ ! -e "mesh$sig" ] &&
+    ok "SIG$sig while meshing: exit $want at once, nothing written" || { bad "SIG$sig while meshing (rc $rc)"; cat "mesh$sig.txt"; }
+done
+
 OMP_NUM_THREADS=1 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t1 >t1.txt 2>&1 || bad "run with 1 thread"
 OMP_NUM_THREADS=2 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t2 >t2.txt 2>&1 || bad "run with 2 threads"
 d1=$(grep state_digest t1/summary.json) d2=$(grep state_digest t2/summary.json)
@@ -33,6 +87,39 @@ else
   bad "determinism across thread counts: $d1 vs $d2"
 fi
 [ -s t1/final_state.h5 ] && grep -q '"status": "completed"' t1/summary.json && ok "outputs of a run" || bad "outputs"
+
+# --out holding a run: refused (exit 2) naming the folder and --overwrite, nothing touched; with
+# --overwrite the old run's files go (a stale picture too) and foreign files stay.
+cp t1/summary.json t1_summary.json
+"$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t1 >again.txt 2>&1
+rc=$?
+[ $rc = 2 ] && grep -q "^error: --out t1: holds another run (" again.txt && grep -q -- "give --overwrite" again.txt &&
+  cmp -s t1/summary.json t1_summary.json && ok "--out holding a run: exit 2, names the folder and --overwrite" ||
+  { bad "--out holding a run (rc $rc)"; cat again.txt; }
+echo mine >t1/notes.txt
+echo old >t1/failure_old_000000007.png
+OMP_NUM_THREADS=1 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --out t1 --overwrite >over.txt 2>&1
+rc=$?
+[ $rc = 0 ] && [ -f t1/notes.txt ] && [ ! -e t1/failure_old_000000007.png ] && [ -s t1/summary.json ] &&
+  [ "$(grep state_digest t1/summary.json)" = "$d1" ] &&
+  ok "--overwrite: the old run's files removed, foreign ones kept, the run redone" || { bad "--overwrite (rc $rc)"; cat over.txt; }
+rm t1/notes.txt
+
+# Provenance: --version and summary.json name the same build, a commit of this source tree (with
+# -dirty when its tracked files had changes), or "unknown" outside git. The binary is as old as
+# its last build, so the commit may be HEAD's parent after a commit without a rebuild; that the
+# commit is HEAD's exactly when built is tests/source_commit_test.sh's check.
+"$exe" --version >version.txt 2>&1
+rc=$?
+built=$(sed -n 's/^gbdvib [0-9]*\.[0-9]*\.[0-9]* (source \(.*\))$/\1/p' version.txt)
+if git -C "$src" rev-parse HEAD >/dev/null 2>&1; then
+  git -C "$src" cat-file -e "${built%-dirty}^{commit}" 2>/dev/null && known=1 || known=0
+else
+  [ "$built" = unknown ] && known=1 || known=0
+fi
+[ $rc = 0 ] && [ $known = 1 ] && grep -q "\"source_commit\": \"$built\"" t1/summary.json &&
+  grep -q '"gbdvib_version": "[0-9]' t1/summary.json &&
+  ok "--version and summary.json: source $built" || { bad "--version (rc $rc): '$built'"; cat version.txt; }
 
 "$exe" run "$src/cases/ucs_homogeneous.toml" "${small[@]}" --set solver.safety_factor=1.5 --out blow >blow.txt 2>&1
 rc=$?

@@ -15,6 +15,7 @@
 
 #include "host/case_file.hpp"
 #include "host/study.hpp"
+#include "host/version.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -149,6 +150,25 @@ values = ["triangle", "quad"]
   // Every run's case differs, and so does its digest.
   for (std::size_t i = 1; i < p.runs.size(); ++i) EXPECT_NE(p.runs[i].digest, p.runs[i - 1].digest);
   EXPECT_EQ(p.runs[0].digest, case_digest(load_case((temp_dir() / "grid" / "base.toml").string(), p.runs[0].sets)));
+}
+
+// A plan past 10000 runs is refused before any run's case is read (a 1e5-run study
+// took minutes and gigabytes to validate: tests/fuzz/study/too_many_runs.toml); a zip counts its
+// first parameter's values.
+TEST(StudyPlan, MoreThanTenThousandRunsIsRefused) {
+  const auto values = [](int n, int from) {
+    std::string v = "[";
+    for (int i = 0; i < n; ++i) v += (i ? ", " : "") + std::to_string(from + i);
+    return v + "]";
+  };
+  const auto study = [&](int a, int b, const std::string& mode) {
+    return "[study]\nbase = \"base.toml\"\nmode = \"" + mode + "\"\n[[study.parameter]]\nkey = \"stop.steps\"\nvalues = " +
+           values(a, 1) + "\n[[study.parameter]]\nkey = \"output.sample_every\"\nvalues = " + values(b, 1) + "\n";
+  };
+  expect_one(study(101, 100, "grid"),
+             {"study.toml: study: more than 10000 runs (101 stop.steps x 100 output.sample_every values): at most "
+              "10000 in one study"});
+  EXPECT_EQ(plan_of("limit_zip", kHomogeneous, study(200, 200, "zip")).runs.size(), 200u);  // zipped: 200
 }
 
 TEST(StudyPlan, ZipTakesTheIthValuesTogetherWithLabels) {
@@ -316,6 +336,25 @@ values = [3.0, 4.0]
   EXPECT_EQ(fs::last_write_time(row0), mtime);
   EXPECT_EQ(read(out / "study.csv"), csv1);
   EXPECT_EQ(read(out / "study_summary.csv"), sum1);
+
+  // Each row names the build that ran it, from its row.toml: a row written by another build
+  // keeps that build's commit when a later call (this build) writes the tables.
+  const std::size_t version = column(t, "gbdvib_version"), commit = column(t, "source_commit");
+  for (std::size_t r = 1; r < 5; ++r) {
+    EXPECT_EQ(t[r][version], gbdvib::version());
+    EXPECT_EQ(t[r][commit], gbdvib::source_commit());
+  }
+  {
+    std::string row = read(row0);
+    const std::string line = std::string("source_commit = \"") + gbdvib::source_commit() + "\"";
+    ASSERT_NE(row.find(line), std::string::npos) << row;
+    row.replace(row.find(line), line.size(), "source_commit = \"0123abcd-dirty\"");
+    std::ofstream(row0) << row;
+  }
+  EXPECT_EQ(run_study(plan_of("e2e", granite(1500), study), opt).skipped, 4);
+  const Table older = csv(out / "study.csv");
+  EXPECT_EQ(older[1][commit], "0123abcd-dirty");
+  EXPECT_EQ(older[2][commit], gbdvib::source_commit());
 
   // A changed base changes every run's case: all rerun.
   const StudyOutcome third = run_study(plan_of("e2e", granite(1600), study), opt);
