@@ -12,7 +12,7 @@ namespace {
 
 // The fixed names (host/run.cpp, host/cmd_pictures.cpp, scripts/plot_curves.py, host/study.cpp).
 const char* const kNames[] = {"timeseries.csv", "summary.json", "final_state.h5", "last_good_state.h5",
-                              "snapshots.h5", "snapshots.xdmf", "checkpoint.h5", "animation.mp4",
+                              "snapshots.h5", "snapshots.xdmf", "snapshots_reference.xdmf", "checkpoint.h5", "animation.mp4",
                               "curves.png", "row.toml", "fragments.csv"};
 
 bool digits(const std::string& s, std::size_t from, std::size_t n) {

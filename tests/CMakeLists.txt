@@ -10,8 +10,11 @@ target_link_libraries(gbdvib_test_main PUBLIC gbdvib_core GTest::gtest)
 function(gbdvib_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE gbdvib_test_main)
+  # One thread per test process, not bound: with OMP_PROC_BIND=spread a one-thread process is
+  # bound to the first place, and ctest -j2's processes all shared core 0 (measured:
+  # Cpus_allowed_list 0).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "OMP_PROC_BIND=spread;OMP_PLACES=threads;OMP_NUM_THREADS=1")
+    PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
 endfunction()
 
 gbdvib_test(test_case_file)
