@@ -15,13 +15,47 @@ option(GBDVIB_BENCH "Build the benchmarks" ON)
 # is arithmetic-bound; FMA and AVX2 give it about a quarter more throughput on the dev machines.
 option(GBDVIB_NATIVE "Compile for the building machine's processor (-march=native)" ON)
 
+option(GBDVIB_KERNELS_ONLY "Build only the kernels library and the kernel tests (no host dependencies)" OFF)
+
 find_package(Kokkos 3.4 REQUIRED)
-# A Serial-only Kokkos (Debian's own) would build a silently slow program: refuse it.
 kokkos_check(DEVICES OpenMP RETURN_VALUE gbdvib_kokkos_has_openmp)
-if(NOT gbdvib_kokkos_has_openmp)
+kokkos_check(DEVICES Cuda RETURN_VALUE gbdvib_kokkos_has_cuda)
+# A Serial-only Kokkos (Debian's own) would build a silently slow program: refuse it.
+if(NOT gbdvib_kokkos_has_openmp AND NOT GBDVIB_KERNELS_ONLY)
   message(FATAL_ERROR "The Kokkos found at ${Kokkos_DIR} has no OpenMP backend. "
     "Run scripts/setup to build Kokkos with Serial + OpenMP, or point Kokkos_ROOT at one.")
 endif()
+
+# No contraction of a*b+c into FMAs: each template instance of a kernel would otherwise round
+# differently, and a run with a skip on must give the same bits as with it off. The same for
+# device code (--fmad=false), so that a kernel rounds alike on every backend; the FMAs the
+# laws want are written out (km::fma) and fused on every backend alike.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(GBDVIB_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# The kernels: the only target compiled against Kokkos (under a CUDA Kokkos, the only one that
+# goes through nvcc: Kokkos' launcher sends the compile lines that carry Kokkos' flags to it).
+# Its interface, kernels/engine.hpp and common/, is plain C++.
+add_library(gbdvib_kernels
+  kernels/solver.cpp
+  kernels/kernel_scope.cpp
+)
+target_include_directories(gbdvib_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gbdvib_kernels PRIVATE Kokkos::kokkos)
+if(gbdvib_kokkos_has_cuda)
+  target_compile_options(gbdvib_kernels PRIVATE --fmad=false)
+endif()
+
+if(GBDVIB_KERNELS_ONLY)
+  if(GBDVIB_TESTS)
+    enable_testing()
+    add_subdirectory(tests/kernels)
+  endif()
+  return()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -40,13 +74,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
-# No contraction of a*b+c into FMAs: each template instance of a kernel would otherwise round
-# differently, and a run with a skip on must give the same bits as with it off.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
-if(GBDVIB_NATIVE)
-  add_compile_options(-march=native)
-endif()
-
+# The host: everything that runs once or rarely. It reaches the kernels through
+# kernels/engine.hpp only and is compiled by the host compiler.
 add_library(gbdvib_core
   host/case_file.cpp
   host/case_include.cpp
@@ -85,11 +114,10 @@ add_library(gbdvib_core
   host/checkpoint.cpp
   host/interrupt.cpp
   host/progress.cpp
-  kernels/solver.cpp
 )
 target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gbdvib_core PUBLIC Kokkos::kokkos Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
+target_link_libraries(gbdvib_core PUBLIC gbdvib_kernels Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
   NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES})
 target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -99,6 +127,7 @@ target_link_libraries(gbdvib PRIVATE gbdvib_core CLI11::CLI11)
 if(GBDVIB_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/kernels)
 endif()
 if(GBDVIB_BENCH)
   add_subdirectory(bench)

@@ -134,7 +134,7 @@ Row compare_held(const std::string& scene, const CaseSpec& cs, long long steps, 
   EngineOptions o;
   o.dt = cs.safety_factor * stable_dt(m, 1.0);
   o.damping = cs.damping;
-  o.contact = cs.grain_boundary;
+  o.contact = contact_law(cs.grain_boundary);
   auto run = [&](const Constraints& c, std::string& dig) {
     auto e = make_engine(m, c, o);
     const auto t0 = bu::Clock::now();

@@ -144,7 +144,7 @@ Drift long_run(const Material& mat, Precision p, long long steps, long long ever
   o.dt = stable_dt(m, 0.9);
   o.damping = 0.0;
   o.precision = p;
-  auto e = make_engine(m, Constraints{}, o);
+  auto e = make_engine(m, BoundaryArrays{}, o);
   StateSnapshot s;
   s.x = m.x;
   s.y = m.y;
@@ -318,7 +318,7 @@ void part_d() {
       EngineOptions o;
       o.dt = stable_dt(m, 0.9);
       o.precision = p;
-      auto e = make_engine(m, Constraints{}, o);
+      auto e = make_engine(m, BoundaryArrays{}, o);
       double worst = 0;
       for (double th : {0.3, 1.0, 2.0, 3.0, M_PI, 4.0, 5.0, 6.0}) {
         StateSnapshot s;
@@ -346,7 +346,7 @@ void part_d() {
       EngineOptions o;
       o.dt = stable_dt(m, 0.9);
       o.precision = p;
-      auto e = make_engine(m, Constraints{}, o);
+      auto e = make_engine(m, BoundaryArrays{}, o);
       StateSnapshot s;
       s.x = m.x;
       s.y = m.y;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/model_arrays.hpp"
 #include "mesh.hpp"
 
 namespace gbdvib {
@@ -45,6 +46,17 @@ struct GrainBoundary {
   double width = 0.25e-3;         // w (m) of the layer reading: the paper's mesh size
 };
 
+// What the kernels need of it: the contact criterion and the crack-face law.
+inline ContactLaw contact_law(const GrainBoundary& gb) {
+  return {gb.tensile_strength, gb.cohesion, gb.friction_deg, gb.k_n, gb.k_s,
+          gb.normal_contact == NormalContact::joint};
+}
+static_assert(GrainBoundary{}.tensile_strength == ContactLaw{}.tensile_strength &&
+                  GrainBoundary{}.cohesion == ContactLaw{}.cohesion &&
+                  GrainBoundary{}.friction_deg == ContactLaw{}.friction_deg && GrainBoundary{}.k_n == ContactLaw{}.k_n &&
+                  GrainBoundary{}.k_s == ContactLaw{}.k_s && !ContactLaw{}.joint_normal,
+              "an engine made without a case has the case's default boundary");
+
 // How a bond cell's A and λ follow from E and μ (docs/model.md, "Elasticity"). paper: the
 // paper's formulas as printed (the 3D isotropic average; on 2D triangles in plane strain they
 // give a modulus 1.7–2.0 × E/(1−μ²)). continuum: A and λ such that the cell's rotation-averaged
@@ -67,8 +79,6 @@ struct GrainSettings {
 enum class TestKind { uniaxial_compression, direct_tension, confined_compression, sfut };
 const char* test_name(TestKind t);
 enum class Platens { rough, smooth };  // rough: platen nodes held in x too; smooth: free to slide
-enum class Precision { f64, f32 };
-
 struct CaseSpec {
   std::string source_file;  // the case file as given
   std::string name;         // case name, used for out/<name>/

@@ -1,11 +1,10 @@
 // `gbdvib study`: the plan on the terminal (--dry-run), or the study run (host/cmd_study.hpp).
 #include "cmd_study.hpp"
 
-#include <Kokkos_Core.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 
+#include "kernels/engine.hpp"
 #include "study.hpp"
 
 namespace gbdvib {
@@ -51,8 +50,7 @@ int cmd_study(const std::string& study_path, const std::string& out_dir, bool dr
   opt.out_dir = out_dir;
   opt.handle_signals = true;
   if (dry_run) return print_plan(plan, study_out_dir(plan, opt));
-  std::optional<Kokkos::ScopeGuard> kokkos;
-  if (!Kokkos::is_initialized()) kokkos.emplace();
+  KernelScope kernels;
   return run_study(plan, opt).exit_code();
 }
 

@@ -12,19 +12,10 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "kernels/cell_forces.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 
 namespace gbdvib {
 namespace {
-
-int bond_i(int N, int b) { return N == 3 ? CellTopology<3>::bi(b) : CellTopology<4>::bi(b); }
-int bond_j(int N, int b) { return N == 3 ? CellTopology<3>::bj(b) : CellTopology<4>::bj(b); }
-// angle a: centre, ends
-void angle_nodes(int N, int a, int& c, int& i, int& k) {
-  if (N == 3) c = CellTopology<3>::ac(a), i = CellTopology<3>::ai(a), k = CellTopology<3>::ak(a);
-  else c = CellTopology<4>::ac(a), i = CellTopology<4>::ai(a), k = CellTopology<4>::ak(a);
-}
 
 void check_snapshot(const HostModel& m, const StateSnapshot& st) {
   const std::size_t nn = m.num_nodes();
@@ -270,11 +261,13 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
           continue;
         }
         for (int e = 0; e < nb; ++e) {
-          if (!(mask >> e & 1u)) continue;
-          const bool inter = iface >> e & 1u, shear = mask >> (shear_bit0 + e) & 1u;
-          const int cls = !inter ? crack_intra_tensile : shear ? crack_inter_shear : crack_inter_tensile;
+          const BondCrack bc = bond_crack(mask, iface, e);
+          if (bc == BondCrack::intact) continue;
+          const int cls = bc == BondCrack::intra_tensile ? crack_intra_tensile
+                          : bc == BondCrack::inter_shear ? crack_inter_shear
+                                                         : crack_inter_tensile;
           if (cls != k) continue;
-          const int i = nd[bond_i(b->N, e)], j = nd[bond_j(b->N, e)];
+          const int i = nd[bond_end_i(b->N, e)], j = nd[bond_end_j(b->N, e)];
           // Faces torn more than 3 l0 apart are a gap, not a crack trace: a line to a fragment
           // flying off would cross the picture.
           if (torn_pair(m, st, i, j)) continue;

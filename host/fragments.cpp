@@ -9,8 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kernels/cell_forces.hpp"  // shear_bit0
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 
 namespace gbdvib {
 namespace {
@@ -85,18 +84,13 @@ CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& b
   CrackCounts k;
   std::size_t offset = 0;
   for (const CellBlockHost* b : m.blocks()) {
-    const int nb = b->bonds_per_cell();
-    const std::uint32_t bond_bits = (1u << nb) - 1u;
-    const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
     for (std::size_t c = 0; c < b->ncell; ++c) {
-      const std::uint32_t mask = broken[offset + c];
       const std::uint32_t iface = b->iface.empty() ? 0u : b->iface[c];  // grain blocks carry none
-      const std::uint32_t inter = mask & iface & bond_bits;
-      const std::uint32_t shear = (mask >> shear_bit0) & inter;
-      k.intra_tensile += __builtin_popcount(mask & bond_bits & ~iface);
-      k.intra_shear += __builtin_popcount(mask & angle_bits);
-      k.inter_tensile += __builtin_popcount(inter & ~shear);
-      k.inter_shear += __builtin_popcount(shear);
+      const CellCracks cc = cell_cracks(broken[offset + c], iface, b->bonds_per_cell());
+      k.intra_tensile += popcount(cc.intra_tensile);
+      k.intra_shear += popcount(cc.intra_shear);
+      k.inter_tensile += popcount(cc.inter_tensile);
+      k.inter_shear += popcount(cc.inter_shear);
     }
     offset += b->ncell;
   }
@@ -137,15 +131,14 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
   // Per node its lumped area (Σ V/N over its cells); per component whether it holds an intact
   // cell (no ruptured bond: all its nodes are then in the component). The specimen's area and
   // the failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
-  const std::uint32_t rupture_bits = (1u << shear_bit0) - 1u;
   std::vector<double> node_area(nn, 0.0);
   std::vector<char> intact(nc, 0);
   double total = 0.0;
   for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
     const double v = b.volume[c];
     total += v;
-    if (mask & rupture_bits) s.failure_area += v;
-    if (!(mask & ((1u << b.bonds_per_cell()) - 1u))) intact[label[nd[0]]] = 1;
+    if (mask & rupture_mask::rupture_bits) s.failure_area += v;
+    if (!(mask & rupture_mask::bond_bits(b.bonds_per_cell()))) intact[label[nd[0]]] = 1;
     for (int a = 0; a < b.N; ++a) node_area[nd[a]] += v / b.N;
   });
   if (total > 0) s.failure_area_fraction = s.failure_area / total;

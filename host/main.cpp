@@ -1,7 +1,6 @@
 // The command line: gbdvib run | check | grains | pictures | study | calibrate. Exit codes: 0 done, 1 failure,
 // 2 bad input, 3 stopped by the numerical blow-up guard, 130 / 143 interrupted by SIGINT / SIGTERM.
 #include <CLI/CLI.hpp>
-#include <Kokkos_Core.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include "host/cmd_pictures.hpp"
 #include "host/cmd_study.hpp"
 #include "host/run.hpp"
+#include "kernels/engine.hpp"
 
 namespace {
 
@@ -30,7 +30,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::
                          "with output.checkpoint_every_steps > 0, and when interrupted)\n", restart.c_str());
     return 2;
   }
-  Kokkos::ScopeGuard kokkos;
+  gbdvib::KernelScope kernels;
   gbdvib::RunOptions opt;
   opt.out_dir = out;
   opt.restart = restart;

@@ -1,6 +1,7 @@
 // The model arrays built on the host from mesh + materials (host/model_build.cpp): bond cells
 // with their bonds and angles, lumped masses, and the node→force-slot incidence (CSR) that
-// makes force assembly deterministic. The device state (kernels/) is a copy of these.
+// makes force assembly deterministic. The device state (kernels/) is a copy of their
+// ModelArrays part.
 #pragma once
 #include <cstddef>
 #include <array>
@@ -8,49 +9,20 @@
 #include <vector>
 
 #include "case_spec.hpp"
+#include "common/model_arrays.hpp"
 #include "mesh.hpp"
 
 namespace gbdvib {
 
-// Cells of one shape (N nodes each): N(N−1)/2 bonds and N(N−1)(N−2)/2 angles per cell, in the
-// local order of kernels/cell_topology.hpp.
-struct CellBlockHost {
-  int N = 3;
-  std::size_t ncell = 0;
-  std::vector<int> nodes;              // ncell·N
-  std::vector<double> l0, A;           // ncell·NB: undeformed length (m), A (N/m² per m)
-  std::vector<std::uint8_t> bond_mat;  // ncell·NB: material of each bond (its ε_r)
-  std::vector<double> theta0, lambda;  // ncell·NA: θ0 (rad), λ (N·m/rad per m)
-  std::vector<std::uint8_t> angle_mat; // ncell·NA: material of each angle (its ε_θ)
-  std::vector<double> volume;          // ncell: V = area · t (m³ per m)
-  std::vector<double> Ac;              // ncell·NB: contact area of the bond's crack face (m per m)
-  std::vector<int> mesh_cell;          // ncell: index of the cell in the mesh's list of its shape
-  // Interface cells only (empty otherwise): bit b of iface[c] marks an interface bond;
-  // c_n = |e0·n|/A_c and c_s = |e0·s|/A_c per bond, for σ_n = f_n c_n and τ = f_n c_s.
-  std::vector<std::uint32_t> iface;
-  std::vector<double> c_n, c_s;
-  std::size_t slot_offset = 0;         // force slot of (cell c, local node a) = offset + c·N + a
-  int bonds_per_cell() const { return N * (N - 1) / 2; }
-  int angles_per_cell() const { return N * (N - 1) * (N - 2) / 2; }
-};
+using CellBlockHost = CellBlockArrays;
 
-struct HostModel {
-  std::vector<double> x, y;    // reference node positions (m)
-  std::vector<double> mass;    // lumped node mass, Σ ρV/N (kg per m)
-  std::vector<Material> materials;
-  CellBlockHost tri, quad;         // grain cells (every cell of a homogeneous case)
-  CellBlockHost tri_if, quad_if;   // interface cells: nodes in two or more grains
+// The model arrays (common/model_arrays.hpp: what the engine copies) with what only the host
+// needs: the materials by name and modulus, and the grains.
+struct HostModel : ModelArrays {
+  std::vector<Material> materials;  // by material index; ModelArrays::rupture holds their ε_r, ε_θ
   std::vector<int> node_grain;     // per node (all 0 for a homogeneous case)
   std::vector<int> grain_mineral;  // per grain: index into materials
-  // The blocks in their fixed order (slots, rupture masks and states follow it).
-  std::array<const CellBlockHost*, 4> blocks() const { return {&tri, &quad, &tri_if, &quad_if}; }
   std::size_t num_interface_cells() const { return tri_if.ncell + quad_if.ncell; }
-  std::vector<int> slot_ptr;   // nnode+1: CSR of force slots per node, ascending slot order
-  std::vector<int> slot_idx;
-  std::size_t num_nodes() const { return x.size(); }
-  std::size_t num_cells() const { return tri.ncell + quad.ncell + tri_if.ncell + quad_if.ncell; }
-  std::size_t num_slots() const { return (tri.ncell + tri_if.ncell) * 3 + (quad.ncell + quad_if.ncell) * 4; }
-  bool any_angle_stiffness() const;  // false when every λ is zero (μ = 0.25): no angle kernel
 };
 
 // Per-cell material index: triangles first, then quads. One material: all zeros. Every cell

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "model.hpp"
 
 namespace gbdvib {
@@ -48,13 +48,6 @@ double layer_modulus(double E_a, double E_b, double E_gb, double w, double bound
   double f = w * boundary_length / V;
   if (E_gb > E_m) f = std::min(f, 1.0);
   return 1.0 / (1.0 / E_m + f * (1.0 / E_gb - 1.0 / E_m));
-}
-
-bool HostModel::any_angle_stiffness() const {
-  for (const CellBlockHost* b : blocks())
-    for (double l : b->lambda)
-      if (l != 0.0) return true;
-  return false;
 }
 
 namespace {
@@ -201,6 +194,7 @@ HostModel build(const Mesh& mesh, const std::vector<Material>& minerals, const s
   m.x = mesh.x;
   m.y = mesh.y;
   m.materials = minerals;
+  for (const Material& mat : minerals) m.rupture.push_back({mat.eps_r, mat.eps_theta});
   m.node_grain = node_grain;
   m.grain_mineral = grain_mineral;
   m.mass.assign(mesh.num_nodes(), 0.0);

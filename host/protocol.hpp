@@ -6,15 +6,14 @@
 #include <vector>
 
 #include "case_spec.hpp"
+#include "common/model_arrays.hpp"
 #include "mesh.hpp"
 
 namespace gbdvib {
 
-struct Constraints {
-  std::vector<int> held;            // nodes with at least one held component
-  std::vector<std::uint8_t> mask;   // per held node: bit 0 x held, bit 1 y held
-  std::vector<double> vx, vy;       // per held node: prescribed velocity (m/s) at full rate
-  std::vector<int> top, bottom;     // platen nodes (node ids)
+// The engine's held nodes and loads (common/model_arrays.hpp) with what the protocol and the
+// run loop need besides.
+struct Constraints : BoundaryArrays {
   std::vector<int> left, right;     // lateral face nodes (x = x_min, x = x_max), ascending y
   double loaded_width = 0.0;        // m: the axial stress is the platen force over width · t
   double top_velocity = 0.0;        // m/s, signed: the top platen's y velocity at full rate
@@ -22,10 +21,6 @@ struct Constraints {
   // Per held node: what the platens alone hold. The SFUT's release sets the right face's
   // nodes to this (a corner node of a rough platen stays held in x by the platen).
   std::vector<std::uint8_t> platen_mask;
-  // Confining loads at the full pressure (N per m): pressure × tributary length of the face,
-  // pointing into the specimen. Empty unless the test is confined compression.
-  std::vector<int> load_nodes;
-  std::vector<double> load_fx, load_fy;
 };
 
 Constraints make_platens(const Mesh& mesh, const CaseSpec& cs);

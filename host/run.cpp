@@ -4,7 +4,6 @@
 // a row of output. Snapshots and checkpoints at their intervals, a clean end on a signal.
 #include "run.hpp"
 
-#include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -138,7 +137,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   eo.skip_angles = opt.skip_angles;
   eo.skip_interfaces = opt.skip_interfaces;
   eo.skip_crack_faces = opt.skip_crack_faces;
-  eo.contact = cs.grain_boundary;
+  eo.contact = contact_law(cs.grain_boundary);
   auto engine = make_engine(model, bc, eo);
   res.angle_kernel = engine->runs_angle_kernel();
 
@@ -418,7 +417,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   res.figures = run_figures(cs, res, burst);
   if (files)
     write_summary(out("summary.json"), cs, res, burst, mesh.num_tri(), mesh.num_quad(),
-                  Kokkos::DefaultExecutionSpace().concurrency());
+                  kernel_concurrency());
   return res;
 }
 

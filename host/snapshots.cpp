@@ -13,8 +13,7 @@
 #include <thread>
 
 #include "h5_writer.hpp"
-#include "kernels/cell_forces.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "text_file.hpp"
 
 namespace gbdvib {
@@ -22,9 +21,6 @@ namespace {
 
 const char* const block_dataset[4] = {"/mesh/cells_tri", "/mesh/cells_quad", "/mesh/cells_tri_if",
                                       "/mesh/cells_quad_if"};
-
-int bond_i(int N, int b) { return N == 3 ? CellTopology<3>::bi(b) : CellTopology<4>::bi(b); }
-int bond_j(int N, int b) { return N == 3 ? CellTopology<3>::bj(b) : CellTopology<4>::bj(b); }
 
 std::size_t num_bonds(const HostModel& m) {
   std::size_t n = 0;
@@ -96,8 +92,8 @@ void write_mesh(H5Writer& w, const HostModel& m) {
       iface_flag.push_back(k >= 2 ? 1 : 0);
       iface_mask.push_back(mask);
       for (int e = 0; e < b.bonds_per_cell(); ++e) {
-        bond_nodes.push_back(nd[bond_i(b.N, e)]);
-        bond_nodes.push_back(nd[bond_j(b.N, e)]);
+        bond_nodes.push_back(nd[bond_end_i(b.N, e)]);
+        bond_nodes.push_back(nd[bond_end_j(b.N, e)]);
         bond_iface.push_back(mask >> e & 1u);
       }
     }
@@ -193,6 +189,11 @@ std::vector<int> cell_minerals(const HostModel& m) {
   return v;
 }
 
+// The file's bond states are the rupture mask's crack classes.
+static_assert(bond_intra_tensile == std::uint8_t(BondCrack::intra_tensile) &&
+              bond_inter_tensile == std::uint8_t(BondCrack::inter_tensile) &&
+              bond_inter_shear == std::uint8_t(BondCrack::inter_shear));
+
 std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& broken) {
   if (broken.size() != m.num_cells())
     throw std::invalid_argument("bond_states: " + std::to_string(broken.size()) + " rupture masks for " +
@@ -203,14 +204,7 @@ std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std:
   for (const CellBlockHost* b : m.blocks())
     for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
       const std::uint32_t mask = broken[cell], iface = b->iface.empty() ? 0u : b->iface[c];
-      for (int e = 0; e < b->bonds_per_cell(); ++e) {
-        std::uint8_t s = bond_intact;
-        if (mask >> e & 1u) {
-          if (!(iface >> e & 1u)) s = bond_intra_tensile;
-          else s = (mask >> (shear_bit0 + e) & 1u) ? bond_inter_shear : bond_inter_tensile;
-        }
-        v.push_back(s);
-      }
+      for (int e = 0; e < b->bonds_per_cell(); ++e) v.push_back(std::uint8_t(bond_crack(mask, iface, e)));
     }
   return v;
 }

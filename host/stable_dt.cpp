@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 
 namespace gbdvib {
 namespace {

@@ -1,44 +1,21 @@
-// The bond-cell kernel, one cell per work item: two-body bond forces f_n = A (r − l0), SW angle
-// moments m = λ (θ − θ0) and their rupture checks (ε_r, ε_θ; irreversible); in interface cells
-// the grain-boundary contact criterion of interface bonds; once anything has ruptured, the crack
-// faces of ruptured bonds. Angles are evaluated through the rotation of their two bonds, so a
-// quad's 12 angles cost 6 rotations. Each cell writes the force on each of its N nodes into its
-// own slots, so no two items write the same memory and the node gather (node_update.hpp) sums
-// them in a fixed order: bitwise deterministic. EnergyOnly evaluates the stored energy instead
-// (sampling steps). What a scene lacks is compiled out: WithAngles (λ ≠ 0), WithInterfaces
-// (interface cells), WithCrackFaces (after the first rupture).
+// The bond-cell kernel, one cell per work item: it gathers the cell's node positions and
+// parameters, applies the laws of kernels/laws/ in three passes (bonds, angles, forces on the
+// nodes) and writes the force on each of its N nodes into its own slots, so no two items write
+// the same memory and the node gather (node_update.hpp) sums them in a fixed order: bitwise
+// deterministic. Angles are evaluated through the rotation of their two bonds, so a quad's 12
+// angles cost 6 rotations. EnergyOnly evaluates the stored energy instead (sampling steps).
+// What a scene lacks is compiled out: WithAngles (λ ≠ 0), WithInterfaces (interface cells),
+// WithCrackFaces (after the first rupture).
 #pragma once
-#include "cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "compat.hpp"
-#include "contact.hpp"
 #include "device_state.hpp"
+#include "laws/angle.hpp"
+#include "laws/bond.hpp"
+#include "laws/crack_face.hpp"
+#include "laws/grain_boundary.hpp"
 
 namespace gbdvib {
-
-// The rotation Δφ of a bond from its reference direction e0 (unit), given its current vector
-// v and 1/|v|: atan2(e0 × v, e0 · v)/… with sin and cos of Δφ formed directly. Bonds of intact
-// angles rotate little against each other, but a bond can rotate far with its cell (rigid
-// motion): the series of asin, exact to double round-off for |sin Δφ| ≤ 1/16, replaces the
-// library atan2 only where it is valid.
-template <class Real>
-KOKKOS_INLINE_FUNCTION Real bond_rotation(Real vx, Real vy, Real inv_r, Real e0x, Real e0y) {
-  const Real S = km::fma(e0x, vy, -e0y * vx) * inv_r, C = km::fma(e0x, vx, e0y * vy) * inv_r;
-  if (C > Real(0) && km::abs(S) <= Real(0.0625)) {
-    const Real x2 = S * S;
-    // asin x = x + x³/6 + 3x⁵/40 + …; the first omitted term is below 1e-18 relative
-    Real p = Real(231) / 13312;
-    p = km::fma(p, x2, Real(63) / 2816);
-    p = km::fma(p, x2, Real(35) / 1152);
-    p = km::fma(p, x2, Real(5) / 112);
-    p = km::fma(p, x2, Real(3) / 40);
-    p = km::fma(p, x2, Real(1) / 6);
-    return km::fma(S * x2, p, S);
-  }
-  return km::atan2(S, C);
-}
-
-// Rupture-mask bits above bonds and angles: an interface bond that failed in shear.
-constexpr int shear_bit0 = 26;
 
 template <class Real, int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces = false,
           bool WithCrackFaces = false>
@@ -63,8 +40,6 @@ struct CellForces {
       px[a] = x(nd[a]);
       py[a] = y(nd[a]);
     }
-    Real fx[N], fy[N];
-    for (int a = 0; a < N; ++a) fx[a] = fy[a] = Real(0);
     const std::uint32_t old_mask = cb.broken(c);
     const std::uint32_t iface = WithInterfaces ? cb.iface(c) : 0u;
     std::uint32_t newly_bonds = 0, newly_angles = 0, newly_shear = 0;
@@ -81,8 +56,7 @@ struct CellForces {
     // float first would give them an absolute error of u·l0 (u = 2^−24), re-randomized every
     // step as the nodes move: force kicks that random-walk energy into an undamped body
     // (bench_stability (b), (d)). So rounded, their error is relative to the deformation. The
-    // forces, moments and their sums, proportional to the deformation, stay in Real. With
-    // Real = double this is the same arithmetic as before, bit for bit.
+    // forces, moments and their sums, proportional to the deformation, stay in Real.
     Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], G[NB];
     double dphi[NB];
     for (int b = 0; b < NB; ++b) {
@@ -99,77 +73,64 @@ struct CellForces {
       const int k = c * NB + b;
       if (WithAngles) dphi[b] = bond_rotation(dx, dy, inv_rd, double(cb.e0x(k)), double(cb.e0y(k)));
       const Real L0 = cb.l0(k), A = cb.A(k);
-      const Real stretch = Real(r2 * inv_rd - double(L0));
-      if (old_mask & (1u << b)) {
+      const Real stretch = bond_stretch(r2, inv_rd, L0);
+      if (old_mask & rupture_mask::bond_bit(b)) {
         if (WithCrackFaces) crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
       }
-      const Real half_A_s2 = Real(0.5) * A * stretch * stretch;
+      const Real half_A_s2 = bond_energy(A, stretch);
       if (EnergyOnly) {
         energy += half_A_s2;
         continue;
       }
-      const Real fn = A * stretch;
+      const Real fn = bond_force(A, stretch);
       bool rupture;
-      if (WithInterfaces && (iface & (1u << b))) {
-        // σ_n = (f·n)/A_c, τ = (f·s)/A_c: the bond's force in the boundary's frame, which turns
-        // with the bond (c_n = e0·n/A_c, c_s = e0·s/A_c are fixed per bond)
-        const int failure = contact_failure(fn * cb.c_n(k), fn * cb.c_s(k), cp);
+      if (WithInterfaces && (iface & rupture_mask::bond_bit(b))) {
+        const int failure = interface_bond_failure(fn, cb.c_n(k), cb.c_s(k), cp);
         rupture = failure != contact_intact;
-        if (failure == contact_shear) newly_shear |= 1u << (shear_bit0 + b);
+        if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);
       } else {
-        rupture = stretch > mat.eps_r(cb.bond_mat(k)) * L0;  // r/l0 − 1 > ε_r
+        rupture = bond_ruptures(stretch, L0, mat.eps_r(cb.bond_mat(k)));
       }
       if (rupture) {
-        newly_bonds |= 1u << b;
-        // A bond that ruptures compressed (a shear failure) goes on as a closed crack face,
-        // which keeps ½ k s² of its energy (all of it with the bond's own A, k = A): only the
-        // rest is released, or the balance would count that energy twice.
-        const Real k_face = cp.joint_normal ? cp.k_n * cb.Ac(k) : A;
-        released += stretch < Real(0) ? half_A_s2 - Real(0.5) * k_face * stretch * stretch : half_A_s2;
+        newly_bonds |= rupture_mask::bond_bit(b);
+        released += bond_released_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(k), cp));
         continue;
       }
       f_over_r[b] = fn * inv_r[b];
     }
 
-    // Pass 2, angles: θ − θ0 = Δφ(c–k) − Δφ(c–i) (the signed angle from bond c–i to bond c–k),
-    // rupture by ε_θ, and the moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x,
-    // the moments gather per bond into G_b = Σ ±m, applied once per bond in pass 3.
+    // Pass 2, angles: θ − θ0 from the rotations of bonds c–i and c–k, rupture by ε_θ, and the
+    // moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x, the moments gather per
+    // bond into G_b = Σ ±m, applied once per bond in pass 3.
     if (WithAngles) {
-      constexpr double pi = 3.14159265358979323846;
       const std::uint32_t bond_mask = old_mask | newly_bonds;
-      constexpr std::uint32_t all_bonds = (1u << NB) - 1u;
+      constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
       for (int a = 0; a < NA; ++a) {
-        const std::uint32_t abit = 1u << (NB + a);
+        const std::uint32_t abit = rupture_mask::angle_bit(NB, a);
         if (old_mask & abit) continue;  // ruptured by ε_θ earlier
         const int c0 = Topo::ac(a);
         const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
-        const std::uint32_t bbits = (1u << b1) | (1u << b2);
+        const std::uint32_t bbits = rupture_mask::bond_bit(b1) | rupture_mask::bond_bit(b2);
         if (old_mask & bbits) continue;  // inactive since one of its bonds ruptured
         const int k = c * NA + a;
         const Real lam = cb.lambda(k);
         if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
-        // A negative λ (μ > 0.25) only softens a cell that all its bonds hold together; in a
-        // cell that has lost a bond, its two bonds and the angle are a hinge of negative
-        // stiffness, which snaps (energy out of nothing). So it dies with the cell's first bond.
-        const std::uint32_t lifeline = lam < Real(0) ? all_bonds : bbits;
+        const std::uint32_t lifeline = angle_lifeline(lam, bbits, all_bonds);
         if (old_mask & lifeline) continue;
-        double dd = dphi[b2] - dphi[b1];
-        if (dd > pi) dd -= 2 * pi;
-        if (dd < -pi) dd += 2 * pi;
-        const Real d = Real(dd);
-        const Real half_l_d2 = Real(0.5) * lam * d * d;
+        const Real d = angle_change<Real>(dphi[b2], dphi[b1]);
+        const Real half_l_d2 = angle_energy(lam, d);
         if (EnergyOnly) {
           energy += half_l_d2;
           continue;
         }
-        if ((bond_mask & lifeline) || km::abs(d) > mat.eps_theta(cb.angle_mat(k))) {
+        if ((bond_mask & lifeline) || angle_ruptures(d, mat.eps_theta(cb.angle_mat(k)))) {
           // dies with a bond ruptured this step, or ruptures itself: its energy is released
           if (!(bond_mask & lifeline)) newly_angles |= abit;
           released += half_l_d2;
           continue;
         }
-        const Real m = lam * d;
+        const Real m = angle_moment(lam, d);
         G[b2] += m;
         G[b1] -= m;
       }
@@ -187,7 +148,9 @@ struct CellForces {
     if (WithCrackFaces && friction != 0.0) cb.friction(c) += friction;
     // Pass 3: per bond, the central force along v, the angle force G_b perp(v)/|v|²
     // (∂φ/∂x_j = perp(v)/|v|² at the bond's end j, the opposite at its end i), and a crack
-    // face's tangential force ft along perp(v)/|v|.
+    // face's tangential force ft along perp(v)/|v|; then the slots.
+    Real fx[N], fy[N];
+    for (int a = 0; a < N; ++a) fx[a] = fy[a] = Real(0);
     for (int b = 0; b < NB; ++b) {
       const int i = Topo::bi(b), j = Topo::bj(b);
       Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
@@ -206,29 +169,27 @@ struct CellForces {
   }
 
   // The crack face of ruptured bond b (global index k), of gap s = r − l0 (formed in double, as
-  // the stretch): repulsion when closed, and the shear spring on the sliding increment
-  // (v_j − v_i)·t dt, t = perp(e), capped by friction. Sets the central force over r and the
-  // tangential force (on node i, along t); in EnergyOnly mode adds the stored energy (closure
-  // and shear spring) instead. Separated faces carry nothing.
+  // the stretch): reads the face's contact area and shear force, applies the crack-face law and
+  // writes the shear force back. Sets the central force over r and the tangential force (on
+  // node i, along t); in EnergyOnly mode adds the stored energy instead. Separated faces carry
+  // nothing and lose their shear history.
   KOKKOS_INLINE_FUNCTION void crack_face(int k, int b, Real s, Real A, const int* nd, Real& f_over_r, Real& ft,
                                          double& energy, double& friction, Real vx_b, Real vy_b,
                                          Real inv_r) const {
     const Real Ac = cb.Ac(k);
-    // (s, 0) for (r, l0): the contact law's r ≥ l0 and r − l0 are s ≥ 0 and s exactly
+    // (s, 0) for (r, l0): the law's r ≥ l0 and r − l0 are s ≥ 0 and s exactly
     const Real fn = crack_normal_force(s, Real(0), A, Ac, cp);
     Real fs = cb.fs(k);
-    if (fn == Real(0)) {  // separated: the faces lose their shear history
+    if (fn == Real(0)) {
       if (!EnergyOnly && fs != Real(0)) cb.fs(k) = Real(0);
       return;
     }
-    const Real kn = cp.joint_normal ? cp.k_n * Ac : A;
     if (EnergyOnly) {
-      energy += Real(0.5) * kn * s * s + Real(0.5) * fs * fs / (cp.k_s * Ac);
+      energy += crack_face_energy(s, fs, crack_face_stiffness(A, Ac, cp), Ac, cp);
       return;
     }
     const int i = nd[Topo::bi(b)], j = nd[Topo::bj(b)];
-    const Real tx = -vy_b * inv_r, ty = vx_b * inv_r;
-    const Real du = Real(((vx(j) - vx(i)) * double(tx) + (vy(j) - vy(i)) * double(ty)) * dt);
+    const Real du = crack_sliding(vx_b, vy_b, inv_r, vx(j) - vx(i), vy(j) - vy(i), dt);
     friction += crack_shear_update(fs, du, fn, Ac, cp);
     cb.fs(k) = fs;
     f_over_r = fn * inv_r;

@@ -29,24 +29,18 @@ KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
 template <class T>
 KOKKOS_INLINE_FUNCTION T sign(T a) { return a > T(0) ? T(1) : (a < T(0) ? T(-1) : T(0)); }
 
-// a·b + c: one fused instruction where the build's processor has FMA, written out where it
-// matters instead of left to the compiler (the build disables contraction, so that every
-// template instance of a kernel rounds alike).
+// a·b + c rounded once, on every backend: written out where it matters instead of left to the
+// compiler (the build disables contraction on the host and on the device, so that every
+// template instance of a kernel rounds alike), and fused alike on a device and on a host, so
+// that a kernel gives the same bits on both. One instruction where the processor has FMA
+// (-march=native on one that does); a correctly rounded library call where it has not.
 template <class T>
 KOKKOS_INLINE_FUNCTION T fma(T a, T b, T c) {
 #if defined(__CUDA_ARCH__) || defined(__HIP_DEVICE_COMPILE__)
   return ::fma(a, b, c);
-#elif defined(__FMA__)
-  return std::fma(a, b, c);
 #else
-  return a * b + c;
+  return std::fma(a, b, c);
 #endif
-}
-
-KOKKOS_INLINE_FUNCTION long long popcount(std::uint32_t v) {
-  long long n = 0;
-  for (; v; v &= v - 1) ++n;
-  return n;
 }
 
 }  // namespace gbdvib::km

@@ -1,14 +1,15 @@
-// The time-stepping engine seen from the host: upload once, then per step compute the cell
-// forces and advance the nodes; reductions only when a sample is asked for. Precision (double
-// or float cell arithmetic) is chosen at construction (kernels/solver.cpp instantiates both).
+// The time-stepping engine seen from the host, the one header of the kernels library that
+// the host includes: upload once, then per step compute the cell forces and advance the nodes;
+// reductions only when a sample is asked for. Precision (double or float cell arithmetic) is
+// chosen at construction (kernels/solver.cpp instantiates both). Its inputs are the plain
+// arrays of common/model_arrays.hpp, and nothing here names Kokkos: a host file that includes
+// it compiles with the host compiler whatever the kernels' backend.
 #pragma once
 #include <cstdint>
 #include <memory>
 #include <vector>
 
-#include "host/case_spec.hpp"
-#include "host/model.hpp"
-#include "host/protocol.hpp"
+#include "common/model_arrays.hpp"
 
 namespace gbdvib {
 
@@ -39,7 +40,7 @@ struct StateSnapshot {
   long long step = 0;
   double time = 0;
   std::vector<double> x, y, vx, vy;
-  std::vector<std::uint32_t> broken;  // rupture mask per cell, blocks in HostModel::blocks() order
+  std::vector<std::uint32_t> broken;  // rupture mask per cell, blocks in ModelArrays::blocks() order
   std::vector<double> shear_force;     // crack-face shear force per bond, same order (N per m)
 };
 
@@ -60,7 +61,7 @@ struct EngineOptions {
   double dt = 0;
   double damping = 0;
   Precision precision = Precision::f64;
-  GrainBoundary contact;    // the crack-face and contact parameters
+  ContactLaw contact;       // the crack-face and contact parameters
   // Skips by construction, each with results identical to running the kernel anyway:
   bool skip_angles = true;       // no angle kernel when every λ is zero
   bool skip_interfaces = true;   // no contact criterion in grain cells
@@ -88,7 +89,7 @@ class Engine {
   virtual bool runs_angle_kernel() const = 0;
   virtual bool crack_faces_active() const = 0;
   // Protocol changes between steps: local damping α; the factor on the confining loads; the
-  // held components of the held nodes (Constraints::held order), e.g. the SFUT's release.
+  // held components of the held nodes (BoundaryArrays::held order), e.g. the SFUT's release.
   virtual void set_damping(double alpha) = 0;
   virtual void set_load_scale(double s) = 0;
   virtual void set_held_masks(const std::vector<std::uint8_t>& mask) = 0;
@@ -106,7 +107,25 @@ class Engine {
   virtual void restore(const EngineCheckpoint& c) = 0;
 };
 
-std::unique_ptr<Engine> make_engine(const HostModel& model, const Constraints& bc,
+std::unique_ptr<Engine> make_engine(const ModelArrays& model, const BoundaryArrays& bc,
                                     const EngineOptions& opt);
+
+// The kernels' execution space, started once per process before the first Engine and ended
+// after the last. A scope that finds it started leaves it to its owner (a study run from a
+// test program, whose main started it).
+class KernelScope {
+ public:
+  KernelScope();
+  KernelScope(int& argc, char* argv[]);  // takes the --kokkos-… arguments
+  ~KernelScope();
+  KernelScope(const KernelScope&) = delete;
+  KernelScope& operator=(const KernelScope&) = delete;
+
+ private:
+  bool owner_ = false;
+};
+
+// The execution space's concurrency (threads of a host backend).
+int kernel_concurrency();
 
 }  // namespace gbdvib

@@ -38,7 +38,7 @@ View1<T> clone(const View1<T>& v, const char* label) {
 }
 
 template <class Real>
-CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
+CellBlock<Real> upload_block(const CellBlockArrays& h, const ModelArrays& m) {
   CellBlock<Real> b;
   b.N = h.N;
   b.ncell = int(h.ncell);
@@ -50,8 +50,7 @@ CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
   std::vector<double> ex(h.l0.size()), ey(h.l0.size());
   for (std::size_t k = 0; k < h.l0.size(); ++k) {
     const int c = int(k / nb), bl = int(k % nb);
-    const int i = h.nodes[c * h.N + (h.N == 3 ? CellTopology<3>::bi(bl) : CellTopology<4>::bi(bl))];
-    const int j = h.nodes[c * h.N + (h.N == 3 ? CellTopology<3>::bj(bl) : CellTopology<4>::bj(bl))];
+    const int i = h.nodes[c * h.N + bond_end_i(h.N, bl)], j = h.nodes[c * h.N + bond_end_j(h.N, bl)];
     ex[k] = (m.x[j] - m.x[i]) / h.l0[k];
     ey[k] = (m.y[j] - m.y[i]) / h.l0[k];
   }
@@ -77,27 +76,27 @@ CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
 template <class Real>
 class KokkosEngine final : public Engine {
  public:
-  KokkosEngine(const HostModel& m, const Constraints& bc, const EngineOptions& opt)
+  KokkosEngine(const ModelArrays& m, const BoundaryArrays& bc, const EngineOptions& opt)
       : opt_(opt), angles_(!opt.skip_angles || m.any_angle_stiffness()) {
     if (m.num_nodes() > std::size_t(1) << 30 || m.num_slots() > std::size_t(1) << 30)
       throw std::runtime_error("model too large for 32-bit indices");
     const auto hb = m.blocks();
     for (int k = 0; k < 4; ++k) blocks_[k] = upload_block<Real>(*hb[k], m);
     interface_block_ = {false, false, true, true};
-    const GrainBoundary& gb = opt.contact;
+    const ContactLaw& gb = opt.contact;
     cp_.tensile_strength = Real(gb.tensile_strength);
     cp_.cohesion = Real(gb.cohesion);
     cp_.tan_phi = Real(std::tan(gb.friction_deg * M_PI / 180.0));
     cp_.k_n = Real(gb.k_n);
     cp_.k_s = Real(gb.k_s);
-    cp_.joint_normal = gb.normal_contact == NormalContact::joint;
+    cp_.joint_normal = gb.joint_normal;
     ruptured_flag_ = View1<int>("ruptured_flag", 1);
     ruptured_host_ = Kokkos::create_mirror_view(ruptured_flag_);
     crack_faces_ = !opt.skip_crack_faces;
     std::vector<double> er, et;
-    for (const auto& mat : m.materials) {
-      er.push_back(mat.eps_r);
-      et.push_back(mat.eps_theta);
+    for (const RuptureStrains& r : m.rupture) {
+      er.push_back(r.eps_r);
+      et.push_back(r.eps_theta);
     }
     mat_.eps_r = upload<Real>("eps_r", er);
     mat_.eps_theta = upload<Real>("eps_theta", et);
@@ -461,23 +460,20 @@ class KokkosEngine final : public Engine {
   void count_broken(const CellBlock<Real>& cb, Sample& s) {
     if (cb.ncell == 0) return;
     const int nb = cb.N * (cb.N - 1) / 2;
-    const std::uint32_t bond_bits = (1u << nb) - 1u;
-    const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
     const View1<std::uint32_t> br = cb.broken, ifc = cb.iface;
     long long bonds = 0, classes = 0;
     Kokkos::parallel_reduce(
         "count_broken", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
         KOKKOS_LAMBDA(const int c, long long& acc) {
-          const std::uint32_t m = br(c);
-          acc += km::popcount(m & bond_bits & ~ifc(c)) + (km::popcount(m & angle_bits) << 32);
+          const CellCracks k = cell_cracks(br(c), ifc(c), nb);
+          acc += popcount(k.intra_tensile) + (static_cast<long long>(popcount(k.intra_shear)) << 32);
         },
         bonds);
     Kokkos::parallel_reduce(
         "count_broken_inter", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
         KOKKOS_LAMBDA(const int c, long long& acc) {
-          const std::uint32_t m = br(c), inter = m & ifc(c) & bond_bits;
-          const std::uint32_t shear = (m >> shear_bit0) & inter;
-          acc += km::popcount(inter & ~shear) + (km::popcount(shear) << 32);
+          const CellCracks k = cell_cracks(br(c), ifc(c), nb);
+          acc += popcount(k.inter_tensile) + (static_cast<long long>(popcount(k.inter_shear)) << 32);
         },
         classes);
     long long cells = 0;
@@ -516,7 +512,7 @@ class KokkosEngine final : public Engine {
  private:
   EngineOptions opt_;
   bool angles_;
-  std::array<CellBlock<Real>, 4> blocks_;  // HostModel::blocks() order
+  std::array<CellBlock<Real>, 4> blocks_;  // ModelArrays::blocks() order
   std::array<bool, 4> interface_block_;
   ContactParams<Real> cp_;
   View1<int> ruptured_flag_;
@@ -539,7 +535,7 @@ class KokkosEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_engine(const HostModel& model, const Constraints& bc,
+std::unique_ptr<Engine> make_engine(const ModelArrays& model, const BoundaryArrays& bc,
                                     const EngineOptions& opt) {
   if (opt.precision == Precision::f32) return std::make_unique<KokkosEngine<float>>(model, bc, opt);
   return std::make_unique<KokkosEngine<double>>(model, bc, opt);

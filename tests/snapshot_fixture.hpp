@@ -9,7 +9,7 @@
 #include "host/grain_model.hpp"
 #include "host/mesh.hpp"
 #include "host/snapshots.hpp"
-#include "kernels/cell_forces.hpp"
+#include "common/cell_layout.hpp"
 
 namespace gbdvib::testing {
 
@@ -125,7 +125,7 @@ inline SnapshotFixture make_snapshot_fixture() {
     }
     if (s >= 2) {
       st.broken[f.crack[1].global] |= 1u << (m.tri.bonds_per_cell() + f.crack[1].angle);
-      st.broken[f.crack[3].global] |= (1u << f.crack[3].bond) | (1u << (shear_bit0 + f.crack[3].bond));
+      st.broken[f.crack[3].global] |= (1u << f.crack[3].bond) | (1u << (rupture_mask::shear_bit0 + f.crack[3].bond));
       for (std::size_t k = 0; k < nb; k += 97) st.shear_force[k] = 1e3 * double(k % 13) - 5e3;
     }
     f.states.push_back(st);

@@ -1,84 +1,14 @@
-// The grain-boundary contact criterion (the paper's eq. 2.4) and the crack faces of ruptured
-// bonds: repulsion when closed, a shear spring capped by Coulomb friction, positive friction work.
+// The crack faces of ruptured bonds through the engine: repulsion when closed, a shear spring
+// capped by Coulomb friction, positive friction work. The laws alone: tests/kernels/.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "kernels/cell_topology.hpp"
-#include "kernels/contact.hpp"
+#include "common/cell_layout.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;
 using namespace gbdvib::testing;
-
-namespace {
-
-ContactParams<double> paper_boundary() {
-  ContactParams<double> p;
-  p.tensile_strength = 39.75e6;
-  p.cohesion = 45e6;
-  p.tan_phi = std::tan(28.0 * M_PI / 180.0);
-  p.k_n = 1e10;
-  p.k_s = 1e6;
-  return p;
-}
-
-}  // namespace
-
-TEST(Contact, PureTensionFailsAtTensileStrength) {
-  const auto p = paper_boundary();
-  EXPECT_EQ(contact_failure(p.tensile_strength * (1 - 1e-9), 0.0, p), contact_intact);
-  EXPECT_EQ(contact_failure(p.tensile_strength * (1 + 1e-9), 0.0, p), contact_tensile);
-}
-
-TEST(Contact, PureShearFailsAtCohesion) {
-  const auto p = paper_boundary();
-  EXPECT_EQ(contact_failure(0.0, p.cohesion * (1 - 1e-9), p), contact_intact);
-  EXPECT_EQ(contact_failure(0.0, p.cohesion * (1 + 1e-9), p), contact_shear);
-  EXPECT_EQ(contact_failure(0.0, -p.cohesion * (1 + 1e-9), p), contact_shear);  // either sense
-}
-
-TEST(Contact, CompressionRaisesShearStrengthBySigmaTanPhi) {
-  const auto p = paper_boundary();
-  for (double sigma : {-1e6, -20e6, -150e6}) {  // compression is negative
-    const double strength = p.cohesion - sigma * p.tan_phi;
-    EXPECT_EQ(contact_failure(sigma, strength * (1 - 1e-9), p), contact_intact) << sigma;
-    EXPECT_EQ(contact_failure(sigma, strength * (1 + 1e-9), p), contact_shear) << sigma;
-  }
-  // tension lowers it: at σ_n = 10 MPa the shear strength is c − 10 MPa tan φ
-  const double s10 = p.cohesion - 10e6 * p.tan_phi;
-  EXPECT_EQ(contact_failure(10e6, s10 * (1 + 1e-9), p), contact_shear);
-  EXPECT_EQ(contact_failure(10e6, s10 * (1 - 1e-9), p), contact_intact);
-}
-
-TEST(CrackFace, NormalForceOnlyInClosure) {
-  auto p = paper_boundary();
-  const double A = 5e9, l0 = 2e-4, Ac = 1e-4;
-  EXPECT_EQ(crack_normal_force(l0 * 1.001, l0, A, Ac, p), 0.0);
-  const double r = l0 * 0.999;
-  EXPECT_NEAR(crack_normal_force(r, l0, A, Ac, p), A * (r - l0), 1e-12 * A * l0);
-  EXPECT_LT(crack_normal_force(r, l0, A, Ac, p), 0.0);  // repulsive
-  p.joint_normal = true;
-  EXPECT_NEAR(crack_normal_force(r, l0, A, Ac, p), p.k_n * Ac * (r - l0), 1e-12 * p.k_n * Ac * l0);
-}
-
-TEST(CrackFace, SlidingFrictionCappedAndDissipative) {
-  const auto p = paper_boundary();
-  // k_s A_c du = 0.01 N per m per increment against a cap of about 1.06 N per m
-  const double Ac = 1e-4, fn = -2.0, du = 1e-4;
-  const double cap = p.tan_phi * std::abs(fn);
-  double fs = 0.0, dissipated = 0.0, travelled = 0.0;
-  for (int k = 0; k < 400; ++k) {
-    dissipated += crack_shear_update(fs, du, fn, Ac, p);
-    travelled += du;
-    EXPECT_LE(std::abs(fs), cap * (1 + 1e-12));
-  }
-  EXPECT_NEAR(fs, cap, 1e-9 * cap);  // the spring k_s A_c du reached the cap and stays there
-  EXPECT_GT(dissipated, 0.0);
-  // Elastic up to the cap (a travel of cap / k_s A_c), slip at the cap after that: the friction
-  // work is the cap times the slip.
-  EXPECT_NEAR(dissipated, cap * (travelled - cap / (p.k_s * Ac)), 1e-9 * dissipated);
-}
 
 namespace {
 Mesh one_triangle() {

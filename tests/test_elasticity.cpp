@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "host/case_file.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "host/grain_model.hpp"
 #include "host/mesh.hpp"
 #include "host/model.hpp"

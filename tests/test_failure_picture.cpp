@@ -9,7 +9,7 @@
 #include <set>
 
 #include "host/failure_picture.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "snapshot_fixture.hpp"
 
 using namespace gbdvib;

@@ -6,8 +6,7 @@
 #include <cmath>
 
 #include "host/fragments.hpp"
-#include "kernels/cell_forces.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;
@@ -49,7 +48,7 @@ HostModel two_blocks() {
 
 std::uint32_t bond(int b) { return 1u << b; }
 std::uint32_t angle(int N, int a) { return 1u << (N * (N - 1) / 2 + a); }
-std::uint32_t shear(int b) { return 1u << (shear_bit0 + b); }
+std::uint32_t shear(int b) { return 1u << (rupture_mask::shear_bit0 + b); }
 
 // The cut that detaches grain A from grain B (two tensile, two shear failures on the
 // boundary), isolates node 7 (quad bonds of its local node 2: (0,2), (1,2), (2,3)), and

@@ -8,7 +8,7 @@
 #include "host/grain_model.hpp"
 #include "host/grain_stats.hpp"
 #include "host/stable_dt.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 
 using namespace gbdvib;
 

@@ -3,7 +3,7 @@
 // the energy a ruptured element held is booked as released.
 #include <gtest/gtest.h>
 
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;

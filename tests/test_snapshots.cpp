@@ -13,8 +13,7 @@
 #include <sstream>
 
 #include "host/snapshots.hpp"
-#include "kernels/cell_forces.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "snapshot_fixture.hpp"
 #include "temp_dir.hpp"
 
@@ -438,7 +437,7 @@ TEST(Snapshots, BondStatesFollowTheMaskBits) {
   for (int b = 0; b < c.block; ++b) first += m.blocks()[b]->ncell * m.blocks()[b]->bonds_per_cell();
   first += c.cell * 6;
   EXPECT_EQ(bond_states(m, broken)[first + c.bond], bond_inter_tensile);
-  broken[c.global] |= 1u << (shear_bit0 + c.bond);
+  broken[c.global] |= 1u << (rupture_mask::shear_bit0 + c.bond);
   EXPECT_EQ(bond_states(m, broken)[first + c.bond], bond_inter_shear);
   // all bonds and angles of a quad: damage 1
   broken[c.global] = (1u << 18) - 1u;

@@ -1,0 +1,17 @@
+// The parameters of the grain boundary's contact criterion and of the crack faces, in the
+// kernel's precision (kernels/solver.cpp converts them from the host's ContactLaw once).
+#pragma once
+
+namespace gbdvib {
+
+template <class Real>
+struct ContactParams {
+  Real tensile_strength = 0;  // σ̄_n (Pa)
+  Real cohesion = 0;          // c (Pa)
+  Real tan_phi = 0;           // tan φ
+  Real k_n = 0;               // joint normal stiffness (Pa per m of closure)
+  Real k_s = 0;               // joint shear stiffness (Pa per m of sliding)
+  bool joint_normal = false;  // crack-face normal: k_n·A_c (true) or the bond's own A (false)
+};
+
+}  // namespace gbdvib

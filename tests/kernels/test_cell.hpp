@@ -1,0 +1,243 @@
+// The cell kernel (kernels/cell_forces.hpp) on one triangle, on the backend under test: the
+// gather, the passes and the slot writes around the laws. Skipped on a host backend of a build
+// whose default memory space it cannot reach (a CUDA build's Serial and OpenMP programs).
+#pragma once
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "kernels/cell_forces.hpp"
+#include "on_device.hpp"
+
+namespace gbdvib::ktest {
+
+constexpr bool kCellsReachable = Kokkos::SpaceAccessibility<TestSpace, MemSpace>::accessible;
+
+template <class T>
+View1<T> view_of(const std::vector<T>& v) {
+  View1<T> d("cell_test_view", v.size());
+  auto h = Kokkos::create_mirror_view(d);
+  for (std::size_t i = 0; i < v.size(); ++i) h(i) = v[i];
+  Kokkos::deep_copy(d, h);
+  return d;
+}
+
+template <class T>
+std::vector<T> host_of(const View1<T>& d) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d);
+  return std::vector<T>(h.data(), h.data() + d.extent(0));
+}
+
+// A triangle of reference nodes (0, 0), (1, 0), (0.3, 0.9) mm, bonds (0,1) (0,2) (1,2), one
+// material of ε_r, ε_θ; its nodes at x, y. λ = 0 unless given.
+struct OneTriangle {
+  std::vector<double> rx{0.0, 1e-3, 0.3e-3}, ry{0.0, 0.0, 0.9e-3};
+  double A = 5e9, lambda = 0.0, eps_r = 3.6e-3, eps_theta = 3.06e-3;
+  std::uint32_t iface = 0;
+  std::vector<double> c_n{0, 0, 0}, c_s{0, 0, 0};
+  ContactParams<double> cp = {};
+
+  CellBlock<double> cb;
+  MaterialTable<double> mat;
+  View1<double> x, y, vx, vy, fx, fy;
+  View1<int> flag;
+
+  double l0(int b) const {
+    const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
+    return std::hypot(rx[j] - rx[i], ry[j] - ry[i]);
+  }
+
+  void place(const std::vector<double>& px, const std::vector<double>& py) {
+    cb.N = 3;
+    cb.ncell = 1;
+    cb.nodes = view_of<int>({0, 1, 2});
+    std::vector<double> l(3), ex(3), ey(3);
+    for (int b = 0; b < 3; ++b) {
+      const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
+      l[b] = l0(b);
+      ex[b] = (rx[j] - rx[i]) / l[b];
+      ey[b] = (ry[j] - ry[i]) / l[b];
+    }
+    cb.l0 = view_of(l);
+    cb.A = view_of<double>({A, A, A});
+    cb.e0x = view_of(ex);
+    cb.e0y = view_of(ey);
+    cb.bond_mat = view_of<std::uint8_t>({0, 0, 0});
+    cb.lambda = view_of<double>({lambda, lambda, lambda});
+    cb.angle_mat = view_of<std::uint8_t>({0, 0, 0});
+    cb.broken = view_of<std::uint32_t>({0u});
+    cb.released = view_of<double>({0.0});
+    cb.energy = view_of<double>({0.0});
+    cb.iface = view_of<std::uint32_t>({iface});
+    cb.c_n = view_of(c_n);
+    cb.c_s = view_of(c_s);
+    cb.Ac = view_of<double>({1e-4, 1e-4, 1e-4});
+    cb.fs = view_of<double>({0, 0, 0});
+    cb.friction = view_of<double>({0.0});
+    mat.eps_r = view_of<double>({eps_r});
+    mat.eps_theta = view_of<double>({eps_theta});
+    x = view_of(px);
+    y = view_of(py);
+    vx = view_of<double>({0, 0, 0});
+    vy = view_of<double>({0, 0, 0});
+    fx = view_of<double>({0, 0, 0});
+    fy = view_of<double>({0, 0, 0});
+    flag = view_of<int>({0});
+  }
+
+  template <bool WithAngles, bool EnergyOnly, bool WithInterfaces = false>
+  void run() {
+    CellForces<double, 3, WithAngles, EnergyOnly, WithInterfaces, false> f{cb, mat, x, y, fx, fy, cp, vx, vy, 1e-9, flag};
+    Kokkos::parallel_for("one_cell", Kokkos::RangePolicy<TestSpace>(0, 1), f);
+    Kokkos::fence();
+  }
+};
+
+#define GBDVIB_NEEDS_CELLS() \
+  if (!kCellsReachable) GTEST_SKIP() << "the cell views live in a memory space this backend cannot reach"
+
+TEST(CellKernel, StretchedBondPullsItsEndsTogether) {
+  GBDVIB_NEEDS_CELLS();
+  OneTriangle t;
+  const double dx = 1e-6;  // bond 0 (nodes 0–1, along x) stretched by 1e-6 m
+  t.place({0.0, 1e-3 + dx, 0.3e-3}, {0.0, 0.0, 0.9e-3});
+  t.run<false, false>();
+  const auto fx = host_of(t.fx), fy = host_of(t.fy);
+  // bonds 1 and 2 are stretched too, a little: the whole force is the three bonds' A s along e
+  double ex[3] = {0, 0, 0}, ey[3] = {0, 0, 0};
+  const std::vector<double> px{0.0, 1e-3 + dx, 0.3e-3}, py{0.0, 0.0, 0.9e-3};
+  for (int b = 0; b < 3; ++b) {
+    const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
+    const double vx = px[j] - px[i], vy = py[j] - py[i], r = std::hypot(vx, vy);
+    const double f = t.A * (r - t.l0(b)) / r;
+    ex[i] += f * vx, ey[i] += f * vy, ex[j] -= f * vx, ey[j] -= f * vy;
+  }
+  for (int n = 0; n < 3; ++n) {
+    EXPECT_NEAR(fx[n], ex[n], 1e-9 * t.A * dx) << n;
+    EXPECT_NEAR(fy[n], ey[n], 1e-9 * t.A * dx) << n;
+  }
+  EXPECT_GT(fx[0], 0.0);
+  EXPECT_EQ(host_of(t.cb.broken)[0], 0u);
+}
+
+TEST(CellKernel, RuptureSetsTheBitReleasesTheEnergyAndRaisesTheFlag) {
+  GBDVIB_NEEDS_CELLS();
+  OneTriangle t;
+  const double dx = 5e-6;  // strain 5e-3 > ε_r on bond 0
+  t.place({0.0, 1e-3 + dx, 0.3e-3}, {0.0, 0.0, 0.9e-3});
+  t.run<false, false>();
+  const std::uint32_t mask = host_of(t.cb.broken)[0];
+  EXPECT_TRUE(mask & rupture_mask::bond_bit(0));
+  EXPECT_EQ(host_of(t.flag)[0], 1);
+  EXPECT_NEAR(host_of(t.cb.released)[0], 0.5 * t.A * dx * dx, 1e-6 * 0.5 * t.A * dx * dx);
+}
+
+TEST(CellKernel, InterfaceBondFailsInShearWithItsShearBit) {
+  GBDVIB_NEEDS_CELLS();
+  OneTriangle t;
+  t.iface = rupture_mask::bond_bit(0);
+  t.c_s = {1e4, 0, 0};  // τ = f_n · 1e4, σ_n = 0: fails when |f_n| > c/1e4
+  t.cp.cohesion = 45e6;
+  t.cp.tensile_strength = 1e30;
+  const double dx = -2e-6;  // compressed: f_n = −1e4 N per m, |τ| = 100 MPa > c
+  t.place({0.0, 1e-3 + dx, 0.3e-3}, {0.0, 0.0, 0.9e-3});
+  t.run<false, false, true>();
+  const std::uint32_t mask = host_of(t.cb.broken)[0];
+  EXPECT_TRUE(mask & rupture_mask::bond_bit(0));
+  EXPECT_TRUE(mask & rupture_mask::shear_bit(0));
+  EXPECT_EQ(bond_crack(mask, t.iface, 0), BondCrack::inter_shear);
+}
+
+TEST(CellKernel, EnergyModeSumsTheBondsAndAngles) {
+  GBDVIB_NEEDS_CELLS();
+  OneTriangle t;
+  t.lambda = 0.7;
+  const std::vector<double> px{0.0, 1e-3 + 1e-6, 0.3e-3 + 2e-7}, py{0.0, 3e-7, 0.9e-3};
+  t.place(px, py);
+  t.run<true, true>();
+  double e = 0.0, dphi[3];
+  for (int b = 0; b < 3; ++b) {
+    const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
+    const double vx = px[j] - px[i], vy = py[j] - py[i], s = std::hypot(vx, vy) - t.l0(b);
+    e += 0.5 * t.A * s * s;
+    dphi[b] = std::atan2(vy, vx) - std::atan2(t.ry[j] - t.ry[i], t.rx[j] - t.rx[i]);
+  }
+  for (int a = 0; a < 3; ++a) {
+    const int c0 = CellTopology<3>::ac(a);
+    const int b1 = CellTopology<3>::bond_of(c0, CellTopology<3>::ai(a)), b2 = CellTopology<3>::bond_of(c0, CellTopology<3>::ak(a));
+    // a bond points from its lower node: seen from a centre at its upper end it is turned by π,
+    // which the difference of the two rotations does not see
+    const double d = dphi[b2] - dphi[b1];
+    e += 0.5 * t.lambda * d * d;
+  }
+  EXPECT_NEAR(host_of(t.cb.energy)[0], e, 1e-9 * e);
+}
+
+TEST(CellKernel, AngleMomentsAreBalanced) {
+  GBDVIB_NEEDS_CELLS();
+  OneTriangle t;
+  t.lambda = 0.7;
+  const std::vector<double> px{0.0, 1e-3, 0.3e-3 + 1e-6}, py{0.0, 0.0, 0.9e-3};  // the apex sheared sideways
+  t.place(px, py);
+  t.run<true, false>();
+  const auto fx = host_of(t.fx), fy = host_of(t.fy);
+  double sx = 0, sy = 0, torque = 0, scale = 0;
+  for (int n = 0; n < 3; ++n) {
+    sx += fx[n];
+    sy += fy[n];
+    torque += px[n] * fy[n] - py[n] * fx[n];
+    scale += std::abs(fx[n]) + std::abs(fy[n]);
+  }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_NEAR(sx, 0.0, 1e-12 * scale);
+  EXPECT_NEAR(sy, 0.0, 1e-12 * scale);
+  EXPECT_NEAR(torque, 0.0, 1e-12 * scale * 1e-3);
+}
+
+// The cell's node forces are minus the slope of its stored energy, F = −∂E/∂x, through the
+// kernel's own two modes: the energy of the EnergyOnly pass at x ± h e_n against the force pass
+// at x, bonds and angles together, for a triangle deformed by ~1e-3 (below ε_r and ε_θ) and
+// for the same triangle turned by 0.5 rad (its bonds' rotations then take the atan2 branch).
+// E is smooth and nearly quadratic at this scale: with h = 1e-10 m the central difference's
+// truncation and rounding stay below 1e-6 of the largest force.
+TEST(CellKernel, ForcesAreMinusTheSlopeOfTheEnergy) {
+  GBDVIB_NEEDS_CELLS();
+  const std::vector<double> dx{2e-7, -5e-7, 3e-7}, dy{-1e-7, 4e-7, -6e-7};
+  for (double turn : {0.0, 0.5}) {
+    OneTriangle t;
+    t.lambda = 0.1 * t.A * 1e-6;  // λ ~ A l0² / 10, as the elasticity gives: angle forces a
+                                  // good part of the bonds', so a wrong moment shows
+    std::vector<double> px(3), py(3);
+    for (int n = 0; n < 3; ++n) {
+      const double X = t.rx[n] + dx[n], Y = t.ry[n] + dy[n];
+      px[n] = std::cos(turn) * X - std::sin(turn) * Y;
+      py[n] = std::sin(turn) * X + std::cos(turn) * Y;
+    }
+    auto energy_at = [&](std::vector<double> qx, std::vector<double> qy) {
+      OneTriangle e;
+      e.lambda = t.lambda;
+      e.place(qx, qy);
+      e.run<true, true>();
+      return host_of(e.cb.energy)[0];
+    };
+    t.place(px, py);
+    t.run<true, false>();
+    ASSERT_EQ(host_of(t.cb.broken)[0], 0u) << "the test's deformation must stay below rupture";
+    const auto fx = host_of(t.fx), fy = host_of(t.fy);
+    double largest = 0.0;
+    for (int n = 0; n < 3; ++n) largest = std::max({largest, std::abs(fx[n]), std::abs(fy[n])});
+    const double h = 1e-10;
+    for (int n = 0; n < 3; ++n) {
+      auto xp = px, xm = px, yp = py, ym = py;
+      xp[n] += h, xm[n] -= h, yp[n] += h, ym[n] -= h;
+      EXPECT_NEAR(fx[n], -(energy_at(xp, py) - energy_at(xm, py)) / (2 * h), 1e-6 * largest) << "turn " << turn << ", node " << n;
+      EXPECT_NEAR(fy[n], -(energy_at(px, yp) - energy_at(px, ym)) / (2 * h), 1e-6 * largest) << "turn " << turn << ", node " << n;
+    }
+  }
+}
+
+#undef GBDVIB_NEEDS_CELLS
+
+}  // namespace gbdvib::ktest

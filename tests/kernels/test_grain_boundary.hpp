@@ -1,0 +1,72 @@
+// The grain-boundary contact criterion (kernels/laws/grain_boundary.hpp, the paper's eq. 2.4)
+// on one interface bond, on the backend under test.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "kernels/laws/grain_boundary.hpp"
+#include "on_device.hpp"
+
+namespace gbdvib::ktest {
+
+inline ContactParams<double> paper_boundary() {
+  ContactParams<double> p;
+  p.tensile_strength = 39.75e6;
+  p.cohesion = 45e6;
+  p.tan_phi = std::tan(28.0 * M_PI / 180.0);
+  p.k_n = 1e10;
+  p.k_s = 1e6;
+  return p;
+}
+
+struct FailureAt {
+  double sigma_n, tau;
+  ContactParams<double> p = paper_boundary();
+  KOKKOS_INLINE_FUNCTION void operator()(double* out) const { out[0] = contact_failure(sigma_n, tau, p); }
+};
+inline int failure(double sigma_n, double tau) { return int(on_device(FailureAt{sigma_n, tau}, 1)[0]); }
+
+TEST(GrainBoundaryLaw, PureTensionFailsAtTensileStrength) {
+  const auto p = paper_boundary();
+  EXPECT_EQ(failure(p.tensile_strength * (1 - 1e-9), 0.0), contact_intact);
+  EXPECT_EQ(failure(p.tensile_strength * (1 + 1e-9), 0.0), contact_tensile);
+}
+
+TEST(GrainBoundaryLaw, PureShearFailsAtCohesion) {
+  const auto p = paper_boundary();
+  EXPECT_EQ(failure(0.0, p.cohesion * (1 - 1e-9)), contact_intact);
+  EXPECT_EQ(failure(0.0, p.cohesion * (1 + 1e-9)), contact_shear);
+  EXPECT_EQ(failure(0.0, -p.cohesion * (1 + 1e-9)), contact_shear);  // either sense
+}
+
+TEST(GrainBoundaryLaw, CompressionRaisesShearStrengthBySigmaTanPhi) {
+  const auto p = paper_boundary();
+  for (double sigma : {-1e6, -20e6, -150e6}) {  // compression is negative
+    const double strength = p.cohesion - sigma * p.tan_phi;
+    EXPECT_EQ(failure(sigma, strength * (1 - 1e-9)), contact_intact) << sigma;
+    EXPECT_EQ(failure(sigma, strength * (1 + 1e-9)), contact_shear) << sigma;
+  }
+  // tension lowers it: at σ_n = 10 MPa the shear strength is c − 10 MPa tan φ
+  const double s10 = p.cohesion - 10e6 * p.tan_phi;
+  EXPECT_EQ(failure(10e6, s10 * (1 + 1e-9)), contact_shear);
+  EXPECT_EQ(failure(10e6, s10 * (1 - 1e-9)), contact_intact);
+}
+
+struct InterfaceBondAt {
+  double fn, c_n, c_s;
+  ContactParams<double> p = paper_boundary();
+  KOKKOS_INLINE_FUNCTION void operator()(double* out) const { out[0] = interface_bond_failure(fn, c_n, c_s, p); }
+};
+
+TEST(GrainBoundaryLaw, InterfaceBondResolvesItsForceOnTheBoundary) {
+  // a bond at 60° to the boundary's normal, contact area 1e-4 m: σ_n = f cos 60°/A_c, τ = f sin 60°/A_c
+  const double Ac = 1e-4, c_n = std::cos(M_PI / 3) / Ac, c_s = std::sin(M_PI / 3) / Ac;
+  const auto p = paper_boundary();
+  const double f_shear = p.cohesion / (c_s + c_n * p.tan_phi);  // |τ| = c − σ_n tan φ, σ_n > 0
+  EXPECT_EQ(on_device(InterfaceBondAt{f_shear * (1 - 1e-9), c_n, c_s}, 1)[0], contact_intact);
+  EXPECT_EQ(on_device(InterfaceBondAt{f_shear * (1 + 1e-9), c_n, c_s}, 1)[0], contact_shear);
+  EXPECT_EQ(on_device(InterfaceBondAt{p.tensile_strength / c_n * 1.01, c_n, 0.0}, 1)[0], contact_tensile);
+}
+
+}  // namespace gbdvib::ktest
