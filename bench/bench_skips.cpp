@@ -4,7 +4,7 @@
 // times, and the best time of each kept. Skips measured:
 //  - no angle kernel where every λ = 0 (μ = 0.25);
 //  - no contact criterion (grain-boundary kernel) in grain cells, none at all without grains;
-//  - no crack-face arithmetic before the first rupture;
+//  - no crack-face arithmetic in a cell without a ruptured bond (before the first rupture: none);
 //  - reductions only at sampling steps (output.sample_every 200 against 1);
 //  - held nodes in their own kernel, out of the free-node integrator (against every node
 //    through the held-node kernel with its mask branch: Engine-level, same loading).

@@ -4,8 +4,10 @@
 // the same memory and the node gather (node_update.hpp) sums them in a fixed order: bitwise
 // deterministic. Angles are evaluated through the rotation of their two bonds, so a quad's 12
 // angles cost 6 rotations. EnergyOnly evaluates the stored energy instead (sampling steps).
-// What a scene lacks is compiled out: WithAngles (λ ≠ 0), WithInterfaces (interface cells),
-// WithCrackFaces (after the first rupture).
+// What a scene lacks is compiled out: WithAngles (λ ≠ 0), WithInterfaces (interface cells).
+// Crack faces act on ruptured bonds only, so a cell whose rupture mask holds no ruptured bond
+// skips their terms, decided per cell on the device (no flag for the host to read each step);
+// FacesEverywhere runs them in every cell instead (the skip off, for the bitwise comparison).
 #pragma once
 #include "common/cell_layout.hpp"
 #include "compat.hpp"
@@ -18,7 +20,7 @@
 namespace gbdvib {
 
 template <class Real, int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces = false,
-          bool WithCrackFaces = false>
+          bool FacesEverywhere = false>
 struct CellForces {
   using Topo = CellTopology<N>;
   static constexpr int NB = Topo::NB, NA = Topo::NA;
@@ -30,7 +32,6 @@ struct CellForces {
   ContactParams<Real> cp = {};
   View1<double> vx, vy;    // crack faces: node velocities v(n−½) for the sliding increments
   double dt = 0;
-  View1<int> ruptured_flag;  // set to 1 by any rupture (the host then enables crack faces)
 
   KOKKOS_INLINE_FUNCTION void operator()(const int c) const {
     int nd[N];
@@ -42,6 +43,9 @@ struct CellForces {
     }
     const std::uint32_t old_mask = cb.broken(c);
     const std::uint32_t iface = WithInterfaces ? cb.iface(c) : 0u;
+    // A bond that ruptures in this step is stretched past l0: its face carries nothing before
+    // the next step, when the mask has its bit.
+    const bool faces = FacesEverywhere || (old_mask & rupture_mask::bond_bits(NB)) != 0;
     std::uint32_t newly_bonds = 0, newly_angles = 0, newly_shear = 0;
     double released = 0.0, energy = 0.0, friction = 0.0;
 
@@ -75,7 +79,7 @@ struct CellForces {
       const Real L0 = cb.l0(k), A = cb.A(k);
       const Real stretch = bond_stretch(r2, inv_rd, L0);
       if (old_mask & rupture_mask::bond_bit(b)) {
-        if (WithCrackFaces) crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
+        crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
       }
       const Real half_A_s2 = bond_energy(A, stretch);
@@ -143,9 +147,8 @@ struct CellForces {
     if (newly_bonds | newly_angles) {
       cb.broken(c) = old_mask | newly_bonds | newly_angles | newly_shear;
       cb.released(c) += released;
-      if (!WithCrackFaces) ruptured_flag(0) = 1;  // benign race: every writer writes 1
     }
-    if (WithCrackFaces && friction != 0.0) cb.friction(c) += friction;
+    if (friction != 0.0) cb.friction(c) += friction;
     // Pass 3: per bond, the central force along v, the angle force G_b perp(v)/|v|²
     // (∂φ/∂x_j = perp(v)/|v|² at the bond's end j, the opposite at its end i), and a crack
     // face's tangential force ft along perp(v)/|v|; then the slots.
@@ -154,7 +157,7 @@ struct CellForces {
     for (int b = 0; b < NB; ++b) {
       const int i = Topo::bi(b), j = Topo::bj(b);
       Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
-      if (WithCrackFaces) g += ft[b] * inv_r[b];
+      if (faces) g += ft[b] * inv_r[b];
       const Real qx = km::fma(f_over_r[b], vxb[b], -g * vyb[b]), qy = km::fma(f_over_r[b], vyb[b], g * vxb[b]);
       fx[i] += qx;
       fy[i] += qy;

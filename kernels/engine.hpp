@@ -54,7 +54,7 @@ struct EngineCheckpoint {
   std::vector<double> released, friction;  // per cell, block order (J per m)
   std::vector<std::uint8_t> held_mask;     // per held node
   double damping = 0, load_scale = 0;
-  bool crack_faces = false;
+  bool crack_faces = false;  // any crack face acting (kept in the file; a restore needs no switch)
 };
 
 struct EngineOptions {
@@ -65,7 +65,7 @@ struct EngineOptions {
   // Skips by construction, each with results identical to running the kernel anyway:
   bool skip_angles = true;       // no angle kernel when every λ is zero
   bool skip_interfaces = true;   // no contact criterion in grain cells
-  bool skip_crack_faces = true;  // no crack-face arithmetic before the first rupture
+  bool skip_crack_faces = true;  // no crack-face arithmetic in a cell without a ruptured bond
 };
 
 class Engine {
@@ -87,6 +87,8 @@ class Engine {
   // node of largest speed; its speed (m/s).
   virtual void locate_blowup(int& node, double& speed) const = 0;
   virtual bool runs_angle_kernel() const = 0;
+  // Whether crack faces act anywhere: a cell holds a ruptured bond (or the skip is off).
+  // Decided in the cell kernel per cell; this asks the device (a reduction), for tests and files.
   virtual bool crack_faces_active() const = 0;
   // Protocol changes between steps: local damping α; the factor on the confining loads; the
   // held components of the held nodes (BoundaryArrays::held order), e.g. the SFUT's release.

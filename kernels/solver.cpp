@@ -90,9 +90,6 @@ class KokkosEngine final : public Engine {
     cp_.k_n = Real(gb.k_n);
     cp_.k_s = Real(gb.k_s);
     cp_.joint_normal = gb.joint_normal;
-    ruptured_flag_ = View1<int>("ruptured_flag", 1);
-    ruptured_host_ = Kokkos::create_mirror_view(ruptured_flag_);
-    crack_faces_ = !opt.skip_crack_faces;
     std::vector<double> er, et;
     for (const RuptureStrains& r : m.rupture) {
       er.push_back(r.eps_r);
@@ -146,15 +143,25 @@ class KokkosEngine final : public Engine {
 
   void compute_forces() override {
     for (int k = 0; k < 4; ++k) dispatch<false>(k);
-    if (!crack_faces_) {
-      // The first rupture turns crack faces on from the next step: a bond that has just
-      // ruptured is stretched past l0, so its crack face carries nothing yet (exact skip).
-      Kokkos::deep_copy(ruptured_host_, ruptured_flag_);
-      crack_faces_ = ruptured_host_(0) != 0;
-    }
   }
 
-  bool crack_faces_active() const override { return crack_faces_; }
+  // Crack faces act in the cells with a ruptured bond (kernels/cell_forces.hpp): whether there
+  // are any, counted on the device (a host call at events and checkpoints, not per step).
+  bool crack_faces_active() const override {
+    if (!opt_.skip_crack_faces) return true;
+    long long n = 0;
+    for (const auto& cb : blocks_) {
+      if (cb.ncell == 0) continue;
+      const View1<std::uint32_t> br = cb.broken;
+      const std::uint32_t bonds = rupture_mask::bond_bits(cb.N * (cb.N - 1) / 2);
+      long long nb = 0;
+      Kokkos::parallel_reduce(
+          "cells_with_faces", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
+          KOKKOS_LAMBDA(const int c, long long& acc) { acc += (br(c) & bonds) != 0u; }, nb);
+      n += nb;
+    }
+    return n > 0;
+  }
 
   template <bool EnergyOnly>
   void dispatch(int k) {
@@ -179,7 +186,7 @@ class KokkosEngine final : public Engine {
 
   template <int N, bool A, bool EnergyOnly, bool I>
   void dispatch_i(const CellBlock<Real>& cb) {
-    if (crack_faces_) run_cells<N, A, EnergyOnly, I, true>(cb);
+    if (!opt_.skip_crack_faces) run_cells<N, A, EnergyOnly, I, true>(cb);
     else run_cells<N, A, EnergyOnly, I, false>(cb);
   }
 
@@ -268,7 +275,7 @@ class KokkosEngine final : public Engine {
     c.held_mask = download(ns_.held_mask);
     c.damping = opt_.damping;
     c.load_scale = load_scale_;
-    c.crack_faces = crack_faces_;
+    c.crack_faces = crack_faces_active();  // kept in the file; nothing reads it back
     return c;
   }
 
@@ -292,8 +299,6 @@ class KokkosEngine final : public Engine {
     copy_in(ns_.held_mask, c.held_mask, 0);
     opt_.damping = c.damping;
     load_scale_ = c.load_scale;
-    crack_faces_ = c.crack_faces;
-    Kokkos::deep_copy(ruptured_flag_, c.crack_faces ? 1 : 0);
     keep_good_state(c.state.step, c.state.time);
   }
 
@@ -327,18 +332,12 @@ class KokkosEngine final : public Engine {
     copy_in(ns_.vx, st.vx, 0);
     copy_in(ns_.vy, st.vy, 0);
     std::size_t oc = 0, ob = 0;
-    std::uint32_t any = 0;
     for (auto& cb : blocks_) {
       copy_in(cb.broken, st.broken, oc);
-      for (std::size_t c = 0; c < std::size_t(cb.ncell); ++c) any |= st.broken[oc + c];
       if (!st.shear_force.empty()) copy_in(cb.fs, st.shear_force, ob);
       else Kokkos::deep_copy(cb.fs, Real(0));
       oc += cb.ncell;
       ob += cb.fs.extent(0);
-    }
-    if (any) {
-      crack_faces_ = true;
-      Kokkos::deep_copy(ruptured_flag_, 1);
     }
   }
 
@@ -353,9 +352,9 @@ class KokkosEngine final : public Engine {
     Sample s;
     for (int k = 0; k < 4; ++k) {
       dispatch<true>(k);
-      s.strain_energy += sum_cells(blocks_[k], &CellBlock<Real>::energy);
-      s.rupture_energy += sum_cells(blocks_[k], &CellBlock<Real>::released);
-      s.friction_dissipation += sum_cells(blocks_[k], &CellBlock<Real>::friction);
+      s.strain_energy += sum_cells(blocks_[k].ncell, blocks_[k].energy);
+      s.rupture_energy += sum_cells(blocks_[k].ncell, blocks_[k].released);
+      s.friction_dissipation += sum_cells(blocks_[k].ncell, blocks_[k].friction);
       count_broken(blocks_[k], s);
     }
     s.top_force = platen_force(top_);
@@ -432,16 +431,17 @@ class KokkosEngine final : public Engine {
   }
 
  // Helpers stay public: CUDA's extended lambdas may not live in private member functions.
-  template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool WithCrackFaces>
+  template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool FacesEverywhere>
   void run_cells(const CellBlock<Real>& cb) {
-    CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, WithCrackFaces> f{
-        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, ruptured_flag_};
+    CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere> f{
+        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt};
     Kokkos::parallel_for(EnergyOnly ? "cell_energy" : "cell_forces", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), f);
   }
 
-  double sum_cells(const CellBlock<Real>& cb, View1<double> CellBlock<Real>::*field) {
-    const View1<double> v = cb.*field;
-    return sum_(cb.ncell, KOKKOS_LAMBDA(const int c) { return v(c); });
+  // Σ of a per-cell account. (The account is passed as its View: nvcc's host stub misprints the
+  // type of a function that encloses an extended lambda and takes a pointer to a data member.)
+  double sum_cells(int ncell, const View1<double>& v) {
+    return sum_(ncell, KOKKOS_LAMBDA(const int c) { return v(c); });
   }
 
   double platen_force(const View1<int>& nodes) {
@@ -515,9 +515,6 @@ class KokkosEngine final : public Engine {
   std::array<CellBlock<Real>, 4> blocks_;  // ModelArrays::blocks() order
   std::array<bool, 4> interface_block_;
   ContactParams<Real> cp_;
-  View1<int> ruptured_flag_;
-  typename View1<int>::HostMirror ruptured_host_;
-  bool crack_faces_ = false;
   bool loaded_ = false;      // confining loads on some nodes
   double load_scale_ = 0.0;  // their factor now (0 … 1 of the full pressure)
   MaterialTable<Real> mat_;

@@ -769,12 +769,18 @@ def gpu_section():
     return [
         "## GPU", "",
         "**Not run.** No GPU was available in the session that produced this page, so there are no GPU figures. "
-        "To measure them on a machine with a CUDA GPU, build Kokkos with CUDA and OpenMP (the CMake file refuses "
-        "a Kokkos without OpenMP) and run the same benches there:", "",
+        "The CUDA build is compiled, not run, in CI (`scripts/cuda_compile`, called by `.ci/run`): "
+        "`scripts/setup --cuda` builds Kokkos 3.4.01 with Serial + OpenMP + CUDA for sm_80 (Ampere; a Hopper GPU "
+        "runs its PTX) from the same source, patched for CUDA 13 by `scripts/kokkos-patches/`, and the preset "
+        "`cuda-kernels` builds the kernels library and the kernel tests through nvcc. On the 2-core development "
+        "machine (shared, nice 10), CUDA 13.0: the CUDA Kokkos in 500 s at one job (once per machine; its stamp "
+        "names the patch set), the kernels and kernel tests in 292 s at two jobs.", "",
+        "To measure on a machine with a CUDA GPU (the whole program: the preset `cuda` sends only the kernels "
+        "through nvcc, the host files go to the host compiler):", "",
         "```sh",
-        "cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DGBDVIB_NATIVE=OFF \\",
-        "  -DKokkos_ROOT=/path/to/kokkos-cuda-openmp -DCMAKE_CXX_COMPILER=/path/to/kokkos-cuda-openmp/bin/nvcc_wrapper",
-        "cmake --build build-cuda --target bench_kernels bench_step bench_accuracy bench_skips",
+        "scripts/setup --cuda",
+        "cmake --preset cuda && cmake --build build-cuda",
+        "(cd build-cuda && ctest -R kernels)                                 # the laws and the cell kernel on every backend, CUDA included",
         "build-cuda/bench/bench_kernels --threads 1 --out bench/results/gpu   # kernels and triad on the device",
         "build-cuda/bench/bench_step --threads 1                              # full step, double and float",
         "build-cuda/bench/bench_skips --out bench/results/gpu",

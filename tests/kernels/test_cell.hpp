@@ -42,7 +42,7 @@ struct OneTriangle {
   CellBlock<double> cb;
   MaterialTable<double> mat;
   View1<double> x, y, vx, vy, fx, fy;
-  View1<int> flag;
+  std::uint32_t broken = 0;  // the rupture mask the cell starts from
 
   double l0(int b) const {
     const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
@@ -67,7 +67,7 @@ struct OneTriangle {
     cb.bond_mat = view_of<std::uint8_t>({0, 0, 0});
     cb.lambda = view_of<double>({lambda, lambda, lambda});
     cb.angle_mat = view_of<std::uint8_t>({0, 0, 0});
-    cb.broken = view_of<std::uint32_t>({0u});
+    cb.broken = view_of<std::uint32_t>({broken});
     cb.released = view_of<double>({0.0});
     cb.energy = view_of<double>({0.0});
     cb.iface = view_of<std::uint32_t>({iface});
@@ -84,12 +84,11 @@ struct OneTriangle {
     vy = view_of<double>({0, 0, 0});
     fx = view_of<double>({0, 0, 0});
     fy = view_of<double>({0, 0, 0});
-    flag = view_of<int>({0});
   }
 
-  template <bool WithAngles, bool EnergyOnly, bool WithInterfaces = false>
+  template <bool WithAngles, bool EnergyOnly, bool WithInterfaces = false, bool FacesEverywhere = false>
   void run() {
-    CellForces<double, 3, WithAngles, EnergyOnly, WithInterfaces, false> f{cb, mat, x, y, fx, fy, cp, vx, vy, 1e-9, flag};
+    CellForces<double, 3, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere> f{cb, mat, x, y, fx, fy, cp, vx, vy, 1e-9};
     Kokkos::parallel_for("one_cell", Kokkos::RangePolicy<TestSpace>(0, 1), f);
     Kokkos::fence();
   }
@@ -122,7 +121,7 @@ TEST(CellKernel, StretchedBondPullsItsEndsTogether) {
   EXPECT_EQ(host_of(t.cb.broken)[0], 0u);
 }
 
-TEST(CellKernel, RuptureSetsTheBitReleasesTheEnergyAndRaisesTheFlag) {
+TEST(CellKernel, RuptureSetsTheBitAndReleasesTheEnergy) {
   GBDVIB_NEEDS_CELLS();
   OneTriangle t;
   const double dx = 5e-6;  // strain 5e-3 > ε_r on bond 0
@@ -130,7 +129,7 @@ TEST(CellKernel, RuptureSetsTheBitReleasesTheEnergyAndRaisesTheFlag) {
   t.run<false, false>();
   const std::uint32_t mask = host_of(t.cb.broken)[0];
   EXPECT_TRUE(mask & rupture_mask::bond_bit(0));
-  EXPECT_EQ(host_of(t.flag)[0], 1);
+  EXPECT_EQ(mask & ~rupture_mask::bond_bit(0), 0u);  // nothing else, no angle with λ = 0
   EXPECT_NEAR(host_of(t.cb.released)[0], 0.5 * t.A * dx * dx, 1e-6 * 0.5 * t.A * dx * dx);
 }
 
@@ -235,6 +234,53 @@ TEST(CellKernel, ForcesAreMinusTheSlopeOfTheEnergy) {
       EXPECT_NEAR(fx[n], -(energy_at(xp, py) - energy_at(xm, py)) / (2 * h), 1e-6 * largest) << "turn " << turn << ", node " << n;
       EXPECT_NEAR(fy[n], -(energy_at(px, yp) - energy_at(px, ym)) / (2 * h), 1e-6 * largest) << "turn " << turn << ", node " << n;
     }
+  }
+}
+
+// Crack faces are switched on per cell by its own rupture mask: a cell whose bond 0 ruptured
+// earlier and is now pushed closed gets the face's repulsion A (r − l0) along the bond from the
+// instance without FacesEverywhere, the same bits as with it; the other two bonds act as bonds.
+TEST(CellKernel, ARupturedBondsFaceActsWithoutAnySwitch) {
+  GBDVIB_NEEDS_CELLS();
+  const double dx = -2e-6;  // bond 0 (nodes 0–1, along x) closed by 2e-6 m
+  const std::vector<double> px{0.0, 1e-3 + dx, 0.3e-3}, py{0.0, 0.0, 0.9e-3};
+  OneTriangle t, everywhere;
+  t.broken = everywhere.broken = rupture_mask::bond_bit(0);
+  t.place(px, py);
+  everywhere.place(px, py);
+  t.run<false, false>();
+  everywhere.run<false, false, false, true>();
+  const auto fx = host_of(t.fx), fy = host_of(t.fy), ex = host_of(everywhere.fx), ey = host_of(everywhere.fy);
+  double ax[3] = {0, 0, 0}, ay[3] = {0, 0, 0};
+  for (int b = 0; b < 3; ++b) {  // the face of bond 0 with the bond's own A, as the intact bonds
+    const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
+    const double vx = px[j] - px[i], vy = py[j] - py[i], r = std::hypot(vx, vy);
+    const double f = t.A * (r - t.l0(b)) / r;
+    ax[i] += f * vx, ay[i] += f * vy, ax[j] -= f * vx, ay[j] -= f * vy;
+  }
+  for (int n = 0; n < 3; ++n) {
+    EXPECT_NEAR(fx[n], ax[n], 1e-9 * t.A * 2e-6) << n;
+    EXPECT_NEAR(fy[n], ay[n], 1e-9 * t.A * 2e-6) << n;
+    EXPECT_TRUE(same_bits(fx[n], ex[n]) && same_bits(fy[n], ey[n])) << n;
+  }
+  EXPECT_LT(fx[0], 0.0);  // node 0 pushed away from node 1
+  EXPECT_EQ(host_of(t.cb.broken)[0], rupture_mask::bond_bit(0));
+}
+
+// A cell without a ruptured bond skips the face terms: the same bits as running them, with
+// angles (whose forces the face term would be added to) and without.
+TEST(CellKernel, AnIntactCellGivesTheSameBitsWithTheFaceTermsSkipped) {
+  GBDVIB_NEEDS_CELLS();
+  const std::vector<double> px{1e-7, 1e-3 - 3e-7, 0.3e-3 + 2e-7}, py{-2e-7, 1e-7, 0.9e-3 + 4e-7};
+  for (double lambda : {0.0, 500.0}) {
+    OneTriangle skip, run;
+    skip.lambda = run.lambda = lambda;
+    skip.place(px, py);
+    run.place(px, py);
+    skip.run<true, false>();
+    run.run<true, false, false, true>();
+    const auto a = host_of(skip.fx), b = host_of(run.fx), c = host_of(skip.fy), d = host_of(run.fy);
+    for (int n = 0; n < 3; ++n) EXPECT_TRUE(same_bits(a[n], b[n]) && same_bits(c[n], d[n])) << "λ " << lambda << ", node " << n;
   }
 }
 
