@@ -808,7 +808,7 @@ def main():
     body += stability_section(a.results)
     body += kernels_section(a.results) + skips_section(a.results) + gpu_section()
     lines += ["## Summary", ""] + ["- " + x for x in SUMMARY]
-    lines += ["- **GPU**: not run (no GPU in this session); the commands are at the end.", ""]
+    lines += ["- **GPU**: not run (no GPU in this session); the CUDA build is compiled in CI (kernels and kernel tests through nvcc); the commands are at the end.", ""]
     lines += body
     with open(a.page, "w") as f:
         f.write("\n".join(lines))
