@@ -771,7 +771,7 @@ def gpu_section():
         "**Not run.** No GPU was available in the session that produced this page, so there are no GPU figures. "
         "The CUDA build is compiled, not run, in CI (`scripts/cuda_compile`, called by `.ci/run`): "
         "`scripts/setup --cuda` builds Kokkos 3.4.01 with Serial + OpenMP + CUDA for sm_80 (Ampere; a Hopper GPU "
-        "runs its PTX) from the same source, patched for CUDA 13 by `scripts/kokkos-patches/`, and the preset "
+        "runs its PTX) from the same source, patched for CUDA 13 (and Kokkos' compiler launcher) by `scripts/kokkos-patches/`, and the preset "
         "`cuda-kernels` builds the kernels library and the kernel tests through nvcc. On the 2-core development "
         "machine (shared, nice 10), CUDA 13.0: the CUDA Kokkos in 500 s at one job (once per machine; its stamp "
         "names the patch set), the kernels and kernel tests in 292 s at two jobs.", "",
