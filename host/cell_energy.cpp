@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 
 namespace gbdvib {
 namespace {

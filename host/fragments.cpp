@@ -9,8 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kernels/cell_forces.hpp"  // shear_bit0
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 
 namespace gbdvib {
 namespace {
@@ -80,16 +79,13 @@ std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint
   return label;
 }
 
-CrackCounts cell_cracks(std::uint32_t mask, std::uint32_t iface, int nb) {
-  const std::uint32_t bond_bits = (1u << nb) - 1u;
-  const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
-  const std::uint32_t inter = mask & iface & bond_bits;
-  const std::uint32_t shear = (mask >> shear_bit0) & inter;
+CrackCounts cell_crack_counts(std::uint32_t mask, std::uint32_t iface, int nb) {
+  const CellCracks cc = cell_cracks(mask, iface, nb);
   CrackCounts k;
-  k.intra_tensile = __builtin_popcount(mask & bond_bits & ~iface);
-  k.intra_shear = __builtin_popcount(mask & angle_bits);
-  k.inter_tensile = __builtin_popcount(inter & ~shear);
-  k.inter_shear = __builtin_popcount(shear);
+  k.intra_tensile = popcount(cc.intra_tensile);
+  k.intra_shear = popcount(cc.intra_shear);
+  k.inter_tensile = popcount(cc.inter_tensile);
+  k.inter_shear = popcount(cc.inter_shear);
   return k;
 }
 
@@ -100,7 +96,7 @@ CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& b
   for (const CellBlockHost* b : m.blocks()) {
     for (std::size_t c = 0; c < b->ncell; ++c) {
       const std::uint32_t iface = b->iface.empty() ? 0u : b->iface[c];  // grain blocks carry none
-      const CrackCounts n = cell_cracks(broken[offset + c], iface, b->bonds_per_cell());
+      const CrackCounts n = cell_crack_counts(broken[offset + c], iface, b->bonds_per_cell());
       k.intra_tensile += n.intra_tensile;
       k.intra_shear += n.intra_shear;
       k.inter_tensile += n.inter_tensile;
@@ -181,9 +177,8 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
   const int nc = s.components;
   const double total = k.total_area;
   // The failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
-  const std::uint32_t rupture_bits = (1u << shear_bit0) - 1u;
   for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int*) {
-    if (mask & rupture_bits) s.failure_area += b.volume[c];
+    if (mask & rupture_mask::rupture_bits) s.failure_area += b.volume[c];
   });
   if (total > 0) s.failure_area_fraction = s.failure_area / total;
   const std::size_t ncell = m.num_cells();

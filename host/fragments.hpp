@@ -85,7 +85,7 @@ std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint
 CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken);
 // The same for one cell: its rupture mask, its interface-bond mask (0 in a grain block) and
 // its bonds per cell.
-CrackCounts cell_cracks(std::uint32_t mask, std::uint32_t iface, int bonds_per_cell);
+CrackCounts cell_crack_counts(std::uint32_t mask, std::uint32_t iface, int bonds_per_cell);
 
 // One connected component over intact bonds: its nodes, mass (kg per m), momentum (kg·m/s per
 // m), kinetic energy Σ ½ m |v|² (J per m), lumped area (m²), and whether it holds an intact

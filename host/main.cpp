@@ -2,7 +2,6 @@
 // 2 bad input (the command line too), 3 stopped by the numerical blow-up guard, 130 / 143
 // interrupted by SIGINT / SIGTERM (README.md, "Exit codes", has every command's).
 #include <CLI/CLI.hpp>
-#include <Kokkos_Core.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +18,7 @@
 #include "host/run_folder.hpp"
 #include "host/text_file.hpp"
 #include "host/version.hpp"
+#include "kernels/engine.hpp"
 
 namespace {
 
@@ -54,7 +54,7 @@ int cmd_run(const std::string& exe, const std::string& path, const std::vector<s
   gbdvib::claim_run_folder(out, overwrite, restart);  // another run's files are not mixed with this one's
   print_warnings(cs);
   gbdvib::exit_on_interrupt();  // nothing is written before the run's loop: a signal ends it at once
-  Kokkos::ScopeGuard kokkos;
+  gbdvib::KernelScope kernels;
   gbdvib::RunOptions opt;
   opt.out_dir = out;
   opt.restart = restart;

@@ -38,7 +38,7 @@ View1<T> clone(const View1<T>& v, const char* label) {
 }
 
 template <class Real>
-CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
+CellBlock<Real> upload_block(const CellBlockArrays& h, const ModelArrays& m) {
   CellBlock<Real> b;
   b.N = h.N;
   b.ncell = int(h.ncell);
@@ -50,8 +50,7 @@ CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
   std::vector<double> ex(h.l0.size()), ey(h.l0.size());
   for (std::size_t k = 0; k < h.l0.size(); ++k) {
     const int c = int(k / nb), bl = int(k % nb);
-    const int i = h.nodes[c * h.N + (h.N == 3 ? CellTopology<3>::bi(bl) : CellTopology<4>::bi(bl))];
-    const int j = h.nodes[c * h.N + (h.N == 3 ? CellTopology<3>::bj(bl) : CellTopology<4>::bj(bl))];
+    const int i = h.nodes[c * h.N + bond_end_i(h.N, bl)], j = h.nodes[c * h.N + bond_end_j(h.N, bl)];
     ex[k] = (m.x[j] - m.x[i]) / h.l0[k];
     ey[k] = (m.y[j] - m.y[i]) / h.l0[k];
   }
@@ -77,27 +76,24 @@ CellBlock<Real> upload_block(const CellBlockHost& h, const HostModel& m) {
 template <class Real>
 class KokkosEngine final : public Engine {
  public:
-  KokkosEngine(const HostModel& m, const Constraints& bc, const EngineOptions& opt)
+  KokkosEngine(const ModelArrays& m, const BoundaryArrays& bc, const EngineOptions& opt)
       : opt_(opt), angles_(!opt.skip_angles || m.any_angle_stiffness()) {
     if (m.num_nodes() > std::size_t(1) << 30 || m.num_slots() > std::size_t(1) << 30)
       throw std::runtime_error("model too large for 32-bit indices");
     const auto hb = m.blocks();
     for (int k = 0; k < 4; ++k) blocks_[k] = upload_block<Real>(*hb[k], m);
     interface_block_ = {false, false, true, true};
-    const GrainBoundary& gb = opt.contact;
+    const ContactLaw& gb = opt.contact;
     cp_.tensile_strength = Real(gb.tensile_strength);
     cp_.cohesion = Real(gb.cohesion);
     cp_.tan_phi = Real(std::tan(gb.friction_deg * M_PI / 180.0));
     cp_.k_n = Real(gb.k_n);
     cp_.k_s = Real(gb.k_s);
-    cp_.joint_normal = gb.normal_contact == NormalContact::joint;
-    ruptured_flag_ = View1<int>("ruptured_flag", 1);
-    ruptured_host_ = Kokkos::create_mirror_view(ruptured_flag_);
-    crack_faces_ = !opt.skip_crack_faces;
+    cp_.joint_normal = gb.joint_normal;
     std::vector<double> er, et;
-    for (const auto& mat : m.materials) {
-      er.push_back(mat.eps_r);
-      et.push_back(mat.eps_theta);
+    for (const RuptureStrains& r : m.rupture) {
+      er.push_back(r.eps_r);
+      et.push_back(r.eps_theta);
     }
     mat_.eps_r = upload<Real>("eps_r", er);
     mat_.eps_theta = upload<Real>("eps_theta", et);
@@ -147,15 +143,25 @@ class KokkosEngine final : public Engine {
 
   void compute_forces() override {
     for (int k = 0; k < 4; ++k) dispatch<false>(k);
-    if (!crack_faces_) {
-      // The first rupture turns crack faces on from the next step: a bond that has just
-      // ruptured is stretched past l0, so its crack face carries nothing yet (exact skip).
-      Kokkos::deep_copy(ruptured_host_, ruptured_flag_);
-      crack_faces_ = ruptured_host_(0) != 0;
-    }
   }
 
-  bool crack_faces_active() const override { return crack_faces_; }
+  // Crack faces act in the cells with a ruptured bond (kernels/cell_forces.hpp): whether there
+  // are any, counted on the device (a host call at events and checkpoints, not per step).
+  bool crack_faces_active() const override {
+    if (!opt_.skip_crack_faces) return true;
+    long long n = 0;
+    for (const auto& cb : blocks_) {
+      if (cb.ncell == 0) continue;
+      const View1<std::uint32_t> br = cb.broken;
+      const std::uint32_t bonds = rupture_mask::bond_bits(cb.N * (cb.N - 1) / 2);
+      long long nb = 0;
+      Kokkos::parallel_reduce(
+          "cells_with_faces", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
+          KOKKOS_LAMBDA(const int c, long long& acc) { acc += (br(c) & bonds) != 0u; }, nb);
+      n += nb;
+    }
+    return n > 0;
+  }
 
   template <bool EnergyOnly>
   void dispatch(int k) {
@@ -180,7 +186,7 @@ class KokkosEngine final : public Engine {
 
   template <int N, bool A, bool EnergyOnly, bool I>
   void dispatch_i(const CellBlock<Real>& cb) {
-    if (crack_faces_) run_cells<N, A, EnergyOnly, I, true>(cb);
+    if (!opt_.skip_crack_faces) run_cells<N, A, EnergyOnly, I, true>(cb);
     else run_cells<N, A, EnergyOnly, I, false>(cb);
   }
 
@@ -269,7 +275,7 @@ class KokkosEngine final : public Engine {
     c.held_mask = download(ns_.held_mask);
     c.damping = opt_.damping;
     c.load_scale = load_scale_;
-    c.crack_faces = crack_faces_;
+    c.crack_faces = crack_faces_active();  // kept in the file; nothing reads it back
     return c;
   }
 
@@ -293,8 +299,6 @@ class KokkosEngine final : public Engine {
     copy_in(ns_.held_mask, c.held_mask, 0);
     opt_.damping = c.damping;
     load_scale_ = c.load_scale;
-    crack_faces_ = c.crack_faces;
-    Kokkos::deep_copy(ruptured_flag_, c.crack_faces ? 1 : 0);
     keep_good_state(c.state.step, c.state.time);
   }
 
@@ -328,18 +332,12 @@ class KokkosEngine final : public Engine {
     copy_in(ns_.vx, st.vx, 0);
     copy_in(ns_.vy, st.vy, 0);
     std::size_t oc = 0, ob = 0;
-    std::uint32_t any = 0;
     for (auto& cb : blocks_) {
       copy_in(cb.broken, st.broken, oc);
-      for (std::size_t c = 0; c < std::size_t(cb.ncell); ++c) any |= st.broken[oc + c];
       if (!st.shear_force.empty()) copy_in(cb.fs, st.shear_force, ob);
       else Kokkos::deep_copy(cb.fs, Real(0));
       oc += cb.ncell;
       ob += cb.fs.extent(0);
-    }
-    if (any) {
-      crack_faces_ = true;
-      Kokkos::deep_copy(ruptured_flag_, 1);
     }
   }
 
@@ -354,9 +352,9 @@ class KokkosEngine final : public Engine {
     Sample s;
     for (int k = 0; k < 4; ++k) {
       dispatch<true>(k);
-      s.strain_energy += sum_cells(blocks_[k], &CellBlock<Real>::energy);
-      s.rupture_energy += sum_cells(blocks_[k], &CellBlock<Real>::released);
-      s.friction_dissipation += sum_cells(blocks_[k], &CellBlock<Real>::friction);
+      s.strain_energy += sum_cells(blocks_[k].ncell, blocks_[k].energy);
+      s.rupture_energy += sum_cells(blocks_[k].ncell, blocks_[k].released);
+      s.friction_dissipation += sum_cells(blocks_[k].ncell, blocks_[k].friction);
       count_broken(blocks_[k], s);
     }
     s.top_force = platen_force(top_);
@@ -433,16 +431,17 @@ class KokkosEngine final : public Engine {
   }
 
  // Helpers stay public: CUDA's extended lambdas may not live in private member functions.
-  template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool WithCrackFaces>
+  template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool FacesEverywhere>
   void run_cells(const CellBlock<Real>& cb) {
-    CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, WithCrackFaces> f{
-        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, ruptured_flag_};
+    CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere> f{
+        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt};
     Kokkos::parallel_for(EnergyOnly ? "cell_energy" : "cell_forces", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), f);
   }
 
-  double sum_cells(const CellBlock<Real>& cb, View1<double> CellBlock<Real>::*field) {
-    const View1<double> v = cb.*field;
-    return sum_(cb.ncell, KOKKOS_LAMBDA(const int c) { return v(c); });
+  // Σ of a per-cell account. (The account is passed as its View: nvcc's host stub misprints the
+  // type of a function that encloses an extended lambda and takes a pointer to a data member.)
+  double sum_cells(int ncell, const View1<double>& v) {
+    return sum_(ncell, KOKKOS_LAMBDA(const int c) { return v(c); });
   }
 
   double platen_force(const View1<int>& nodes) {
@@ -461,23 +460,20 @@ class KokkosEngine final : public Engine {
   void count_broken(const CellBlock<Real>& cb, Sample& s) {
     if (cb.ncell == 0) return;
     const int nb = cb.N * (cb.N - 1) / 2;
-    const std::uint32_t bond_bits = (1u << nb) - 1u;
-    const std::uint32_t angle_bits = ((1u << (shear_bit0 - nb)) - 1u) << nb;
     const View1<std::uint32_t> br = cb.broken, ifc = cb.iface;
     long long bonds = 0, classes = 0;
     Kokkos::parallel_reduce(
         "count_broken", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
         KOKKOS_LAMBDA(const int c, long long& acc) {
-          const std::uint32_t m = br(c);
-          acc += km::popcount(m & bond_bits & ~ifc(c)) + (km::popcount(m & angle_bits) << 32);
+          const CellCracks k = cell_cracks(br(c), ifc(c), nb);
+          acc += popcount(k.intra_tensile) + (static_cast<long long>(popcount(k.intra_shear)) << 32);
         },
         bonds);
     Kokkos::parallel_reduce(
         "count_broken_inter", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
         KOKKOS_LAMBDA(const int c, long long& acc) {
-          const std::uint32_t m = br(c), inter = m & ifc(c) & bond_bits;
-          const std::uint32_t shear = (m >> shear_bit0) & inter;
-          acc += km::popcount(inter & ~shear) + (km::popcount(shear) << 32);
+          const CellCracks k = cell_cracks(br(c), ifc(c), nb);
+          acc += popcount(k.inter_tensile) + (static_cast<long long>(popcount(k.inter_shear)) << 32);
         },
         classes);
     long long cells = 0;
@@ -516,12 +512,9 @@ class KokkosEngine final : public Engine {
  private:
   EngineOptions opt_;
   bool angles_;
-  std::array<CellBlock<Real>, 4> blocks_;  // HostModel::blocks() order
+  std::array<CellBlock<Real>, 4> blocks_;  // ModelArrays::blocks() order
   std::array<bool, 4> interface_block_;
   ContactParams<Real> cp_;
-  View1<int> ruptured_flag_;
-  typename View1<int>::HostMirror ruptured_host_;
-  bool crack_faces_ = false;
   bool loaded_ = false;      // confining loads on some nodes
   double load_scale_ = 0.0;  // their factor now (0 … 1 of the full pressure)
   MaterialTable<Real> mat_;
@@ -539,7 +532,7 @@ class KokkosEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_engine(const HostModel& model, const Constraints& bc,
+std::unique_ptr<Engine> make_engine(const ModelArrays& model, const BoundaryArrays& bc,
                                     const EngineOptions& opt) {
   if (opt.precision == Precision::f32) return std::make_unique<KokkosEngine<float>>(model, bc, opt);
   return std::make_unique<KokkosEngine<double>>(model, bc, opt);

@@ -52,23 +52,25 @@ TEST(CellEnergy, SumIsTheEnginesStrainEnergy) {
                         Case{CellShape::quad, 0.2, NormalContact::joint}, Case{CellShape::quad, 0.3, NormalContact::bond}}) {
     // ε_r, ε_θ large: the engine's force pass ruptures nothing more
     const HostModel m = model_of(mesh_rectangle(0.012, 0.008, 0.002, k.shape), material(k.mu, 0.5, 3.0));
+    GrainBoundary gb;
+    gb.normal_contact = k.normal;
+    gb.k_s = 1e12;
     EngineOptions o;
     o.dt = 1e-8;
-    o.contact.normal_contact = k.normal;
-    o.contact.k_s = 1e12;
+    o.contact = contact_law(gb);
     auto e = make_engine(m, Constraints{}, o);
     e->set_state(damaged(m, 5));
     ASSERT_TRUE(e->crack_faces_active());
     e->compute_forces();
     const StateSnapshot st = e->current_state(0, 0.0);
-    const std::vector<double> cells = cell_strain_energy(m, st, o.contact, true);
+    const std::vector<double> cells = cell_strain_energy(m, st, gb, true);
     const double host = std::accumulate(cells.begin(), cells.end(), 0.0);
     const double engine = e->advance_sampled(1.0).strain_energy;
     ASSERT_GT(engine, 0.0);
     // summed in another order: a few ulps per cell
     EXPECT_NEAR(host, engine, 1e-12 * engine) << "shape " << int(k.shape) << " mu " << k.mu;
     // the faces matter: without them the sum is smaller (closed faces hold energy)
-    const std::vector<double> bare = cell_strain_energy(m, st, o.contact, false);
+    const std::vector<double> bare = cell_strain_energy(m, st, gb, false);
     EXPECT_LT(std::accumulate(bare.begin(), bare.end(), 0.0), host * (1 - 1e-6));
   }
 }

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "host/failure_picture.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "png_test_util.hpp"
 #include "snapshot_fixture.hpp"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "host/fragment_energy.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;

@@ -13,7 +13,7 @@
 #include "host/fragment_marks.hpp"
 #include "host/picture_fields.hpp"
 #include "host/picture_inset.hpp"
-#include "kernels/cell_topology.hpp"
+#include "common/cell_layout.hpp"
 #include "png_test_util.hpp"
 #include "snapshot_fixture.hpp"
 
