@@ -28,7 +28,10 @@ struct CellBlockArrays {
   std::vector<double> Ac;              // ncell·NB: contact area of the bond's crack face (m per m)
   std::vector<int> mesh_cell;          // ncell: index of the cell in the mesh's list of its shape
   // Interface cells only (empty otherwise): bit b of iface[c] marks an interface bond;
-  // c_n = |e0·n|/A_c and c_s = |e0·s|/A_c per bond, for σ_n = f_n c_n and τ = f_n c_s.
+  // c_n = |e0·n|/A_c and c_s = |e0·s|/A_c per bond, for σ_n = f_n c_n and τ = f_n c_s (the
+  // force reading; the traction reading has one more |e0·n| in both); in the cell reading
+  // (ContactLaw::cell_stress) (c_n, c_s) = (n_x, n_y)/√V, the boundary normal for the cell's
+  // stress (kernels/laws/grain_boundary.hpp).
   std::vector<std::uint32_t> iface;
   std::vector<double> c_n, c_s;
   std::size_t slot_offset = 0;         // force slot of (cell c, local node a) = offset + c·N + a
@@ -84,6 +87,7 @@ struct ContactLaw {
   double k_n = 10e6 / 1e-3;           // joint normal stiffness (Pa per m of closure)
   double k_s = 1e3 / 1e-3;            // joint shear stiffness (Pa per m of sliding)
   bool joint_normal = false;          // crack-face normal stiffness k_n·A_c (true) or the bond's own A
+  bool cell_stress = false;           // interface σ_n, τ from the cell's stress (c_n, c_s = n/√V)
 };
 
 }  // namespace gbdvib

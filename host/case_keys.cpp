@@ -191,8 +191,7 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   // docs/model.md, "Grains and grain boundaries": which reading of A_c and of E_gb
   b.contact_area = r.choice("contact_area", {"tributary", "boundary"}, 0) == 0 ? ContactArea::tributary
                                                                               : ContactArea::boundary;
-  b.contact_stress = r.choice("contact_stress", {"force", "traction"}, 0) == 0 ? ContactStress::force
-                                                                            : ContactStress::traction;
+  b.contact_stress = ContactStress(r.choice("contact_stress", {"force", "traction", "cell"}, 0));
   b.stiffness = r.choice("stiffness", {"layer", "cell"}, 0) == 0 ? BoundaryStiffness::layer : BoundaryStiffness::cell;
   b.width = mm(r.number("width_mm", 0.25, above(0), "mm"));  // the layer reading's w
 }

@@ -31,8 +31,11 @@ enum class ContactArea { tributary, boundary };
 // the boundary (docs/model.md): force: its components over A_c, σ_n = f (e0·n)/A_c,
 // τ = f |e0·s|/A_c (the paper's reading); traction: the traction σ·n of a bar of section A_c
 // along e0, σ = (f/A_c) e0⊗e0, so σ_n = f (e0·n)²/A_c, τ = f |e0·n||e0·s|/A_c (the boundary cuts
-// the bar obliquely, over A_c/|e0·n|): a bond grazing the boundary puts little stress across it.
-enum class ContactStress { force, traction };
+// the bar obliquely, over A_c/|e0·n|): a bond grazing the boundary puts little stress across it;
+// cell: the traction σ·n of the cell's stress σ (the virial of all its bonds, angles and faces
+// over V), which is the continuum's for a homogeneous field (a bond's own force also carries
+// the lattice's Poisson stretch, tension across a boundary parallel to the compression).
+enum class ContactStress { force, traction, cell };
 // The stiffness of an interface bond: cell: E_gb is the modulus of the whole interface bond
 // (the boundary phase is one cell thick, so its share of the specimen goes with the mesh size);
 // layer: the boundary is a layer of width w of modulus E_gb, in series with the two minerals
@@ -56,7 +59,7 @@ struct GrainBoundary {
 // What the kernels need of it: the contact criterion and the crack-face law.
 inline ContactLaw contact_law(const GrainBoundary& gb) {
   return {gb.tensile_strength, gb.cohesion, gb.friction_deg, gb.k_n, gb.k_s,
-          gb.normal_contact == NormalContact::joint};
+          gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell};
 }
 static_assert(GrainBoundary{}.tensile_strength == ContactLaw{}.tensile_strength &&
                   GrainBoundary{}.cohesion == ContactLaw{}.cohesion &&

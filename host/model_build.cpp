@@ -127,10 +127,16 @@ struct Builder {
       double nx, ny;
       geo->normal(ga, gbn, nx, ny);
       const double cos_n = std::abs(ex * nx + ey * ny) / l0, cos_s = std::abs(-ex * ny + ey * nx) / l0;
-      // the traction reading resolves the bar's stress on the oblique cut: one more |e0·n|
-      const double cut = gb->contact_stress == ContactStress::traction ? cos_n : 1.0;
-      b.c_n.push_back(cos_n * cut / Ac);
-      b.c_s.push_back(cos_s * cut / Ac);
+      if (gb->contact_stress == ContactStress::cell) {
+        // the cell's stress resolved on the boundary: n/√V per bond (kernels/laws/grain_boundary.hpp)
+        b.c_n.push_back(nx / std::sqrt(V));
+        b.c_s.push_back(ny / std::sqrt(V));
+      } else {
+        // the traction reading resolves the bar's stress on the oblique cut: one more |e0·n|
+        const double cut = gb->contact_stress == ContactStress::traction ? cos_n : 1.0;
+        b.c_n.push_back(cos_n * cut / Ac);
+        b.c_s.push_back(cos_s * cut / Ac);
+      }
       b.iface[c] |= 1u << k;
     }
     double theta0[Topo::NA], sum_sin2 = 0.0;

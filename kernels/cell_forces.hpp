@@ -62,6 +62,8 @@ struct CellForces {
     // (bench_stability (b), (d)). So rounded, their error is relative to the deformation. The
     // forces, moments and their sums, proportional to the deformation, stay in Real.
     Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], G[NB];
+    Real stretch_of[NB], energy_of[NB];  // of the interface bonds the cell reading defers
+    std::uint32_t deferred = 0;
     double dphi[NB];
     for (int b = 0; b < NB; ++b) {
       const int i = Topo::bi(b), j = Topo::bj(b);
@@ -89,6 +91,14 @@ struct CellForces {
       }
       const Real fn = bond_force(A, stretch);
       bool rupture;
+      if (WithInterfaces && cp.cell_stress && (iface & rupture_mask::bond_bit(b))) {
+        // the cell reading decides after the angles, from the cell's whole stress
+        deferred |= rupture_mask::bond_bit(b);
+        stretch_of[b] = stretch;
+        energy_of[b] = half_A_s2;
+        f_over_r[b] = fn * inv_r[b];
+        continue;
+      }
       if (WithInterfaces && (iface & rupture_mask::bond_bit(b))) {
         const int failure = interface_bond_failure(fn, cb.c_n(k), cb.c_s(k), cp);
         rupture = failure != contact_intact;
@@ -107,36 +117,25 @@ struct CellForces {
     // Pass 2, angles: θ − θ0 from the rotations of bonds c–i and c–k, rupture by ε_θ, and the
     // moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x, the moments gather per
     // bond into G_b = Σ ±m, applied once per bond in pass 3.
-    if (WithAngles) {
-      const std::uint32_t bond_mask = old_mask | newly_bonds;
-      constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
-      for (int a = 0; a < NA; ++a) {
-        const std::uint32_t abit = rupture_mask::angle_bit(NB, a);
-        if (old_mask & abit) continue;  // ruptured by ε_θ earlier
-        const int c0 = Topo::ac(a);
-        const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
-        const std::uint32_t bbits = rupture_mask::bond_bit(b1) | rupture_mask::bond_bit(b2);
-        if (old_mask & bbits) continue;  // inactive since one of its bonds ruptured
-        const int k = c * NA + a;
-        const Real lam = cb.lambda(k);
-        if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
-        const std::uint32_t lifeline = angle_lifeline(lam, bbits, all_bonds);
-        if (old_mask & lifeline) continue;
-        const Real d = angle_change<Real>(dphi[b2], dphi[b1]);
-        const Real half_l_d2 = angle_energy(lam, d);
-        if (EnergyOnly) {
-          energy += half_l_d2;
-          continue;
+    const double released_by_bonds = released;
+    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, released, energy);
+
+    // The cell reading's interface bonds: failed by the traction of the cell's stress (bonds,
+    // angles and faces as they act now); a failure ends the angles it is a lifeline of, so the
+    // angles are taken again without them (a rupture step only).
+    if (WithInterfaces && !EnergyOnly && deferred) {
+      const std::uint32_t failed = cell_stress_failures(c, deferred, vxb, vyb, inv_r, f_over_r, ft, G, faces, newly_shear);
+      if (failed) {
+        released = released_by_bonds;
+        for (int b = 0; b < NB; ++b) {
+          if (!(failed & rupture_mask::bond_bit(b))) continue;
+          const int k = c * NB + b;
+          released += bond_released_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(k), cb.Ac(k), cp));
+          f_over_r[b] = Real(0);
         }
-        if ((bond_mask & lifeline) || angle_ruptures(d, mat.eps_theta(cb.angle_mat(k)))) {
-          // dies with a bond ruptured this step, or ruptures itself: its energy is released
-          if (!(bond_mask & lifeline)) newly_angles |= abit;
-          released += half_l_d2;
-          continue;
-        }
-        const Real m = angle_moment(lam, d);
-        G[b2] += m;
-        G[b1] -= m;
+        newly_bonds |= failed;
+        newly_angles = 0;
+        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, released, energy);
       }
     }
 
@@ -169,6 +168,71 @@ struct CellForces {
       fx_slot(s0 + a) = fx[a];
       fy_slot(s0 + a) = fy[a];
     }
+  }
+
+  // Pass 2 over the cell's angles, given the rupture mask before this step and the bonds'
+  // mask now: sets G per bond, the angles that rupture, the energy they release (and the stored
+  // energy in EnergyOnly mode).
+  KOKKOS_INLINE_FUNCTION void angles(int c, std::uint32_t old_mask, std::uint32_t bond_mask, const double* dphi, Real* G,
+                                     std::uint32_t& newly_angles, double& released, double& energy) const {
+    constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
+    for (int b = 0; b < NB; ++b) G[b] = Real(0);
+    for (int a = 0; a < NA; ++a) {
+      const std::uint32_t abit = rupture_mask::angle_bit(NB, a);
+      if (old_mask & abit) continue;  // ruptured by ε_θ earlier
+      const int c0 = Topo::ac(a);
+      const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
+      const std::uint32_t bbits = rupture_mask::bond_bit(b1) | rupture_mask::bond_bit(b2);
+      if (old_mask & bbits) continue;  // inactive since one of its bonds ruptured
+      const int k = c * NA + a;
+      const Real lam = cb.lambda(k);
+      if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
+      const std::uint32_t lifeline = angle_lifeline(lam, bbits, all_bonds);
+      if (old_mask & lifeline) continue;
+      const Real d = angle_change<Real>(dphi[b2], dphi[b1]);
+      const Real half_l_d2 = angle_energy(lam, d);
+      if (EnergyOnly) {
+        energy += half_l_d2;
+        continue;
+      }
+      if ((bond_mask & lifeline) || angle_ruptures(d, mat.eps_theta(cb.angle_mat(k)))) {
+        // dies with a bond ruptured this step, or ruptures itself: its energy is released
+        if (!(bond_mask & lifeline)) newly_angles |= abit;
+        released += half_l_d2;
+        continue;
+      }
+      const Real m = angle_moment(lam, d);
+      G[b2] += m;
+      G[b1] -= m;
+    }
+  }
+
+  // The virial S = Σ_b v_b ⊗ q_b of the cell's pair forces (q_b as pass 3 applies it, on the
+  // bond's first node), and the deferred interface bonds its traction fails (their shear bits
+  // into newly_shear).
+  KOKKOS_INLINE_FUNCTION std::uint32_t cell_stress_failures(int c, std::uint32_t deferred, const Real* vxb,
+                                                            const Real* vyb, const Real* inv_r, const Real* f_over_r,
+                                                            const Real* ft, const Real* G, bool faces,
+                                                            std::uint32_t& newly_shear) const {
+    Real Sxx = Real(0), Sxy = Real(0), Syy = Real(0);
+    for (int b = 0; b < NB; ++b) {
+      Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
+      if (faces) g += ft[b] * inv_r[b];
+      const Real qx = km::fma(f_over_r[b], vxb[b], -g * vyb[b]), qy = km::fma(f_over_r[b], vyb[b], g * vxb[b]);
+      Sxx += vxb[b] * qx;
+      Syy += vyb[b] * qy;
+      Sxy += Real(0.5) * (vxb[b] * qy + vyb[b] * qx);
+    }
+    std::uint32_t failed = 0;
+    for (int b = 0; b < NB; ++b) {
+      if (!(deferred & rupture_mask::bond_bit(b))) continue;
+      const int k = c * NB + b;
+      const int failure = cell_traction_failure(Sxx, Sxy, Syy, cb.c_n(k), cb.c_s(k), cp);
+      if (failure == contact_intact) continue;
+      failed |= rupture_mask::bond_bit(b);
+      if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);
+    }
+    return failed;
   }
 
   // The crack face of ruptured bond b (global index k), of gap s = r − l0 (formed in double, as

@@ -30,7 +30,8 @@ struct CellBlock {
   View1<double> released;         // energy released by this cell's ruptures so far (J per m)
   View1<double> energy;           // scratch: strain energy per cell at sampling steps (J per m)
   // Interface cells only: bit b set for an interface bond; c_n = (e0·n)/A_c, c_s = (e0·s)/A_c
-  // per bond (n, s the boundary's normal and tangent, A_c its contact area).
+  // per bond (n, s the boundary's normal and tangent, A_c its contact area), or (n_x, n_y)/√V in
+  // the cell reading (common/model_arrays.hpp).
   View1<std::uint32_t> iface;
   View1<Real> c_n, c_s;
   // Crack faces: contact area per bond (m per m), shear-spring force per bond (N per m),

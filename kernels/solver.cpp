@@ -90,6 +90,7 @@ class KokkosEngine final : public Engine {
     cp_.k_n = Real(gb.k_n);
     cp_.k_s = Real(gb.k_s);
     cp_.joint_normal = gb.joint_normal;
+    cp_.cell_stress = gb.cell_stress;
     std::vector<double> er, et;
     for (const RuptureStrains& r : m.rupture) {
       er.push_back(r.eps_r);

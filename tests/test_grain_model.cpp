@@ -139,4 +139,19 @@ TEST(GrainModel, ContactStressReadings) {
     }
   EXPECT_GT(bonds, 100);
   EXPECT_GT(grazing, 0);
+  // cell: (c_n, c_s) √V is the boundary's unit normal n itself (the cell's stress is resolved on
+  // it), so |e0·n| formed from it and the bond's own nodes is the force reading's c_n A_c
+  cs.grain_boundary.contact_stress = ContactStress::cell;
+  const HostModel cl = build_case_model(cs, mesh).model;
+  for (std::size_t c = 0; c < f.tri_if.ncell; ++c)
+    for (int k = 0; k < 3; ++k) {
+      if (!(f.tri_if.iface[c] >> k & 1u)) continue;
+      const std::size_t i = c * 3 + k;
+      const double rv = std::sqrt(cl.tri_if.volume[c]);
+      const double nx = cl.tri_if.c_n[i] * rv, ny = cl.tri_if.c_s[i] * rv;
+      ASSERT_NEAR(nx * nx + ny * ny, 1.0, 1e-12);
+      const int a = cl.tri_if.nodes[3 * c + CellTopology<3>::bi(k)], b = cl.tri_if.nodes[3 * c + CellTopology<3>::bj(k)];
+      const double ex = cl.x[b] - cl.x[a], ey = cl.y[b] - cl.y[a], l0 = std::hypot(ex, ey);
+      ASSERT_NEAR(std::abs(ex * nx + ey * ny) / l0, f.tri_if.c_n[i] * f.tri_if.Ac[i], 1e-12);
+    }
 }

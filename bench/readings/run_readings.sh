@@ -10,7 +10,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 plan=$1
 out=${2:-$root/out/readings}
 table=$root/bench/results/readings.tsv
-export OMP_NUM_THREADS=1 OMP_PROC_BIND=spread OMP_PLACES=threads
+# unbound: OMP_PROC_BIND=spread would put every one-thread process on the first core
+export OMP_NUM_THREADS=1 OMP_PROC_BIND=false
 while read -r label case rest; do
   [ -z "$label" ] || [ "${label#\#}" != "$label" ] && continue
   sets=()

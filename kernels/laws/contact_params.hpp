@@ -12,6 +12,7 @@ struct ContactParams {
   Real k_n = 0;               // joint normal stiffness (Pa per m of closure)
   Real k_s = 0;               // joint shear stiffness (Pa per m of sliding)
   bool joint_normal = false;  // crack-face normal: k_n·A_c (true) or the bond's own A (false)
+  bool cell_stress = false;   // interface σ_n, τ from the cell's stress (true) or the bond's force
 };
 
 }  // namespace gbdvib

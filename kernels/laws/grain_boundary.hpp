@@ -26,4 +26,19 @@ KOKKOS_INLINE_FUNCTION int interface_bond_failure(Real fn, Real c_n, Real c_s, c
   return contact_failure(fn * c_n, fn * c_s, p);
 }
 
+// The cell reading (grain_boundary.contact_stress = "cell"): the boundary takes the traction of
+// its cell's stress, σ = S/V with S = Σ_b v_b ⊗ q_b the virial of every force the cell puts on
+// its nodes (bonds, angles, crack faces; q_b the pair force on bond b's first node, v_b the bond
+// vector): σ_n = n·σ·n, τ = s·σ·n with s = perp(n). A homogeneous stress then gives the
+// continuum's traction, where a bond's own force also carries the Poisson stretch of the
+// lattice (a bond across a vertical boundary is pulled under axial compression). Per bond
+// (a, b) = n/√V, so σ_n = a² Sxx + 2ab Sxy + b² Syy and τ = ab (Syy − Sxx) + (a² − b²) Sxy.
+template <class Real>
+KOKKOS_INLINE_FUNCTION int cell_traction_failure(Real Sxx, Real Sxy, Real Syy, Real a, Real b,
+                                                 const ContactParams<Real>& p) {
+  const Real sigma_n = a * a * Sxx + Real(2) * a * b * Sxy + b * b * Syy;
+  const Real tau = a * b * (Syy - Sxx) + (a * a - b * b) * Sxy;
+  return contact_failure(sigma_n, tau, p);
+}
+
 }  // namespace gbdvib

@@ -284,6 +284,68 @@ TEST(CellKernel, AnIntactCellGivesTheSameBitsWithTheFaceTermsSkipped) {
   }
 }
 
+// The cell reading of the grain-boundary stress (ContactParams::cell_stress): an interface bond
+// fails by the traction n·σ·n (or s·σ·n) of the cell's stress σ = S/V, where S, the virial of
+// the cell's forces, is the slope of its stored energy under a homogeneous strain δ of its
+// current positions, S = ∂E/∂δ (x → (I + δ) x). S is taken here by central differences of the
+// kernel's EnergyOnly pass, and σ̄_n (then c) set 1e-4 below and above the traction it gives:
+// the two interface bonds of node 0 (in its own grain) fail together, in the mode asked, or not
+// at all. With angles (λ ~ A l0²/10), so their share of S is in it.
+TEST(CellKernel, CellReadingFailsTheBoundaryByItsCellsTraction) {
+  GBDVIB_NEEDS_CELLS();
+  const double lambda = 0.1 * 5e9 * 1e-6;
+  const double exx = 1.2e-3, eyy = -0.7e-3, exy = 0.4e-3;  // a homogeneous strain, below ε_r
+  OneTriangle ref;
+  std::vector<double> px(3), py(3);
+  for (int n = 0; n < 3; ++n) {
+    px[n] = ref.rx[n] + exx * ref.rx[n] + exy * ref.ry[n];
+    py[n] = ref.ry[n] + exy * ref.rx[n] + eyy * ref.ry[n];
+  }
+  auto energy_at = [&](double dxx, double dxy, double dyx, double dyy) {
+    OneTriangle e;
+    e.lambda = lambda;
+    std::vector<double> qx(3), qy(3);
+    for (int n = 0; n < 3; ++n) {
+      qx[n] = px[n] + dxx * px[n] + dxy * py[n];
+      qy[n] = py[n] + dyx * px[n] + dyy * py[n];
+    }
+    e.place(qx, qy);
+    e.run<true, true>();
+    return host_of(e.cb.energy)[0];
+  };
+  const double h = 1e-7;
+  const double Sxx = (energy_at(h, 0, 0, 0) - energy_at(-h, 0, 0, 0)) / (2 * h);
+  const double Syy = (energy_at(0, 0, 0, h) - energy_at(0, 0, 0, -h)) / (2 * h);
+  const double Sxy = 0.5 * ((energy_at(0, h, 0, 0) - energy_at(0, -h, 0, 0)) / (2 * h) +
+                            (energy_at(0, 0, h, 0) - energy_at(0, 0, -h, 0)) / (2 * h));
+  const double V = 0.5 * 1e-3 * 0.9e-3;  // the reference triangle's area × t (t = 1 m)
+  const double nx = std::cos(0.3), ny = std::sin(0.3);
+  const double sigma_n = (nx * nx * Sxx + 2 * nx * ny * Sxy + ny * ny * Syy) / V;
+  const double tau = (nx * ny * (Syy - Sxx) + (nx * nx - ny * ny) * Sxy) / V;
+  ASSERT_GT(sigma_n, 0.0) << "the test's strain must pull the boundary open";
+  ASSERT_GT(std::abs(tau), 0.0);
+  const std::uint32_t across = rupture_mask::bond_bit(0) | rupture_mask::bond_bit(1);  // node 0 vs nodes 1, 2
+  auto failed = [&](double tensile, double cohesion) {
+    OneTriangle t;
+    t.lambda = lambda;
+    t.iface = across;
+    t.c_n = {nx / std::sqrt(V), nx / std::sqrt(V), 0.0};
+    t.c_s = {ny / std::sqrt(V), ny / std::sqrt(V), 0.0};
+    t.cp.cell_stress = true;
+    t.cp.tensile_strength = tensile;
+    t.cp.cohesion = cohesion;
+    t.place(px, py);
+    t.run<true, false, true>();
+    return host_of(t.cb.broken)[0];
+  };
+  constexpr double margin = 1e-4;
+  EXPECT_EQ(failed(sigma_n * (1 + margin), 1e30), 0u);
+  EXPECT_EQ(failed(sigma_n * (1 - margin), 1e30), across) << "tensile: both bonds, no shear bit";
+  EXPECT_EQ(failed(1e30, std::abs(tau) * (1 + margin)), 0u);
+  EXPECT_EQ(failed(1e30, std::abs(tau) * (1 - margin)),
+            across | rupture_mask::shear_bit(0) | rupture_mask::shear_bit(1));
+}
+
 #undef GBDVIB_NEEDS_CELLS
 
 }  // namespace gbdvib::ktest
