@@ -144,7 +144,12 @@ add_library(gbdvib_core
   host/fragment_energy.cpp
   host/hoek_brown.cpp
   host/config_file.cpp
-  host/study.cpp
+  host/study_file.cpp
+  host/study_plan.cpp
+  host/study_row.cpp
+  host/study_runner.cpp
+  host/study_tables.cpp
+  host/study_hoek_brown.cpp
   host/cmd_study.cpp
   host/calibrate.cpp
   host/calibrate_file.cpp
