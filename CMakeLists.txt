@@ -115,6 +115,8 @@ add_library(gbdvib_core
   host/grain_stats.cpp
   host/grain_model.cpp
   host/grains_output.cpp
+  host/atomic_file.cpp
+  host/digest.cpp
   host/text_file.cpp
   host/picture.cpp
   host/snapshots.cpp

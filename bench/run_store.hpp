@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "host/case_spec.hpp"
-#include "host/checkpoint.hpp"  // text_digest: the runs' keys
+#include "host/digest.hpp"  // text_digest: the runs' keys
 #include "host/run.hpp"
 
 namespace gbdvib::bench {

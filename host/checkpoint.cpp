@@ -1,11 +1,10 @@
 #include "checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
+#include "digest.hpp"
 #include "h5_writer.hpp"
 #include "version.hpp"
 
@@ -92,14 +91,6 @@ std::string read_string_attr(const H5Reader& r, const char* name) {
 
 }  // namespace
 
-std::string text_digest(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
-}
-
 std::string restart_digest(const std::string& resolved_toml) {
   std::string kept, line;
   bool skip = false;
@@ -117,9 +108,9 @@ std::string restart_digest(const std::string& resolved_toml) {
 
 void write_checkpoint(const std::string& path, const std::string& case_digest, const EngineCheckpoint& e,
                       const LoopState& s) {
-  const std::string tmp = path + ".tmp";
-  try {
-    H5Writer w(tmp);
+  AtomicFile file(path, "the checkpoint");
+  {
+    H5Writer w(file.tmp());
     w.string_attribute(w.file(), "format", "gbdvib checkpoint 1");
     w.string_attribute(w.file(), "case_digest", case_digest);
     // Which build wrote it: a restart by another build may not give the same bits.
@@ -150,21 +141,9 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
       w.dataset("release_cell_friction", s.release_cell_friction, 0, "J/m");
     }
     w.close();
-    // On disk before it replaces the previous checkpoint.
-    const int fd = ::open(tmp.c_str(), O_RDONLY);
-    if (fd < 0 || ::fsync(fd) != 0) {
-      if (fd >= 0) ::close(fd);
-      throw std::runtime_error(tmp + ": cannot flush the checkpoint to disk");
-    }
-    ::close(fd);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the checkpoint into place");
-  }
+  // On disk before it replaces the previous checkpoint: after a crash, the old one or the new.
+  file.commit(/*durable=*/true);
 }
 
 void read_checkpoint(const std::string& path, const std::string& case_digest, EngineCheckpoint& e,

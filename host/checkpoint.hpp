@@ -38,9 +38,6 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
 void read_checkpoint(const std::string& path, const std::string& case_digest, EngineCheckpoint& e,
                      LoopState& s);
 
-// FNV-1a of a text, as 16 hex digits.
-std::string text_digest(const std::string& text);
-
 // What a checkpoint must match to be continued: the resolved case without its [stop] and
 // [output] sections (a restart may run longer, or write other output; nothing else changes).
 std::string restart_digest(const std::string& resolved_toml);

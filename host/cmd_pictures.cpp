@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "failure_picture.hpp"
 #include "picture_inset.hpp"
 #include "snapshots.hpp"
@@ -164,18 +165,18 @@ int cmd_pictures(const std::string& run_dir, const PicturesOptions& o) {
                  "(Debian: apt-get install ffmpeg) or pass --no-animation\n");
     return 1;
   }
-  const std::string mp4 = (fs::path(out_dir) / "animation.mp4").string(), tmp = mp4 + ".tmp";
+  const std::string mp4 = (fs::path(out_dir) / "animation.mp4").string();
+  AtomicFile file(mp4, "the animation");
   const int rc = run_program({ffmpeg, "-nostdin", "-y", "-loglevel", "error", "-framerate",
                               std::to_string(o.frames_per_s), "-i", (frames / "frame_%05d.png").string(), "-vf",
                               "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white", "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                              "-f", "mp4", tmp});
+                              "-f", "mp4", file.tmp()});
   if (rc != 0) {
-    std::remove(tmp.c_str());
     std::fprintf(stderr, "gbdvib: pictures: %s failed (exit status %d), so no animation.mp4 (the PNGs are written)\n",
                  ffmpeg.c_str(), rc);
     return 1;
   }
-  fs::rename(tmp, mp4);
+  file.commit();
   std::printf("  animation.mp4: %zu frames at %d frames/s (%.1f s), %.2f MB\n", pick.size(), o.frames_per_s,
               double(pick.size()) / o.frames_per_s, fs::file_size(mp4) / 1e6);
   std::printf("pictures: done in %.1f s\n", seconds_since(t0));

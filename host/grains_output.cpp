@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
 #include "grain_stats.hpp"
 #include "h5_writer.hpp"
 #include "text_file.hpp"
@@ -54,13 +55,13 @@ GrainCellFields grain_cell_fields(const Mesh& mesh, const GrainModel& gm) {
 }
 
 void write_grains_h5(const std::string& path, const Mesh& mesh, const GrainModel& gm, const CaseSpec& cs) {
-  const std::string tmp = path + ".tmp";
+  AtomicFile file(path, "the grains file");
   const Microstructure& g = gm.grains;
   const std::size_t nn = mesh.num_nodes(), ntri = mesh.num_tri(), nquad = mesh.num_quad();
   const std::size_t ncell = ntri + nquad, ngrain = g.seed_x.size();
   const GrainCellFields f = grain_cell_fields(mesh, gm);
-  try {
-    H5Writer w(tmp);
+  {
+    H5Writer w(file.tmp());
     w.group("/mesh");
     w.group("/cells");
     w.group("/nodes");
@@ -150,14 +151,8 @@ void write_grains_h5(const std::string& path, const Mesh& mesh, const GrainModel
     w.number_attribute(root, "grain_direction_deg", gm.spec.direction_deg);
     if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path + ": HDF5: cannot flush the file");
     w.close();
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the grains file into place");
-  }
+  file.commit();
 }
 
 void write_grains_xdmf(const std::string& path, const std::string& h5_name, const Mesh& mesh,

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
 #include "grain_stats.hpp"
 
 namespace gbdvib {
@@ -158,16 +159,11 @@ double Canvas::scale_bar(double x_px, double y_px, double max_len_px, double fon
 
 void Canvas::write_png(const std::string& path) const {
   cairo_surface_flush(surface_);
-  const std::string tmp = path + ".tmp";
-  const cairo_status_t st = cairo_surface_write_to_png(surface_, tmp.c_str());
-  if (st != CAIRO_STATUS_SUCCESS) {
-    std::remove(tmp.c_str());
+  AtomicFile file(path, "the picture");
+  const cairo_status_t st = cairo_surface_write_to_png(surface_, file.tmp().c_str());
+  if (st != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(path + ": cannot write the picture: " + cairo_status_to_string(st));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the picture into place");
-  }
+  file.commit();
 }
 
 namespace {

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "checkpoint.hpp"
+#include "digest.hpp"
 #include "energy_guard.hpp"
 #include "failure_picture.hpp"
 #include "cell_energy.hpp"
@@ -102,17 +103,11 @@ const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGT
 // FNV-1a over the bits of the state: equal digests mean bitwise equal states (reproducibility
 // across thread counts and builds can be checked from two summaries).
 std::string state_digest(const StateSnapshot& st) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto eat = [&](const void* p, std::size_t n) {
-    const unsigned char* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
-  };
-  for (const auto* v : {&st.x, &st.y, &st.vx, &st.vy}) eat(v->data(), v->size() * sizeof(double));
-  eat(st.broken.data(), st.broken.size() * sizeof(std::uint32_t));
-  eat(st.shear_force.data(), st.shear_force.size() * sizeof(double));
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
-  return buf;
+  Fnv1a h;
+  for (const auto* v : {&st.x, &st.y, &st.vx, &st.vy}) h.add(v->data(), v->size() * sizeof(double));
+  h.add(st.broken.data(), st.broken.size() * sizeof(std::uint32_t));
+  h.add(st.shear_force.data(), st.shear_force.size() * sizeof(double));
+  return h.hex();
 }
 
 RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "atomic_file.hpp"
+#include "text_file.hpp"
 #include "version.hpp"
 
 namespace gbdvib {
@@ -36,38 +38,26 @@ void SeriesWriter::flush() {
   if (f_) std::fflush(f_);
 }
 
-namespace {
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') { o += "\\n"; continue; }
-    o += c;
-  }
-  return o + "\"";
-}
-}  // namespace
-
 void write_summary(const std::string& path, const CaseSpec& cs, const RunResult& r, const FragmentStats& b,
                    std::size_t num_tri, std::size_t num_quad, int threads) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  AtomicFile file(path, "the summary");
+  std::FILE* f = std::fopen(file.tmp().c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write the summary");
   const SeriesRow last = r.series.empty() ? SeriesRow{} : r.series.back();
   std::fprintf(f, "{\n");
   const long long broken_bonds = last.broken_bonds, broken_angles = last.broken_angles;
   std::fprintf(f, "  \"status\": %s,\n",
-               json_string(r.blew_up ? "blow-up" : r.interrupted_by ? "interrupted" : "completed").c_str());
-  std::fprintf(f, "  \"test\": %s,\n", json_string(test_name(cs.test)).c_str());
-  std::fprintf(f, "  \"gbdvib_version\": %s,\n  \"source_commit\": %s,\n", json_string(version()).c_str(),
-               json_string(source_commit()).c_str());
-  if (!r.restarted_from.empty()) std::fprintf(f, "  \"restarted_from\": %s,\n", json_string(r.restarted_from).c_str());
-  std::fprintf(f, "  \"stop_reason\": %s,\n", json_string(r.stop_reason).c_str());
-  if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", json_string(r.diagnosis).c_str());
+               toml_string(r.blew_up ? "blow-up" : r.interrupted_by ? "interrupted" : "completed").c_str());
+  std::fprintf(f, "  \"test\": %s,\n", toml_string(test_name(cs.test)).c_str());
+  std::fprintf(f, "  \"gbdvib_version\": %s,\n  \"source_commit\": %s,\n", toml_string(version()).c_str(),
+               toml_string(source_commit()).c_str());
+  if (!r.restarted_from.empty()) std::fprintf(f, "  \"restarted_from\": %s,\n", toml_string(r.restarted_from).c_str());
+  std::fprintf(f, "  \"stop_reason\": %s,\n", toml_string(r.stop_reason).c_str());
+  if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", toml_string(r.diagnosis).c_str());
   std::fprintf(f, "  \"peak_stress_MPa\": %.9g,\n", r.peak_stress * 1e-6);
   std::fprintf(f, "  \"strain_at_peak\": %.9g,\n", r.strain_at_peak);
   std::fprintf(f, "  \"youngs_modulus_GPa\": %.9g,\n", r.youngs_modulus * 1e-9);
-  std::fprintf(f, "  \"youngs_modulus_method\": %s,\n", json_string(r.modulus_method).c_str());
+  std::fprintf(f, "  \"youngs_modulus_method\": %s,\n", toml_string(r.modulus_method).c_str());
   std::fprintf(f, "  \"broken_bonds\": %lld,\n", broken_bonds);
   std::fprintf(f, "  \"broken_angles\": %lld,\n", broken_angles);
   std::fprintf(f, "  \"cracks\": {\"intra_granular_tensile\": %lld, \"intra_granular_shear\": %lld, "
@@ -114,10 +104,10 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::fprintf(f, "  \"cell_steps_per_s\": %.6g,\n",
                r.loop_wall_s > 0 ? double(r.cells) * double(r.steps) / r.loop_wall_s : 0.0);
   std::fprintf(f, "  \"threads\": %d,\n", threads);
-  std::fprintf(f, "  \"state_digest\": %s,\n", json_string(r.state_digest).c_str());
+  std::fprintf(f, "  \"state_digest\": %s,\n", toml_string(r.state_digest).c_str());
   std::fprintf(f, "  \"resolved_case\": %s\n}\n", cs.resolved_json.empty() ? "{}" : cs.resolved_json.c_str());
   std::fclose(f);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot move the summary into place");
+  file.commit();
 }
 
 }  // namespace gbdvib

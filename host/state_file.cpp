@@ -1,5 +1,6 @@
 #include "state_file.hpp"
 
+#include "atomic_file.hpp"
 #include "h5_writer.hpp"
 
 #include <cstdio>
@@ -7,9 +8,9 @@
 
 namespace gbdvib {
 void write_state(const std::string& path, const HostModel& model, const StateSnapshot& s) {
-  const std::string tmp = path + ".tmp";
-  try {
-    H5Writer w(tmp);
+  AtomicFile file(path, "the state file");  // nothing half-written stays behind
+  {
+    H5Writer w(file.tmp());
     w.dataset("step", std::vector<double>{double(s.step)}, 0, "1");
     w.dataset("time", std::vector<double>{s.time}, 0, "s");
     w.dataset("x0", model.x, 0, "m");
@@ -29,14 +30,8 @@ void write_state(const std::string& path, const HostModel& model, const StateSna
     w.dataset("broken", s.broken, 0,
               "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26");
     w.dataset("shear_force", s.shear_force, 0, "N/m");
-  } catch (...) {
-    std::remove(tmp.c_str());  // nothing half-written stays behind
-    throw;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the state file into place");
-  }
+  file.commit();
 }
 
 StateSnapshot read_state(const std::string& path) {

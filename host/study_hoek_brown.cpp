@@ -2,7 +2,6 @@
 #include "study_hoek_brown.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -64,34 +63,32 @@ std::vector<HoekBrownGroup> study_hoek_brown(const StudyPlan& plan, const std::v
 }
 
 void write_hoek_brown_json(const std::string& path, const std::vector<HoekBrownGroup>& fits) {
-  std::string tmp;
-  std::FILE* f = open_table(path, tmp);
   auto list = [](const std::vector<double>& v, double scale) {
     std::string s = "[";
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + shortest(v[i] * scale);
     return s + "]";
   };
-  std::fprintf(f, "{\n  \"criterion\": \"sigma1 = sigma3 + sigma_c * sqrt(m_i * sigma3 / sigma_c + 1)\",\n");
-  std::fprintf(f, "  \"sigma3\": %s,\n  \"sigma1\": \"the mean peak_stress_MPa of the completed runs at each sigma3\",\n",
-               toml_string(kConfiningKey).c_str());
-  std::fprintf(f, "  \"fits\": [");
+  std::string t = "{\n  \"criterion\": \"sigma1 = sigma3 + sigma_c * sqrt(m_i * sigma3 / sigma_c + 1)\",\n";
+  t += "  \"sigma3\": " + toml_string(kConfiningKey) +
+       ",\n  \"sigma1\": \"the mean peak_stress_MPa of the completed runs at each sigma3\",\n";
+  t += "  \"fits\": [";
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const HoekBrownGroup& g = fits[i];
     std::string group = "{";
     for (std::size_t k = 0; k < g.group_keys.size(); ++k)
       group += (k ? ", " : "") + toml_string(g.group_keys[k]) + ": " + g.group_values[k];
     group += "}";
-    std::fprintf(f, "%s\n    {\"group\": %s, \"sigma3_MPa\": %s, \"sigma1_MPa\": %s", i ? "," : "", group.c_str(),
-                 list(g.sigma3_MPa, 1.0).c_str(), list(g.sigma1_MPa, 1.0).c_str());
+    t += std::string(i ? "," : "") + "\n    {\"group\": " + group + ", \"sigma3_MPa\": " + list(g.sigma3_MPa, 1.0) +
+         ", \"sigma1_MPa\": " + list(g.sigma1_MPa, 1.0);
     if (g.ok)
-      std::fprintf(f, ",\n     \"sigma_c_MPa\": %s, \"m_i\": %s, \"residuals_MPa\": %s, \"rms_residual_MPa\": %s, \"r2\": %s}",
-                   shortest(g.fit.sigma_c * 1e-6).c_str(), shortest(g.fit.m_i).c_str(), list(g.fit.residuals, 1e-6).c_str(),
-                   shortest(g.fit.rms_residual * 1e-6).c_str(), shortest(g.fit.r2).c_str());
+      t += ",\n     \"sigma_c_MPa\": " + shortest(g.fit.sigma_c * 1e-6) + ", \"m_i\": " + shortest(g.fit.m_i) +
+           ", \"residuals_MPa\": " + list(g.fit.residuals, 1e-6) + ", \"rms_residual_MPa\": " +
+           shortest(g.fit.rms_residual * 1e-6) + ", \"r2\": " + shortest(g.fit.r2) + "}";
     else
-      std::fprintf(f, ",\n     \"error\": %s}", toml_string(g.error).c_str());
+      t += ",\n     \"error\": " + toml_string(g.error) + "}";
   }
-  std::fprintf(f, "\n  ]\n}\n");
-  close_table(f, tmp, path);
+  t += "\n  ]\n}\n";
+  write_table(path, t);
 }
 
 }  // namespace gbdvib

@@ -8,6 +8,7 @@
 
 #include "case_file.hpp"
 #include "config_file.hpp"
+#include "digest.hpp"
 #include "text_file.hpp"
 
 namespace gbdvib {
@@ -160,12 +161,6 @@ void expand_study(StudyPlan& p) {
   if (!errors.empty()) throw CaseError(std::move(errors));
 }
 
-std::string case_digest(const CaseSpec& cs) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : cs.resolved_toml) h = (h ^ c) * 1099511628211ull;
-  char b[20];
-  std::snprintf(b, sizeof b, "%016llx", (unsigned long long)h);
-  return b;
-}
+std::string case_digest(const CaseSpec& cs) { return text_digest(cs.resolved_toml); }
 
 }  // namespace gbdvib

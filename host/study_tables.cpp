@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
 #include "text_file.hpp"
 
 namespace gbdvib {
@@ -26,18 +27,13 @@ std::string number_cell(double x) { return std::isnan(x) ? "" : shortest(x); }
 
 }  // namespace
 
-std::FILE* open_table(const std::string& path, std::string& tmp) {
-  tmp = path + ".tmp." + std::to_string(::getpid());  // shards may write the same table at once
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
+void write_table(const std::string& path, const std::string& text) {
+  AtomicFile file(path, "the study table", ".tmp." + std::to_string(::getpid()));
+  std::FILE* f = std::fopen(file.tmp().c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write the study table");
-  return f;
-}
-
-void close_table(std::FILE* f, const std::string& tmp, const std::string& path) {
-  const bool ok = std::fflush(f) == 0;
-  std::fclose(f);
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot write the study table");
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": cannot write the study table");
+  file.commit();
 }
 
 std::vector<std::string> figure_names(const std::vector<StudyRow>& rows) {
@@ -50,13 +46,11 @@ std::vector<std::string> figure_names(const std::vector<StudyRow>& rows) {
 
 void write_study_csv(const std::string& path, const StudyPlan& plan, const std::vector<StudyRow>& rows) {
   const std::vector<std::string> names = figure_names(rows);
-  std::string tmp;
-  std::FILE* f = open_table(path, tmp);
   std::string head = "label";
   for (const StudyParameter& p : plan.parameters) head += "," + csv_field(p.key);
   head += ",seed,status,gbdvib_version,source_commit";
   for (const std::string& n : names) head += "," + csv_field(n);
-  std::fprintf(f, "%s\n", head.c_str());
+  std::string t = head + "\n";
   for (const StudyRun& run : plan.runs) {
     const StudyRow* r = row_of(rows, run.label);
     if (!r) continue;  // not reached (an interrupted study)
@@ -67,9 +61,9 @@ void write_study_csv(const std::string& path, const StudyPlan& plan, const std::
       const Figure* g = find_figure(*r, n);
       line += "," + (g ? shortest(g->value) : std::string());
     }
-    std::fprintf(f, "%s\n", line.c_str());
+    t += line + "\n";
   }
-  close_table(f, tmp, path);
+  write_table(path, t);
 }
 
 std::vector<CombinationSummary> summarise(const StudyPlan& plan, const std::vector<StudyRow>& rows,
@@ -109,13 +103,11 @@ std::vector<CombinationSummary> summarise(const StudyPlan& plan, const std::vect
 void write_summary_csv(const std::string& path, const StudyPlan& plan, const std::vector<StudyRow>& rows) {
   const std::vector<std::string> names = figure_names(rows);
   const std::vector<CombinationSummary> sum = summarise(plan, rows, names);
-  std::string tmp;
-  std::FILE* f = open_table(path, tmp);
   std::string head = "combination";
   for (const StudyParameter& p : plan.parameters) head += "," + csv_field(p.key);
   head += ",runs,n";
   for (const std::string& n : names) head += "," + csv_field(n + "_mean") + "," + csv_field(n + "_std");
-  std::fprintf(f, "%s\n", head.c_str());
+  std::string t = head + "\n";
   for (std::size_t c = 0; c < sum.size(); ++c) {
     const StudyRun* first = nullptr;
     for (const StudyRun& r : plan.runs)
@@ -128,9 +120,9 @@ void write_summary_csv(const std::string& path, const StudyPlan& plan, const std
       line += "," + csv_field(first ? plan.parameters[k].cells[first->value[k]] : std::string());
     line += "," + std::to_string(sum[c].runs) + "," + std::to_string(sum[c].n);
     for (std::size_t k = 0; k < names.size(); ++k) line += "," + number_cell(sum[c].mean[k]) + "," + number_cell(sum[c].sd[k]);
-    std::fprintf(f, "%s\n", line.c_str());
+    t += line + "\n";
   }
-  close_table(f, tmp, path);
+  write_table(path, t);
 }
 
 }  // namespace gbdvib

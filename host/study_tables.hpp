@@ -1,7 +1,6 @@
 // The study's tables, study.csv and study_summary.csv, from the rows alone, so a resumed study
 // writes the same bytes.
 #pragma once
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -25,9 +24,8 @@ std::vector<CombinationSummary> summarise(const StudyPlan& plan, const std::vect
 void write_study_csv(const std::string& path, const StudyPlan& plan, const std::vector<StudyRow>& rows);
 void write_summary_csv(const std::string& path, const StudyPlan& plan, const std::vector<StudyRow>& rows);
 
-// A table file opened under a temporary name (path.tmp.<pid>: shards may write the same table at
-// once), and closed and renamed into place. Throw std::runtime_error naming path.
-std::FILE* open_table(const std::string& path, std::string& tmp);
-void close_table(std::FILE* f, const std::string& tmp, const std::string& path);
+// Writes a table whole (host/atomic_file.hpp) under the temporary name path.tmp.<pid>: shards
+// may write the same table at once. Throws std::runtime_error naming path.
+void write_table(const std::string& path, const std::string& text);
 
 }  // namespace gbdvib

@@ -7,25 +7,20 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
+
 namespace gbdvib {
 
 void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  AtomicFile file(path, "the file");
   {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    std::ofstream f(file.tmp(), std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error(path + ": cannot create the file");
     f << text;
     f.flush();
-    if (!f) {
-      f.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write the file");
-    }
+    if (!f) throw std::runtime_error(path + ": cannot write the file");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the file into place");
-  }
+  file.commit();
 }
 
 std::string xml_escape(const std::string& s) {

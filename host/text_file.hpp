@@ -8,7 +8,8 @@
 
 namespace gbdvib {
 
-// Writes `text` to path.tmp and renames it into place: a reader never sees half a file.
+// Writes `text` to path.tmp and renames it into place (host/atomic_file.hpp): a reader never
+// sees half a file.
 // Throws std::runtime_error naming `path` when the file cannot be created, written or moved.
 void write_text_file(const std::string& path, const std::string& text);
 
