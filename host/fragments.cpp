@@ -166,7 +166,11 @@ bool is_debris(const Component& c, const FragmentOptions& o) { return c.nodes < 
 double Component::speed_along(double nx, double ny) const { return mass > 0 ? (px * nx + py * ny) / mass : 0.0; }
 
 FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o) {
-  const Components k = find_components(m, st);
+  return analyse_fragments(m, st, find_components(m, st), o);
+}
+
+FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const Components& k,
+                                const FragmentOptions& o) {
   const std::size_t nn = m.num_nodes();
   const double nlen = std::hypot(o.normal_x, o.normal_y);
   if (!(nlen > 0)) throw std::invalid_argument("fragments: the free face's normal is zero");

@@ -113,5 +113,8 @@ bool is_debris(const Component& c, const FragmentOptions& o);
 // lumped node areas, Σ V/N over a node's cells. Throws std::invalid_argument when the state
 // does not match the model.
 FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o);
+// The same with the state's components `k` (find_components of m and st) found already.
+FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const Components& k,
+                                const FragmentOptions& o);
 
 }  // namespace gbdvib

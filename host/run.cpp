@@ -435,24 +435,18 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   const StateSnapshot final_state = res.blew_up ? engine->good_state() : engine->current_state(ls.step, ls.t);
   res.state_digest = state_digest(final_state);
   fo.speed_threshold = cs.sfut.ejection_speed;
-  const FragmentStats burst = analyse_fragments(model, final_state, fo);
-  FlyingEnergy flying;
+  // The components of the final state, found once for the fragment statistics and the account.
+  const Components pieces = find_components(model, final_state);
+  const FragmentStats burst = analyse_fragments(model, final_state, pieces, fo);
   if (sfut && ls.released && !res.blew_up && !ls.release_cell_strain.empty()) {
     const EngineCheckpoint end = engine->checkpoint(ls.step, ls.t);
     const CellAccounts at{ls.release_cell_strain, ls.release_cell_rupture, ls.release_cell_friction};
     const CellAccounts now{cell_strain_energy(model, final_state, cs.grain_boundary, end.crack_faces), end.released,
                            end.friction};
-    flying = flying_energy(model, final_state, find_components(model, final_state), fo, at, now);
-    res.flying_valid = true;
-    res.flying_pieces = int(flying.pieces.size());
-    res.flying_unexplained = flying.unexplained;
-    res.flying_unexplained_fragments = flying.unexplained_fragments;
-    res.flying_max_ratio = flying.max_ratio;
-    res.flying_kinetic = flying.kinetic;
-    res.flying_reach = flying.reach_at_release;
+    res.flying = flying_energy(model, final_state, pieces, fo, at, now);
   }
   if (files) {
-    if (res.flying_valid) write_flying_energy_csv(out("fragments.csv"), flying);
+    if (res.flying) write_flying_energy_csv(out("fragments.csv"), *res.flying);
     write_state(out(res.blew_up ? "last_good_state.h5" : "final_state.h5"), model, final_state);
     if (!res.blew_up && !res.interrupted_by) event("end");
   }

@@ -2,10 +2,12 @@
 // events, snapshots, checkpoints, end criteria and the blow-up guard → timeseries.csv,
 // summary.json, final_state.h5 (or last_good_state.h5), snapshots.h5 + .xdmf, pictures.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "case_spec.hpp"
+#include "fragment_energy.hpp"
 
 namespace gbdvib {
 
@@ -61,10 +63,9 @@ struct RunResult {
   double release_time = 0, release_stress = 0, release_strain = 0;  // s, Pa, 1
   double release_strain_energy = 0;  // U at the release (J per m)
   // The energy of what flies at the end (host/fragment_energy.hpp): its pieces and how many
-  // carry more kinetic energy than their reach held at the release; valid when `flying_valid`.
-  bool flying_valid = false;
-  int flying_pieces = 0, flying_unexplained = 0, flying_unexplained_fragments = 0;
-  double flying_max_ratio = 0, flying_kinetic = 0, flying_reach = 0;  // 1, J per m, J per m
+  // carry more kinetic energy than their reach held at the release. Only for an SFUT that
+  // released and did not blow up (the account needs the cells' energies at the release).
+  std::optional<FlyingEnergy> flying;
   std::string restarted_from;   // the checkpoint this run continued, if any
   std::vector<Figure> figures;  // the headline numbers, in a fixed order per test kind
 };

@@ -70,15 +70,15 @@ std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const Fr
     f.push_back({"mean_ejection_speed_large_m_s", b.mean_speed_large});
     f.push_back({"mean_ejection_speed_debris_m_s", b.mean_speed_debris});
     f.push_back({"size_class_grain_area_mm2", b.grain_area * 1e6});
-    if (r.flying_valid) {
+    if (const FlyingEnergy* e = r.flying ? &*r.flying : nullptr) {
       // The energy of what flies (docs/model.md): pieces moving out, and how many carry more
       // kinetic energy than the cells touching them held at the release.
-      f.push_back({"flying_pieces", double(r.flying_pieces)});
-      f.push_back({"flying_pieces_unexplained", double(r.flying_unexplained)});
-      f.push_back({"flying_fragments_unexplained", double(r.flying_unexplained_fragments)});
-      f.push_back({"flying_max_kinetic_over_reach", r.flying_max_ratio});
-      f.push_back({"flying_pieces_kinetic_energy_J_per_m", r.flying_kinetic});
-      f.push_back({"flying_pieces_reach_at_release_J_per_m", r.flying_reach});
+      f.push_back({"flying_pieces", double(int(e->pieces.size()))});
+      f.push_back({"flying_pieces_unexplained", double(e->unexplained)});
+      f.push_back({"flying_fragments_unexplained", double(e->unexplained_fragments)});
+      f.push_back({"flying_max_kinetic_over_reach", e->max_ratio});
+      f.push_back({"flying_pieces_kinetic_energy_J_per_m", e->kinetic});
+      f.push_back({"flying_pieces_reach_at_release_J_per_m", e->reach_at_release});
     }
   }
   f.push_back({"energy_balance_error", r.balance_error});

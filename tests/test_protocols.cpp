@@ -162,7 +162,8 @@ TEST(Protocols, GraniteSfutBurstsAndClosesItsEnergyBalance) {
   // What flies is explained by the energy within its reach at the release (docs/model.md, "The
   // energy of what flies"): no fragment carries more; single-node debris may (they are whipped
   // by their last bonds) and are counted apart.
-  ASSERT_TRUE(r.flying_valid);
-  ASSERT_GT(r.flying_pieces, 0);  // two fragments fly here (12 and 14 nodes, 1.8–2.4 m/s)
-  EXPECT_EQ(r.flying_unexplained_fragments, 0) << r.flying_pieces << " pieces, max ratio " << r.flying_max_ratio;
+  ASSERT_TRUE(r.flying);
+  ASSERT_GT(r.flying->pieces.size(), 0u);  // two fragments fly here (12 and 14 nodes, 1.8–2.4 m/s)
+  EXPECT_EQ(r.flying->unexplained_fragments, 0) << r.flying->pieces.size() << " pieces, max ratio "
+                                                << r.flying->max_ratio;
 }

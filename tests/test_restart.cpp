@@ -147,8 +147,9 @@ TEST(RestartSfut, BitwiseAfterTheRelease) {
   EXPECT_EQ(c.release_step, r.release_step);
   EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
   // The release's cell accounts travel in the checkpoint: the account of what flies is the same.
-  ASSERT_TRUE(r.flying_valid);
-  EXPECT_EQ(c.flying_pieces, r.flying_pieces);
-  EXPECT_EQ(c.flying_reach, r.flying_reach);
+  ASSERT_TRUE(r.flying);
+  ASSERT_TRUE(c.flying);
+  EXPECT_EQ(c.flying->pieces.size(), r.flying->pieces.size());
+  EXPECT_EQ(c.flying->reach_at_release, r.flying->reach_at_release);
   EXPECT_TRUE(slurp(b.out_dir + "/fragments.csv") == slurp(ref.out_dir + "/fragments.csv")) << "fragments.csv differ";
 }
