@@ -38,11 +38,18 @@ gbdvib_test(test_fragments)
 gbdvib_test(test_cell_energy)
 gbdvib_test(test_fragment_energy)
 gbdvib_test(test_hoek_brown)
+gbdvib_test(test_modulus)
+gbdvib_test(test_run_figures)
 gbdvib_test(test_study)
 # gbdvib calibrate: its runs are child processes of the gbdvib binary.
 gbdvib_test(test_calibrate)
 target_compile_definitions(test_calibrate PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
 add_dependencies(test_calibrate gbdvib)
+
+# summary.json: a tiny uniaxial run and a tiny SFUT write every key docs/architecture.md lists, and
+# only those (tests/check_summary_keys.py).
+add_test(NAME summary.keys COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_keys.py
+  $<TARGET_FILE:gbdvib> ${CMAKE_SOURCE_DIR})
 
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>

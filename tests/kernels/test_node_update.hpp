@@ -1,0 +1,108 @@
+// Local damping (kernels/node_update.hpp): F_d = −α |F| sign(v) per component, on a node with
+// its force given, against values worked by hand; and its dissipation F_d · v(n) dt booked.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+#include "kernels/node_update.hpp"
+#include "on_device.hpp"
+
+namespace gbdvib::ktest {
+
+// One component's update: out = {v(n+½), dissipation}.
+struct DampedComponent {
+  double v0, f, dt_over_m, dt, alpha;
+  KOKKOS_INLINE_FUNCTION void operator()(double* out) const {
+    double diss = 0.0;
+    out[0] = free_component<true>(v0, f, dt_over_m, dt, alpha, diss);
+    out[1] = diss;
+  }
+};
+
+// By hand, m = 2 kg/m, dt = 1 ms, α = 0.8, F = 3 N/m:
+//   v0 = +0.5 m/s: F_d = −0.8·3 = −2.4, v1 = 0.5 + 0.5e-3·(3 − 2.4) = 0.5003,
+//                  dissipation = 2.4 · (0.5 + 0.5003)/2 · 1e-3 = 1.20036e-3 J/m;
+//   v0 = −0.5 m/s: F_d = +2.4, v1 = −0.5 + 0.5e-3·5.4 = −0.4973,
+//                  dissipation = −2.4 · (−0.5 − 0.4973)/2 · 1e-3 = 1.19676e-3 J/m;
+//   v0 = 0:        no damping force (sign 0), v1 = 1.5e-3, nothing dissipated;
+// and with F = −3 N/m (the damping force follows |F|, not F):
+//   v0 = +0.5 m/s: F_d = −2.4, v1 = 0.5 + 0.5e-3·(−3 − 2.4) = 0.4973, dissipation 1.19676e-3 J/m;
+//   v0 = −0.5 m/s: F_d = +2.4, v1 = −0.5 + 0.5e-3·(−3 + 2.4) = −0.5003, dissipation 1.20036e-3 J/m.
+// Relative 1e-12: a few roundings of these operations, far below any wrong sign or factor.
+TEST(LocalDamping, OneComponentAgainstHandValues) {
+  const double dt = 1e-3, m = 2.0, alpha = 0.8, f = 3.0;
+  const auto up = on_device(DampedComponent{0.5, f, dt / m, dt, alpha}, 2);
+  EXPECT_NEAR(up[0], 0.5003, 1e-12);
+  EXPECT_NEAR(up[1], 1.20036e-3, 1e-12 * 1.2e-3);
+  const auto down = on_device(DampedComponent{-0.5, f, dt / m, dt, alpha}, 2);
+  EXPECT_NEAR(down[0], -0.4973, 1e-12);
+  EXPECT_NEAR(down[1], 1.19676e-3, 1e-12 * 1.2e-3);
+  const auto rest = on_device(DampedComponent{0.0, f, dt / m, dt, alpha}, 2);
+  EXPECT_NEAR(rest[0], 1.5e-3, 1e-15);
+  EXPECT_EQ(rest[1], 0.0);
+  const auto up_pull = on_device(DampedComponent{0.5, -f, dt / m, dt, alpha}, 2);
+  EXPECT_NEAR(up_pull[0], 0.4973, 1e-12);
+  EXPECT_NEAR(up_pull[1], 1.19676e-3, 1e-12 * 1.2e-3);
+  const auto down_pull = on_device(DampedComponent{-0.5, -f, dt / m, dt, alpha}, 2);
+  EXPECT_NEAR(down_pull[0], -0.5003, 1e-12);
+  EXPECT_NEAR(down_pull[1], 1.20036e-3, 1e-12 * 1.2e-3);
+  // α = 0: the undamped update, v1 = v0 + dt F / m.
+  const auto free = on_device(DampedComponent{0.5, f, dt / m, dt, 0.0}, 2);
+  EXPECT_EQ(free[0], 0.5 + dt / m * f);
+  EXPECT_EQ(free[1], 0.0);
+}
+
+// A one-node NodeState through FreeNodeUpdate (damped, sampled): both components at once, the
+// dissipation added to what the node had booked, the position moved by dt v(n+½), the kinetic
+// energies on both sides of x(n).
+TEST(LocalDamping, OneNodeUpdateBooksItsDissipation) {
+  const double dt = 1e-3, m = 2.0, alpha = 0.8;
+  NodeState ns;
+  ns.nnode = 1;
+  auto view = [](const std::string& name, std::initializer_list<double> v) {
+    View1<double> d(name, v.size());
+    auto h = Kokkos::create_mirror_view(d);
+    int i = 0;
+    for (double x : v) h(i++) = x;
+    Kokkos::deep_copy(d, h);
+    return d;
+  };
+  ns.x = view("x", {0.01});
+  ns.y = view("y", {0.02});
+  ns.vx = view("vx", {0.5});
+  ns.vy = view("vy", {-0.25});
+  ns.mass = view("mass", {m});
+  ns.damp_diss = view("damp_diss", {1e-3});  // booked before this step
+  ns.ke = view("ke", {0.0});
+  ns.ke_half = view("ke_half", {0.0});
+  View1<int> slot_ptr("slot_ptr", 2), slot_idx("slot_idx", 1), free_nodes("free_nodes", 1);
+  auto sp = Kokkos::create_mirror_view(slot_ptr);
+  sp(0) = 0;
+  sp(1) = 1;
+  Kokkos::deep_copy(slot_ptr, sp);
+  Kokkos::deep_copy(slot_idx, 0);
+  Kokkos::deep_copy(free_nodes, 0);
+  ns.slot_ptr = slot_ptr;
+  ns.slot_idx = slot_idx;
+  ns.free_nodes = free_nodes;
+  const View1<double> fxs = view("fxs", {-3.0}), fys = view("fys", {4.0});
+  FreeNodeUpdate<double, true, true> up{ns, fxs, fys, dt, alpha};
+  Kokkos::parallel_for("one_node", Kokkos::RangePolicy<ExecSpace>(0, 1), up);
+  Kokkos::fence();
+  auto get = [](const View1<double>& d) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d)(0); };
+  // x: as above with F = −3, v1 = 0.4973, 1.19676e-3 J/m. y: v0 = −0.25, F = 4: F_d = +0.8·4 = 3.2,
+  // v1 = −0.25 + 0.5e-3·7.2 = −0.2464, dissipation = −3.2 · (−0.25 − 0.2464)/2 · 1e-3 = 7.9424e-4.
+  const double vx1 = 0.4973, vy1 = -0.2464;
+  EXPECT_NEAR(get(ns.vx), vx1, 1e-12);
+  EXPECT_NEAR(get(ns.vy), vy1, 1e-12);
+  EXPECT_NEAR(get(ns.damp_diss), 1e-3 + 1.19676e-3 + 7.9424e-4, 1e-12 * 3e-3);
+  EXPECT_NEAR(get(ns.x), 0.01 + dt * vx1, 1e-15);
+  EXPECT_NEAR(get(ns.y), 0.02 + dt * vy1, 1e-15);
+  EXPECT_NEAR(get(ns.ke), 0.5 * m * (0.5 * vx1 + -0.25 * vy1), 1e-12);
+  EXPECT_NEAR(get(ns.ke_half), 0.5 * m * (vx1 * vx1 + vy1 * vy1), 1e-12);
+}
+
+}  // namespace gbdvib::ktest
