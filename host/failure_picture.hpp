@@ -19,7 +19,7 @@
 
 namespace gbdvib {
 
-// The four crack classes of MODEL.md, in the legend's order.
+// The four crack classes (host/fragments.hpp's CrackCounts), in the legend's order.
 enum CrackClass { crack_intra_tensile = 0, crack_intra_shear = 1, crack_inter_tensile = 2, crack_inter_shear = 3 };
 
 struct CrackClassCounts {

@@ -31,9 +31,10 @@ struct FragmentOptions {
   double grain_area = 0.0;
 };
 
-// Crack classes (MODEL.md) counted from rupture masks: intra-granular tensile (a ruptured grain
-// bond), intra-granular shear (a ruptured angle), inter-granular tensile / shear (a ruptured
-// interface bond without / with its shear bit).
+// Crack classes counted from rupture masks (grain and interface bonds: docs/model.md, "Grains and
+// grain boundaries"): intra-granular tensile (a ruptured grain bond), intra-granular shear (a
+// ruptured angle), inter-granular tensile / shear (a ruptured interface bond without / with its
+// shear bit).
 struct CrackCounts {
   long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;
 };

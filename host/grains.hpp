@@ -1,5 +1,5 @@
 // The Voronoi microstructure: grain seeds, their cells clipped to a width × height specimen
-// [0,width]×[0,height] (m), and a mineral per grain (MODEL.md "Grains and grain boundaries";
+// [0,width]×[0,height] (m), and a mineral per grain (docs/model.md, "Grains and grain boundaries";
 // paper section 2.1). Elongated grains are ordinary Voronoi cells in a stretched space.
 #pragma once
 #include <vector>

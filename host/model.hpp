@@ -42,13 +42,14 @@ class InterfaceGeometry {
 
 // A grain model: node_grain per node, grain_mineral per grain; a cell whose nodes lie in two or
 // more grains is an interface cell, whose bonds across grains are interface bonds with the
-// grain boundary's E_gb, μ_gb (MODEL.md).
+// grain boundary's E_gb, μ_gb (docs/model.md, "Grains and grain boundaries").
 HostModel build_model(const Mesh& mesh, const std::vector<Material>& minerals,
                       const std::vector<int>& node_grain, const std::vector<int>& grain_mineral,
                       const GrainBoundary& gb, const InterfaceGeometry* geometry,
                       Elasticity elasticity = Elasticity::paper);
 
-// The SW-DVIB parameters of MODEL.md for a cell of N nodes and volume V (per unit thickness).
+// The SW-DVIB parameters (docs/model.md, "Bond cells") for a cell of N nodes and volume V (per
+// unit thickness).
 double bond_A(const Material& m, double V, int N, double l0);
 double angle_lambda(const Material& m, double V, int N);
 // The continuum reading's (docs/model.md, "Elasticity"): A for a cell of n_bonds bonds, λ for

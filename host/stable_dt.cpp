@@ -1,5 +1,5 @@
 // Assembles the small-strain stiffness at the reference configuration node block by node
-// block: a bond (i, j) gives A e⊗e, an angle λ g gᵀ with g = ∂θ/∂x (MODEL.md).
+// block: a bond (i, j) gives A e⊗e, an angle λ g gᵀ with g = ∂θ/∂x (docs/model.md, "Bond cells").
 #include "stable_dt.hpp"
 
 #include <algorithm>

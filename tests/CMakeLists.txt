@@ -64,8 +64,9 @@ gbdvib_test(test_run_folder)
 # Interruption and restart end to end (tests/cli_signals.sh).
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
-# Snapshots and pictures (issue 5): the HDF5 file and its XDMF, the failure picture, and
-# `gbdvib pictures`, the last two checks on a fixture file written by make_snapshot_fixture.
+# Snapshots and pictures, what a user opens after a run: the HDF5 file and its XDMF, the failure
+# picture, and `gbdvib pictures`, the last two checks on a fixture file written by
+# make_snapshot_fixture (no run needed).
 gbdvib_test(test_snapshots)
 gbdvib_test(test_failure_picture)
 gbdvib_test(test_picture_modes)
@@ -81,8 +82,8 @@ add_test(NAME cli.pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_picture
   $<TARGET_FILE:make_snapshot_fixture>)
 # The plot scripts (scripts/plot_curves.py, plot_study.py) on made-up tables.
 add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py ${CMAKE_SOURCE_DIR})
-# Issue 6: every skip on equals every skip off, bitwise; the defaults' UCS error stays within
-# what docs/performance.md claims.
+# The skips only save work: every skip on equals every skip off, bitwise. The defaults are chosen
+# for speed: their UCS error stays within what docs/performance.md claims.
 gbdvib_test(test_skips_bitwise)
 gbdvib_test(test_defaults_accuracy)
 # ParaView (pvpython under xvfb-run) on the snapshot fixture: its readers and filters, and

@@ -55,7 +55,7 @@ TEST(Forces, GradientQuadsMu015) { EXPECT_LT(fd_relative_error({CellShape::quad,
 TEST(Forces, GradientQuadsMu030NegativeLambda) { EXPECT_LT(fd_relative_error({CellShape::quad, 0.3}), 1e-6); }
 
 TEST(Forces, NegativeLambdaForBiotite) {
-  // μ > 0.25 makes λ negative (MODEL.md): the angle term softens.
+  // μ > 0.25 makes λ negative (docs/model.md, "Bond cells"): the angle term softens.
   EXPECT_LT(angle_lambda(material(0.3), 1e-6, 3), 0.0);
   EXPECT_GT(angle_lambda(material(0.15), 1e-6, 3), 0.0);
   EXPECT_EQ(angle_lambda(material(0.25), 1e-6, 3), 0.0);

@@ -68,8 +68,9 @@ TEST(Granite, UniaxialCompressionToFailure) {
 }
 
 TEST(Granite, PostPeakEventComesAfterTheTruePeak) {
-  // The case: the paper's tension at 0.2 m/s with a sudden start and the old readings
-  // (boundary contact area, whole-bond E_gb), 100 × 50 mm at 1 mm. Early grazing-corner cracks
+  // A case where the post-peak event was once taken too early: the paper's tension at 0.2 m/s
+  // with a sudden start and the old readings (boundary contact area, whole-bond E_gb),
+  // 100 × 50 mm at 1 mm. Early grazing-corner cracks
   // pass the 0.5 %-of-cells gate and the start-up wave dips 3 % below its own crest long before
   // the peak: the event taken at the first such dip was at step 1,201 (the peak near step
   // 2,870). Decided after the peak, it must come after it.
