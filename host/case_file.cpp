@@ -5,13 +5,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
 #include "case_reader.hpp"
+#include "text_file.hpp"
 
 namespace gbdvib {
 
@@ -27,35 +26,12 @@ namespace case_detail {
 
 // ---- text ----
 
-// The shortest text that reads back to the same double (toml++'s printer may give 17 digits).
-std::string fmt_number(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+// The shortest text that reads back to the same double (toml++'s printer may give 17 digits):
+// the program's one number formatter (host/text_file.hpp).
+std::string fmt_number(double x) { return shortest(x); }
 
-// A basic string; its escapes mean the same in TOML and in JSON.
-std::string quote(std::string_view s) {
-  std::string out = "\"";
-  for (const unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += static_cast<char>(c);
-        }
-    }
-  }
-  return out + "\"";
-}
+// A basic string; its escapes mean the same in TOML and in JSON (host/text_file.hpp).
+std::string quote(std::string_view s) { return toml_string(std::string(s)); }
 
 // A value as TOML text; the same text is valid JSON (floats keep a '.', so they stay floats).
 std::string value_text(const Value& v) {

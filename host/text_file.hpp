@@ -20,7 +20,8 @@ std::string xml_escape(const std::string& s);
 std::string shortest(double x);
 // A TOML float: the shortest text, with ".0" where it would read as an integer.
 std::string toml_float(double x);
-// A TOML basic string (also a JSON string for the characters a label or key may hold).
+// A TOML basic string, also a JSON string: \" \\ \n \t \r escaped, other control characters
+// (and DEL) as \uXXXX. The case files' resolved text uses it too, so it is part of case_digest.
 std::string toml_string(const std::string& s);
 // A CSV cell: quoted (RFC 4180) when it holds a comma, a quote or a newline.
 std::string csv_field(const std::string& s);
