@@ -31,9 +31,10 @@ struct FragmentOptions {
   double grain_area = 0.0;
 };
 
-// Crack classes (MODEL.md) counted from rupture masks: intra-granular tensile (a ruptured grain
-// bond), intra-granular shear (a ruptured angle), inter-granular tensile / shear (a ruptured
-// interface bond without / with its shear bit).
+// Crack classes counted from rupture masks (grain and interface bonds: docs/model.md, "Grains and
+// grain boundaries"): intra-granular tensile (a ruptured grain bond), intra-granular shear (a
+// ruptured angle), inter-granular tensile / shear (a ruptured interface bond without / with its
+// shear bit).
 struct CrackCounts {
   long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;
 };
@@ -113,5 +114,8 @@ bool is_debris(const Component& c, const FragmentOptions& o);
 // lumped node areas, Σ V/N over a node's cells. Throws std::invalid_argument when the state
 // does not match the model.
 FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const FragmentOptions& o);
+// The same with the state's components `k` (find_components of m and st) found already.
+FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, const Components& k,
+                                const FragmentOptions& o);
 
 }  // namespace gbdvib
