@@ -73,7 +73,7 @@ GBDVIB_HOST_DEVICE constexpr std::uint32_t angle_bit(int nb, int a) { return 1u 
 GBDVIB_HOST_DEVICE constexpr std::uint32_t shear_bit(int b) { return 1u << (shear_bit0 + b); }
 }  // namespace rupture_mask
 
-// A cell's cracks by class (MODEL.md), one bit per bond or angle: intra-granular tensile (a
+// A cell's cracks by class (docs/model.md, "Crack classes"), one bit per bond or angle: intra-granular tensile (a
 // grain bond by ε_r), intra-granular shear (an angle by ε_θ), inter-granular tensile and shear
 // (an interface bond by σ̄_n, by c − σ_n tan φ). `iface` marks the cell's interface bonds.
 struct CellCracks {

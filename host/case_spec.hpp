@@ -19,7 +19,7 @@ struct Material {
   double eps_theta = 3.06e-3; // critical bond-angle strain ε_θ (rad)
 };
 
-// The grain boundary (MODEL.md, "Grains and grain boundaries"; the paper's eq. 2.3–2.4) and the
+// The grain boundary (docs/model.md, "Grains and grain boundaries"; the paper's eq. 2.3–2.4) and the
 // crack faces of ruptured bonds. SI units.
 enum class NormalContact { bond, joint };  // crack-face normal stiffness: the bond's own A, or k_n
 // The contact area A_c of an interface bond in σ_n = f·n/A_c, τ = f·s/A_c (docs/model.md):
@@ -85,7 +85,7 @@ struct GrainSettings {
 
 // uniaxial_compression, direct_tension: platens only. confined_compression: a confining pressure
 // on the lateral faces, ramped first and then held while the top platen moves (plane strain,
-// biaxial). sfut: the single face unloading test (MODEL.md, the paper's section 4).
+// biaxial). sfut: the single face unloading test (docs/model.md, "Loading"; the paper's section 4).
 enum class TestKind { uniaxial_compression, direct_tension, confined_compression, sfut };
 const char* test_name(TestKind t);
 enum class Platens { rough, smooth };  // rough: platen nodes held in x too; smooth: free to slide

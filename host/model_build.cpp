@@ -1,4 +1,4 @@
-// Builds the SW-DVIB model arrays from a mesh and materials (MODEL.md, "Bond cells, bonds and
+// Builds the SW-DVIB model arrays from a mesh and materials (docs/model.md, "Bond cells, bonds and
 // angles", "Grains and grain boundaries"): every pair of a cell's nodes is one of its bonds,
 // every pair of bonds meeting at a node one of its angles; A and λ from the cell volume and the
 // material; in interface cells, bonds across grains take the grain boundary's E_gb, μ_gb and

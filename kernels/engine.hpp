@@ -27,7 +27,7 @@ struct Sample {
   double bottom_force = 0;    // same on the bottom platen nodes (N per m)
   long long broken_bonds = 0;   // ruptured bonds: grain bonds by ε_r, interface bonds by contact
   long long broken_angles = 0;  // ruptured by ε_θ
-  // Crack classes (MODEL.md): intra-granular tensile (grain bond, ε_r), intra-granular shear
+  // Crack classes (docs/model.md, "Crack classes"): intra-granular tensile (grain bond, ε_r), intra-granular shear
   // (angle, ε_θ), inter-granular tensile / shear (interface bond by σ̄_n / by c − σ_n tan φ).
   long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;
   double friction_dissipation = 0;  // crack-face sliding (J per m)

@@ -524,7 +524,9 @@ TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
   const std::size_t wall = column(a, "wall_time_s");
   for (std::size_t r = 0; r < a.size(); ++r)
     for (std::size_t c = 0; c < a[r].size(); ++c)
-      if (c != wall || r == 0) EXPECT_EQ(a[r][c], b[r][c]) << "row " << r << " column " << a[0][c];
+      if (c != wall || r == 0) {
+        EXPECT_EQ(a[r][c], b[r][c]) << "row " << r << " column " << a[0][c];
+      }
 }
 
 TEST(StudyShard, ParsesKOverN) {
