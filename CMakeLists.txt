@@ -104,75 +104,24 @@ add_library(gbdvib_version STATIC ${gbdvib_version_cpp})
 target_include_directories(gbdvib_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(gbdvib_version gbdvib_source_commit)
 
-# The host: everything that runs once or rarely. It reaches the kernels through
-# kernels/engine.hpp only and is compiled by the host compiler.
-add_library(gbdvib_core
-  host/case_file.cpp
-  host/case_include.cpp
-  host/case_keys.cpp
-  host/case_warnings.cpp
-  host/grains.cpp
-  host/grain_stats.cpp
-  host/grain_model.cpp
-  host/grains_output.cpp
-  host/atomic_file.cpp
-  host/digest.cpp
-  host/text_file.cpp
-  host/picture.cpp
-  host/snapshots.cpp
-  host/xdmf_writer.cpp
-  host/failure_picture.cpp
-  host/failure_scene.cpp
-  host/picture_fields.cpp
-  host/picture_legend.cpp
-  host/picture_inset.cpp
-  host/fragment_marks.cpp
-  host/cmd_pictures.cpp
-  host/cmd_grains.cpp
-  host/grain_sizes.cpp
-  host/grains_picture.cpp
-  host/mesh.cpp
-  host/mesh_order.cpp
-  host/model_build.cpp
-  host/stable_dt.cpp
-  host/protocol.cpp
-  host/modulus.cpp
-  host/state_file.cpp
-  host/run.cpp
-  host/energy_guard.cpp
-  host/run_figures.cpp
-  host/fragments.cpp
-  host/cell_energy.cpp
-  host/fragment_energy.cpp
-  host/hoek_brown.cpp
-  host/config_file.cpp
-  host/study_file.cpp
-  host/study_plan.cpp
-  host/study_row.cpp
-  host/study_runner.cpp
-  host/study_tables.cpp
-  host/study_hoek_brown.cpp
-  host/cmd_study.cpp
-  host/calibrate.cpp
-  host/calibrate_file.cpp
-  host/calibrate_output.cpp
-  host/calibrate_runner.cpp
-  host/cmd_calibrate.cpp
-  host/run_output.cpp
-  host/run_folder.cpp
-  host/checkpoint.cpp
-  host/interrupt.cpp
-  host/openmp_env.cpp
-  host/progress.cpp
-)
-target_include_directories(gbdvib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
+# The host: everything that runs once or rarely, one static library per layer (host/CMakeLists.txt),
+# each linking only the layers below it. It reaches the kernels through kernels/engine.hpp only
+# and is compiled by the host compiler. Every host object is compiled with the same flags (those
+# of the external libraries below, CGAL's -frounding-math among them): gbdvib_host_externals.
+add_library(gbdvib_host_externals INTERFACE)
+target_include_directories(gbdvib_host_externals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${GMSH_INCLUDE_DIR}
   ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gbdvib_core PUBLIC gbdvib_kernels Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
-  NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES} gbdvib_version)
-target_compile_definitions(gbdvib_core PUBLIC GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(gbdvib_host_externals INTERFACE gbdvib_kernels Eigen3::Eigen tomlplusplus::tomlplusplus CGAL::CGAL
+  PkgConfig::CAIRO NLopt::nlopt ${GMSH_LIBRARY} ${HDF5_C_LIBRARIES} gbdvib_version)
+target_compile_definitions(gbdvib_host_externals INTERFACE GBDVIB_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_subdirectory(host)
 
-add_executable(gbdvib host/main.cpp)
-target_link_libraries(gbdvib PRIVATE gbdvib_core CLI11::CLI11)
+# All of the host, for the tests and the benchmarks.
+add_library(gbdvib_core INTERFACE)
+target_link_libraries(gbdvib_core INTERFACE gbdvib_cli)
+
+add_executable(gbdvib host/cli/main.cpp)
+target_link_libraries(gbdvib PRIVATE gbdvib_cli CLI11::CLI11)
 
 if(GBDVIB_TESTS)
   enable_testing()

@@ -28,8 +28,8 @@
 
 #include "bench_util.hpp"
 #include "run_store.hpp"
-#include "host/case_file.hpp"
-#include "host/run.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
 
 using namespace gbdvib;
 namespace bu = gbdvib::bench;

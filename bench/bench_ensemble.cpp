@@ -24,8 +24,8 @@
 #include <vector>
 
 #include "bench_util.hpp"
-#include "host/case_file.hpp"
-#include "host/run.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
 #include "run_store.hpp"
 
 using namespace gbdvib;

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "bench_util.hpp"
-#include "host/model.hpp"
-#include "host/protocol.hpp"
-#include "host/stable_dt.hpp"
+#include "host/model/model.hpp"
+#include "host/run/protocol.hpp"
+#include "host/model/stable_dt.hpp"
 #include "kernels/compat.hpp"
 #include "kernels/engine.hpp"
 #include "triad.hpp"

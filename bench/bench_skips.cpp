@@ -21,11 +21,11 @@
 #include <utility>
 
 #include "bench_util.hpp"
-#include "host/case_file.hpp"
-#include "host/grain_model.hpp"
-#include "host/protocol.hpp"
-#include "host/run.hpp"
-#include "host/stable_dt.hpp"
+#include "host/case/case_file.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/run/protocol.hpp"
+#include "host/run/run.hpp"
+#include "host/model/stable_dt.hpp"
 #include "kernels/engine.hpp"
 
 using namespace gbdvib;

@@ -4,7 +4,7 @@
 //      (stable: no blow-up over --steps steps of UCS loading), for each mineral of
 //      cases/granite.toml alone (biotite's μ 0.3 > 0.25 gives λ < 0) and for the granite with
 //      its grain boundaries, with and without local damping, against the Gershgorin bound
-//      (host/stable_dt.hpp; ω_Gershgorin/ω_max from power iteration is the undamped limit);
+//      (host/model/stable_dt.hpp; ω_Gershgorin/ω_max from power iteration is the undamped limit);
 //      the default 0.9 must sit below every measured limit;
 //  (b) long undamped free vibration (10^6 steps, a pre-strain, no loading): energy drift in
 //      double and float;
@@ -26,12 +26,12 @@
 #include <vector>
 
 #include "bench_util.hpp"
-#include "host/case_file.hpp"
-#include "host/grain_model.hpp"
-#include "host/mesh.hpp"
-#include "host/model.hpp"
-#include "host/run.hpp"
-#include "host/stable_dt.hpp"
+#include "host/case/case_file.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/mesh/mesh.hpp"
+#include "host/model/model.hpp"
+#include "host/run/run.hpp"
+#include "host/model/stable_dt.hpp"
 #include "kernels/engine.hpp"
 #include "tests/temp_dir.hpp"
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "host/case_spec.hpp"
-#include "host/digest.hpp"  // text_digest: the runs' keys
-#include "host/run.hpp"
+#include "host/case/case_spec.hpp"
+#include "host/case/digest.hpp"  // text_digest: the runs' keys
+#include "host/run/run.hpp"
 
 namespace gbdvib::bench {
 

@@ -1,7 +1,7 @@
 // What the host hands to the kernels, as plain arrays and numbers: the bond cells with their
 // bonds and angles, the nodes, the force-slot incidence, the held nodes and loads of a test,
-// and the contact law's parameters. The host builds them (host/model_build.cpp,
-// host/protocol.cpp); the engine (kernels/engine.hpp) copies them to the device once. No host
+// and the contact law's parameters. The host builds them (host/model/model_build.cpp,
+// host/run/protocol.cpp); the engine (kernels/engine.hpp) copies them to the device once. No host
 // types, no Kokkos: either side includes this without the other's headers.
 #pragma once
 #include <array>
@@ -79,7 +79,7 @@ struct BoundaryArrays {
 };
 
 // The grain-boundary contact criterion and the crack-face law (docs/model.md), SI units; by
-// default the paper's granite boundary (the defaults of host/case_spec.hpp's GrainBoundary).
+// default the paper's granite boundary (the defaults of host/case/case_spec.hpp's GrainBoundary).
 struct ContactLaw {
   double tensile_strength = 39.75e6;  // σ̄_n (Pa)
   double cohesion = 45e6;             // c (Pa)

@@ -360,7 +360,7 @@ def mesh_check(lines):
 
 def hoek_brown(s3, s1):
     """(sigma_c, m_i) of (s1 - s3)^2 = m_i sigma_c s3 + sigma_c^2 by linear least squares, as
-    host/hoek_brown.cpp fits it; None without 2 distinct s3 or a real sigma_c."""
+    host/analysis/hoek_brown.cpp fits it; None without 2 distinct s3 or a real sigma_c."""
     if len(set(s3)) < 2:
         return None
     ys = [(b - a) ** 2 for a, b in zip(s3, s1)]

@@ -27,7 +27,7 @@ EVENT_MARKERS = {"peak": "v", "post_peak": "s", "release": "D", "failure": "X", 
 # hollow and larger, so that it rings the peak's where the two coincide
 EVENT_STYLE = {"peak": dict(color="tab:red", markersize=8, markerfacecolor="tab:red", linestyle=":"),
                "release": dict(color="tab:blue", markersize=12, markerfacecolor="none", linestyle="--")}
-# the four crack classes, in the colours of `gbdvib pictures` (host/failure_picture.cpp)
+# the four crack classes, in the colours of `gbdvib pictures` (host/pictures/failure_picture.cpp)
 CRACK_CLASSES = [("intra_tensile", "intra-granular tensile", (0.89, 0.10, 0.11)),
                  ("intra_shear", "intra-granular shear", (1.00, 0.50, 0.00)),
                  ("inter_tensile", "inter-granular tensile", (0.10, 0.30, 0.95)),

@@ -51,6 +51,11 @@ add_dependencies(test_calibrate gbdvib)
 add_test(NAME summary.keys COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_keys.py
   $<TARGET_FILE:gbdvib> ${CMAKE_SOURCE_DIR})
 
+# The host's layers: every #include of host/ points to its own layer or one below it
+# (tests/check_layers.py, on the table host/CMakeLists.txt writes).
+add_test(NAME build.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+  ${CMAKE_BINARY_DIR}/host_layers.txt ${CMAKE_SOURCE_DIR})
+
 # The command line end to end: exit codes and messages (tests/cli_tests.sh).
 add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})

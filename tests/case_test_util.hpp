@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "host/case_file.hpp"
+#include "host/case/case_file.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;

@@ -26,7 +26,7 @@ SFUT_ONLY = ["release"]
 CONDITIONAL = ["restarted_from", "diagnosis"]  # after --restart; after a blow-up
 VALUES = {"completed", "interrupted", "blow-up", "-dirty", "unknown", "--restart", "run_figures",
           "delaunay", "frontal", "file"}
-# The nested records, as write_summary (host/run_output.cpp) gives them.
+# The nested records, as write_summary (host/run/run_output.cpp) gives them.
 CRACKS = ["intra_granular_tensile", "intra_granular_shear", "inter_granular_tensile", "inter_granular_shear"]
 RELEASE = ["released", "step", "time_s", "stress_MPa", "strain", "strain_energy_J_per_m", "target_stress_MPa"]
 FRAGMENTS = ["count", "main_body_mass_kg_per_m", "detached", "ejected", "ejected_mass_kg_per_m",

@@ -1,9 +1,9 @@
 // The small grain case the grain tests share: 10 × 20 mm of quartz, feldspar and biotite,
 // grains of 2 mm; and a case meshed with its grain model built.
 #pragma once
-#include "host/case_spec.hpp"
-#include "host/grain_model.hpp"
-#include "host/mesh.hpp"
+#include "host/case/case_spec.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/mesh/mesh.hpp"
 
 namespace gbdvib::testing {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "grain_test_case.hpp"
-#include "host/grain_model.hpp"
-#include "host/mesh.hpp"
-#include "host/snapshots.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/mesh/mesh.hpp"
+#include "host/io/snapshots.hpp"
 #include "common/cell_layout.hpp"
 
 namespace gbdvib::testing {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "host/calibrate.hpp"
-#include "host/case_file.hpp"
-#include "host/study.hpp"
+#include "host/calibrate/calibrate.hpp"
+#include "host/case/case_file.hpp"
+#include "host/study/study.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // The case-file reader: one test per kind of bad input (each must give exactly one error line
 // that names the file or --set, the key, the value and what is allowed), then the good paths.
-#include "host/case_file.hpp"
+#include "host/case/case_file.hpp"
 
 #include <gtest/gtest.h>
 #include <toml++/toml.h>

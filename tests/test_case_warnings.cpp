@@ -1,12 +1,12 @@
-// The warnings of a valid case (host/case_warnings.hpp): a platen velocity far above
+// The warnings of a valid case (host/case/case_warnings.hpp): a platen velocity far above
 // quasi-static, at the criterion's edge on either side, and an SFUT whose reference UCS was
 // measured on another mesh.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "host/case_file.hpp"
-#include "host/case_warnings.hpp"
+#include "host/case/case_file.hpp"
+#include "host/case/case_warnings.hpp"
 #include "temp_dir.hpp"
 
 using namespace gbdvib;

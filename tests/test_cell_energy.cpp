@@ -1,4 +1,4 @@
-// The host's cell-by-cell strain energy (host/cell_energy.hpp) against the engine's own sum, an
+// The host's cell-by-cell strain energy (host/model/cell_energy.hpp) against the engine's own sum, an
 // independent computation (the kernels' EnergyOnly pass): on perturbed triangle and quad
 // specimens with random ruptured bonds and angles, closed crack faces with shear forces, λ of
 // both signs (μ 0.2 and 0.3), and both crack-face normal laws.
@@ -7,7 +7,7 @@
 #include <numeric>
 #include <random>
 
-#include "host/cell_energy.hpp"
+#include "host/model/cell_energy.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;

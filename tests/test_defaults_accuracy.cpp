@@ -10,8 +10,8 @@
 
 #include <cmath>
 
-#include "host/case_file.hpp"
-#include "host/run.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
 
 using namespace gbdvib;
 

@@ -2,8 +2,8 @@
 // and the blow-up guard at an unstable safety factor.
 #include <gtest/gtest.h>
 
-#include "host/run.hpp"
-#include "host/stable_dt.hpp"
+#include "host/run/run.hpp"
+#include "host/model/stable_dt.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;

@@ -1,5 +1,5 @@
 // The elasticity readings (docs/model.md, "Elasticity"), measured by a static solve of the
-// assembled small-strain stiffness (host/stable_dt.hpp) on a homogeneous specimen compressed
+// assembled small-strain stiffness (host/model/stable_dt.hpp) on a homogeneous specimen compressed
 // between smooth platens (uniaxial stress in plane strain): its modulus σ/ε_y and Poisson
 // ratio −ε_x/ε_y against the closed forms. The continuum reading must give the plane-strain
 // E/(1−μ²) and μ/(1−μ); the paper's formulas as printed the 2D rotation average of their own A
@@ -11,12 +11,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "host/case_file.hpp"
+#include "host/case/case_file.hpp"
 #include "common/cell_layout.hpp"
-#include "host/grain_model.hpp"
-#include "host/mesh.hpp"
-#include "host/model.hpp"
-#include "host/stable_dt.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/mesh/mesh.hpp"
+#include "host/model/model.hpp"
+#include "host/model/stable_dt.hpp"
 
 using namespace gbdvib;
 

@@ -1,10 +1,10 @@
-// The energy guard (host/energy_guard.hpp) on accounts with a known fault, and the negative-λ
+// The energy guard (host/run/energy_guard.hpp) on accounts with a known fault, and the negative-λ
 // hinge (kernels/cell_forces.hpp): a biotite specimen (μ 0.3, λ < 0) whose angles never rupture
 // by ε_θ loses bonds through the whole post-peak branch; its energy balance must close.
 #include <gtest/gtest.h>
 
-#include "host/energy_guard.hpp"
-#include "host/run.hpp"
+#include "host/run/energy_guard.hpp"
+#include "host/run/run.hpp"
 
 using namespace gbdvib;
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "host/failure_picture.hpp"
+#include "host/pictures/failure_picture.hpp"
 #include "common/cell_layout.hpp"
 #include "png_test_util.hpp"
 #include "snapshot_fixture.hpp"

@@ -1,4 +1,4 @@
-// The account of what flies (host/fragment_energy.hpp) on a hand-cut specimen: a block cut free
+// The account of what flies (host/analysis/fragment_energy.hpp) on a hand-cut specimen: a block cut free
 // at the free face and moving out, its kinetic energy by hand, its reach counted cell by cell
 // apart from the code, the ratio, the flag, the csv, and bad accounts refused.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "host/fragment_energy.hpp"
+#include "host/analysis/fragment_energy.hpp"
 #include "common/cell_layout.hpp"
 #include "test_util.hpp"
 

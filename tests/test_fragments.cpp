@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "host/fragments.hpp"
+#include "host/analysis/fragments.hpp"
 #include "common/cell_layout.hpp"
 #include "test_util.hpp"
 

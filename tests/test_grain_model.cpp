@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "host/grain_model.hpp"
-#include "host/grain_stats.hpp"
-#include "host/stable_dt.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/grains/grain_stats.hpp"
+#include "host/model/stable_dt.hpp"
 #include "common/cell_layout.hpp"
 
 using namespace gbdvib;

@@ -1,5 +1,5 @@
-// Tests of the Voronoi microstructure (host/grains.cpp) and its statistics
-// (host/grain_stats.cpp), on the paper's 150 × 60 mm specimen.
+// Tests of the Voronoi microstructure (host/grains/grains.cpp) and its statistics
+// (host/grains/grain_stats.cpp), on the paper's 150 × 60 mm specimen.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "host/grain_stats.hpp"
-#include "host/grains.hpp"
+#include "host/grains/grain_stats.hpp"
+#include "host/grains/grains.hpp"
 
 namespace gbdvib {
 namespace {

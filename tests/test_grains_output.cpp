@@ -16,11 +16,11 @@
 #include <set>
 #include <sstream>
 
-#include "host/cmd_grains.hpp"
-#include "host/grain_model.hpp"
-#include "host/grain_stats.hpp"
-#include "host/grains_output.hpp"
-#include "host/picture.hpp"
+#include "host/cli/cmd_grains.hpp"
+#include "host/model/grain_model.hpp"
+#include "host/grains/grain_stats.hpp"
+#include "host/io/grains_output.hpp"
+#include "host/pictures/picture.hpp"
 #include "grain_test_case.hpp"
 #include "temp_dir.hpp"
 

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "host/failure_picture.hpp"  // interface_colour
-#include "host/grain_sizes.hpp"
-#include "host/grains_output.hpp"
-#include "host/grains_picture.hpp"
+#include "host/pictures/failure_picture.hpp"  // interface_colour
+#include "host/io/grain_sizes.hpp"
+#include "host/io/grains_output.hpp"
+#include "host/pictures/grains_picture.hpp"
 #include "grain_test_case.hpp"
 #include "png_test_util.hpp"
 

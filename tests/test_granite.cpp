@@ -9,8 +9,8 @@
 
 #include <filesystem>
 
-#include "host/case_file.hpp"
-#include "host/run.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
 #include "temp_dir.hpp"
 
 using namespace gbdvib;

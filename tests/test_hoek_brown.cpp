@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "host/hoek_brown.hpp"
+#include "host/analysis/hoek_brown.hpp"
 
 using namespace gbdvib;
 

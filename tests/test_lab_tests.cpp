@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "host/run.hpp"
+#include "host/run/run.hpp"
 
 using namespace gbdvib;
 

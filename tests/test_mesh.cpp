@@ -1,4 +1,4 @@
-// Tests of the gmsh meshes (host/mesh.cpp) and the locality reordering (host/mesh_order.cpp).
+// Tests of the gmsh meshes (host/mesh/mesh.cpp) and the locality reordering (host/mesh/mesh_order.cpp).
 #include <gmsh.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,8 +16,8 @@
 #include <tuple>
 #include <vector>
 
-#include "host/mesh.hpp"
-#include "host/mesh_order.hpp"
+#include "host/mesh/mesh.hpp"
+#include "host/mesh/mesh_order.hpp"
 
 namespace gbdvib {
 namespace {

@@ -1,4 +1,4 @@
-// fit_modulus (host/modulus.hpp): the slope of the linear part of a stress–strain curve, on
+// fit_modulus (host/analysis/modulus.hpp): the slope of the linear part of a stress–strain curve, on
 // series whose slope is known.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "host/modulus.hpp"
+#include "host/analysis/modulus.hpp"
 
 using namespace gbdvib;
 

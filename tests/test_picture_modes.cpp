@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "host/failure_picture.hpp"
-#include "host/fragment_marks.hpp"
-#include "host/picture_fields.hpp"
-#include "host/picture_inset.hpp"
+#include "host/pictures/failure_picture.hpp"
+#include "host/pictures/fragment_marks.hpp"
+#include "host/pictures/picture_fields.hpp"
+#include "host/pictures/picture_inset.hpp"
 #include "common/cell_layout.hpp"
 #include "png_test_util.hpp"
 #include "snapshot_fixture.hpp"

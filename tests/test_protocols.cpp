@@ -6,10 +6,10 @@
 #include <numeric>
 #include <set>
 
-#include "host/case_file.hpp"
-#include "host/protocol.hpp"
-#include "host/run.hpp"
-#include "host/state_file.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/protocol.hpp"
+#include "host/run/run.hpp"
+#include "host/io/state_file.hpp"
 
 using namespace gbdvib;
 

@@ -10,9 +10,9 @@
 
 #include <unistd.h>
 
-#include "host/case_file.hpp"
-#include "host/checkpoint.hpp"
-#include "host/run.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/checkpoint.hpp"
+#include "host/run/run.hpp"
 
 using namespace gbdvib;
 namespace fs = std::filesystem;

@@ -5,9 +5,9 @@
 
 #include <regex>
 
-#include "host/case_file.hpp"
-#include "host/run.hpp"
-#include "host/state_file.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
+#include "host/io/state_file.hpp"
 #include "temp_dir.hpp"
 
 using namespace gbdvib;

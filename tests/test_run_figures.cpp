@@ -1,4 +1,4 @@
-// run_figures (host/run_figures.hpp): a run's headline numbers from a made-up time series and
+// run_figures (host/run/run_figures.hpp): a run's headline numbers from a made-up time series and
 // fragment statistics, against values worked by hand.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "host/run_figures.hpp"
+#include "host/run/run_figures.hpp"
 
 using namespace gbdvib;
 

@@ -1,13 +1,13 @@
-// A run's output folder (host/run_folder.hpp): every file a run writes is one of gbdvib's own,
+// A run's output folder (host/run/run_folder.hpp): every file a run writes is one of gbdvib's own,
 // foreign files are never counted or removed, a folder holding a run is refused unless
 // --overwrite, and a restart into its own folder is not.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "host/case_file.hpp"
-#include "host/run.hpp"
-#include "host/run_folder.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
+#include "host/run/run_folder.hpp"
 #include "temp_dir.hpp"
 
 using namespace gbdvib;

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <utility>
 
-#include "host/case_file.hpp"
-#include "host/run.hpp"
+#include "host/case/case_file.hpp"
+#include "host/run/run.hpp"
 
 using namespace gbdvib;
 

@@ -16,10 +16,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "host/h5_writer.hpp"
-#include "host/snapshots.hpp"
+#include "host/io/h5_writer.hpp"
+#include "host/io/snapshots.hpp"
 #include "common/cell_layout.hpp"
-#include "host/xdmf_writer.hpp"
+#include "host/io/xdmf_writer.hpp"
 #include "snapshot_fixture.hpp"
 #include "temp_dir.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "host/state_file.hpp"
+#include "host/io/state_file.hpp"
 #include "test_util.hpp"
 
 using namespace gbdvib;

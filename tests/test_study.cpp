@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "host/case_file.hpp"
-#include "host/study.hpp"
+#include "host/case/case_file.hpp"
+#include "host/study/study.hpp"
 #include "host/version.hpp"
 #include "temp_dir.hpp"
 

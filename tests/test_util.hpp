@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "host/mesh.hpp"
-#include "host/model.hpp"
-#include "host/protocol.hpp"
+#include "host/mesh/mesh.hpp"
+#include "host/model/model.hpp"
+#include "host/run/protocol.hpp"
 #include "kernels/engine.hpp"
 
 namespace gbdvib::testing {

@@ -2,7 +2,7 @@
 // building and checks) on any bytes, written to a file of the target's own folder.
 #include <fstream>
 
-#include "host/mesh.hpp"
+#include "host/mesh/mesh.hpp"
 #include "tests/fuzz/fuzz_util.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

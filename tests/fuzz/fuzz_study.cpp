@@ -1,6 +1,6 @@
 // libFuzzer target: the study-file reader (parse_study, which expands the plan and reads every
 // run's case) on any text, its folder holding base.toml (a small valid case).
-#include "host/study.hpp"
+#include "host/study/study.hpp"
 #include "tests/fuzz/fuzz_util.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

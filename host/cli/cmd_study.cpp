@@ -1,0 +1,57 @@
+// `gbdvib study`: the plan on the terminal (--dry-run), or the study run (host/cli/cmd_study.hpp).
+#include "host/cli/cmd_study.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "kernels/engine.hpp"
+#include "host/study/study.hpp"
+
+namespace gbdvib {
+namespace {
+
+const char* mode_name(StudyMode m) { return m == StudyMode::zip ? "zip" : "grid"; }
+
+int print_plan(const StudyPlan& plan, const std::string& out) {
+  std::size_t finished = 0;
+  const std::string seeds = plan.seeds.empty() ? "" : ", x " + std::to_string(plan.seeds.size()) + " seeds";
+  std::printf("study %s: %zu runs (%zu combinations, %s%s) of %s; outputs in %s/\n", plan.name.c_str(),
+              plan.runs.size(), plan.combination_labels.size(), mode_name(plan.mode), seeds.c_str(), plan.base.c_str(),
+              out.c_str());
+  for (const StudyRun& run : plan.runs) {
+    const std::string dir = run_dir(out, run);
+    StudyRow row;
+    const bool done = read_finished_row(dir, run.digest, row);
+    std::error_code ec;
+    // "changed": a row.toml of another case (the base or a value changed since): it reruns.
+    const char* state = done ? "finished" : std::filesystem::exists(dir + "/row.toml", ec) ? "changed" : "to run";
+    finished += done;
+    std::string sets;
+    for (const std::string& s : run.sets) sets += " --set " + s;
+    std::printf("  %-9s %s:%s\n", state, run.label.c_str(), sets.c_str());
+  }
+  std::printf("study %s: valid; %zu of %zu runs finished, %zu to run (dry run: nothing ran)\n", plan.name.c_str(),
+              finished, plan.runs.size(), plan.runs.size() - finished);
+  return 0;
+}
+
+}  // namespace
+
+int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run, const std::string& shard) {
+  StudyOptions opt;
+  if (!shard.empty()) {
+    std::string why;
+    if (!parse_shard(shard, opt.shard, opt.shards, why)) {
+      std::fprintf(stderr, "error: %s\n", why.c_str());
+      return 2;
+    }
+  }
+  const StudyPlan plan = load_study(study_path);  // every run validated before any starts
+  opt.out_dir = out_dir;
+  opt.handle_signals = true;
+  if (dry_run) return print_plan(plan, study_out_dir(plan, opt));
+  KernelScope kernels;
+  return run_study(plan, opt).exit_code();
+}
+
+}  // namespace gbdvib

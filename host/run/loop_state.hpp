@@ -1,0 +1,32 @@
+// The time loop's own state (host/run/run.cpp): what it carries from step to step besides the
+// engine's, and what a checkpoint keeps of it (host/run/checkpoint.hpp) for a restart.
+#pragma once
+#include <vector>
+
+#include "host/run/run.hpp"
+
+namespace gbdvib {
+
+// What the time loop carries from step to step besides the engine.
+struct LoopState {
+  long long step = 0;      // steps taken
+  double t = 0, disp = 0;  // s; top platen displacement (m, signed)
+  Phase phase = Phase::loading;
+  double t_load0 = 0;      // s: when the platens started to move
+  double peak = 0, strain_at_peak = 0;
+  bool near_release = false;  // SFUT: close enough to check the release at every step
+  bool released = false;
+  long long release_step = 0;
+  double release_time = 0, release_stress = 0, release_strain = 0, release_U = 0;
+  // SFUT: per cell at the release, the strain energy, rupture energy and crack-face friction
+  // (the baseline of the account of what flies, host/analysis/fragment_energy.hpp); empty before it.
+  std::vector<double> release_cell_strain, release_cell_rupture, release_cell_friction;
+  bool post_peak_event = false;  // the "post_peak" snapshot was taken
+  bool failed = false;
+  double failure_time = 0;
+  double next_snapshot_strain = 0, next_snapshot_time = 0, next_frame_time = 0;
+  long long bb = 0, ba = 0;
+  std::vector<SeriesRow> series;
+};
+
+}  // namespace gbdvib

@@ -1,0 +1,93 @@
+// Runs one case: mesh → model → constraints → engine → the protocol's phases with sampling,
+// events, snapshots, checkpoints, end criteria and the blow-up guard → timeseries.csv,
+// summary.json, final_state.h5 (or last_good_state.h5), snapshots.h5 + .xdmf, pictures.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host/case/case_spec.hpp"
+#include "host/analysis/fragment_energy.hpp"
+
+namespace gbdvib {
+
+// The phases of a run's protocol, in the order they come.
+//   confining: the confining pressure ramps up and is held, the platens at rest;
+//   loading:   the top platen moves (every test);
+//   unloading: the SFUT after the release of the right face (damping after release);
+//   flight:    the SFUT after failure, for sfut.after_failure_time.
+enum class Phase { confining = 0, loading = 1, unloading = 2, flight = 3 };
+const char* phase_name(Phase p);
+
+struct SeriesRow {
+  double time, strain, stress;  // s, 1, Pa (positive in the test's loading sense)
+  long long broken_bonds, broken_angles;
+  double U, K, W, D, R;         // J per m: strain, kinetic, external work, damping (+ friction), rupture
+  long long intra_tensile = 0, intra_shear = 0, inter_tensile = 0, inter_shear = 0;  // crack classes
+  Phase phase = Phase::loading;
+  long long broken_cells = 0;   // cells with a ruptured bond or angle
+  long long ejected_fragments = 0;  // SFUT after the release (host/analysis/fragments.hpp), else 0
+  double ejected_mass = 0;      // kg per m
+  double ejected_kinetic_energy = 0;  // J per m
+  double flying_kinetic_energy = 0;   // J per m: every node moving out faster than the threshold
+};
+
+// One headline number of a run, for summaries and study tables: name (with its unit in it,
+// e.g. "peak_stress_MPa"), value in that unit.
+struct Figure {
+  std::string name;
+  double value;
+};
+
+struct RunResult {
+  bool blew_up = false;
+  int interrupted_by = 0;       // the signal (SIGINT, SIGTERM) that stopped the run, or 0
+  std::string stop_reason;
+  std::string diagnosis;        // the blow-up message, when blew_up
+  std::vector<SeriesRow> series;
+  double peak_stress = 0, strain_at_peak = 0;  // Pa, 1
+  double youngs_modulus = 0;    // Pa
+  std::string modulus_method;
+  long long steps = 0;
+  double time = 0;              // s: the simulated time of the state the run ended in (step `steps`)
+  double dt = 0, dt_bound = 0;  // s: the step used; 2/ω_max from the Gershgorin bound
+  std::size_t cells = 0, nodes = 0;
+  double mesh_orientation_order = 0;  // host/mesh/mesh.hpp orientation_order: 0 isotropic, 1 a lattice
+  double loop_wall_s = 0, wall_s = 0;
+  double balance_error = 0;     // |W − (U + K + D + R)| / W at the end
+  bool angle_kernel = true;
+  std::string state_digest;     // FNV-1a of the final (or last good) state's bits
+  // SFUT: the release of the right face.
+  bool released = false;
+  long long release_step = 0;
+  double release_time = 0, release_stress = 0, release_strain = 0;  // s, Pa, 1
+  double release_strain_energy = 0;  // U at the release (J per m)
+  // The energy of what flies at the end (host/analysis/fragment_energy.hpp): its pieces and how many
+  // carry more kinetic energy than their reach held at the release. Only for an SFUT that
+  // released and did not blow up (the account needs the cells' energies at the release).
+  std::optional<FlyingEnergy> flying;
+  std::string restarted_from;   // the checkpoint this run continued, if any
+  std::vector<Figure> figures;  // the headline numbers, in a fixed order per test kind
+};
+
+struct RunOptions {
+  std::string out_dir;          // empty: no files written
+  bool quiet = false;           // no progress line
+  bool skip_angles = true;      // skip the angle kernel where every λ = 0
+  bool skip_interfaces = true;  // no contact criterion in grain cells
+  bool skip_crack_faces = true; // no crack-face arithmetic in a cell without a ruptured bond
+  std::string restart;          // a checkpoint.h5 of this case to continue from
+  bool handle_signals = false;  // SIGINT/SIGTERM end the run with a checkpoint (the CLI sets it)
+  long long interrupt_at_step = 0;  // > 0: behave as if SIGINT came after this step (tests)
+};
+
+// Exit-code meaning for the command line: 0 completed, 3 stopped by the blow-up guard,
+// 128 + signal when interrupted.
+RunResult run_case(const CaseSpec& cs, const RunOptions& opt);
+
+struct StateSnapshot;
+// FNV-1a over the bits of a state (positions, velocities, rupture masks, crack-face shear
+// forces), as 16 hex digits: RunResult::state_digest, and what the benches compare.
+std::string state_digest(const StateSnapshot& st);
+
+}  // namespace gbdvib

@@ -1,0 +1,206 @@
+// Running a study (host/study/study_runner.hpp): one run after another, finished runs skipped, an
+// interrupted run continued from its checkpoint, then the tables and the Hoek–Brown fits.
+#include "host/study/study_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include "host/run/checkpoint.hpp"
+#include "host/run/interrupt.hpp"
+#include "host/run/run_folder.hpp"
+#include "host/study/study_hoek_brown.hpp"
+#include "host/study/study_tables.hpp"
+#include "host/case/text_file.hpp"
+#include "host/version.hpp"
+
+namespace gbdvib {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const StudyRow& row, double wall_s) {
+  RowRecord rec;
+  rec.header = "# One run of study " + plan.name + " (gbdvib study): written after the run; the study skips the run\n"
+               "# while this file holds the digest of its case.\n";
+  rec.digest = run.digest;
+  rec.seed = run.seed;
+  rec.wall_s = wall_s;
+  for (std::size_t k = 0; k < plan.parameters.size(); ++k)
+    rec.parameters.push_back({plan.parameters[k].key, plan.parameters[k].values[run.value[k]]});
+  write_row_file(dir, row, rec);
+}
+
+using Clock = std::chrono::steady_clock;
+
+std::string peak_text(const StudyRow& r) {
+  const Figure* p = find_figure(r, "peak_stress_MPa");
+  if (!p) return "";
+  char b[48];
+  std::snprintf(b, sizeof b, " (peak %.4g MPa)", p->value);
+  return b;
+}
+
+}  // namespace
+
+int StudyOutcome::exit_code() const {
+  if (interrupted_by) return 128 + interrupted_by;
+  return failed > 0 || blew_up > 0 ? 1 : 0;
+}
+
+bool parse_shard(const std::string& text, int& shard, int& shards, std::string& why) {
+  int k = 0, n = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 || k > n) {
+    why = "--shard " + text + ": must be K/N with 1 <= K <= N (this process runs the study's runs K, K + N, ...)";
+    return false;
+  }
+  shard = k;
+  shards = n;
+  return true;
+}
+
+std::string study_out_dir(const StudyPlan& plan, const StudyOptions& opt) {
+  return opt.out_dir.empty() ? "out/study/" + plan.name : opt.out_dir;
+}
+
+std::string run_dir(const std::string& out_dir, const StudyRun& run) { return out_dir + "/runs/" + run.label; }
+
+std::string resumable_checkpoint(const std::string& dir, const CaseSpec& cs) {
+  const std::string cp = dir + "/checkpoint.h5";
+  std::error_code ec;
+  if (fs::exists(dir + "/row.toml", ec) || !fs::is_regular_file(cp, ec)) return "";
+  try {
+    EngineCheckpoint e;
+    LoopState s;
+    read_checkpoint(cp, restart_digest(cs.resolved_toml), e, s);
+  } catch (const std::exception&) {
+    return "";  // of another case, or unreadable: run from the start
+  }
+  return cp;
+}
+
+StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
+  StudyOutcome out;
+  out.out_dir = study_out_dir(plan, opt);
+  fs::create_directories(out.out_dir + "/runs");
+  const std::size_t total = plan.runs.size();
+  // A signal between two runs is seen here; one during a run's set-up, by its time loop.
+  if (opt.handle_signals) install_interrupt_handlers();
+  for (std::size_t i = 0; i < total; ++i) {
+    const StudyRun& run = plan.runs[i];
+    if (opt.handle_signals && interrupt_signal() != 0) {
+      out.interrupted_by = interrupt_signal();
+      say(opt.log, "study %s: interrupted (signal %d) before run %zu/%zu; a later call goes on from here\n",
+          plan.name.c_str(), out.interrupted_by, i + 1, total);
+      break;
+    }
+    const std::string dir = run_dir(out.out_dir, run);
+    StudyRow row;
+    if (int(i % std::size_t(opt.shards)) != opt.shard - 1) {  // another shard's run
+      if (read_finished_row(dir, run.digest, row)) {
+        ++out.other_finished;
+        out.rows.push_back(std::move(row));
+      } else {
+        ++out.other_pending;
+      }
+      continue;
+    }
+    say(opt.log, "study %s: run %zu/%zu %s ...", plan.name.c_str(), i + 1, total, run.label.c_str());
+    if (read_finished_row(dir, run.digest, row)) {
+      ++out.skipped;
+      if (row.status == "blow-up") ++out.blew_up;
+      say(opt.log, " skipped (finished%s)\n", row.status == "blow-up" ? ", blow-up" : "");
+      out.rows.push_back(std::move(row));
+      continue;
+    }
+    RunOptions ro;
+    ro.out_dir = dir;
+    ro.handle_signals = opt.handle_signals;
+    ro.restart = resumable_checkpoint(dir, run.cs);
+    ro.interrupt_at_step = opt.interrupt_at_step;
+    if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
+    else remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
+    // The run's own progress line (stderr) comes between the two halves of ours.
+    const bool run_progress = run.cs.progress;
+    if (run_progress) say(opt.log, "\n");
+    const auto t0 = Clock::now();
+    RunResult r;
+    std::string failure;
+    try {
+      r = run_case(run.cs, ro);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const std::string again =
+        run_progress ? "study " + plan.name + ": run " + std::to_string(i + 1) + "/" + std::to_string(total) + " " +
+                           run.label + " ..."
+                     : "";
+    if (!failure.empty()) {
+      ++out.failed;
+      say(opt.log, "%s failed after %.1f s: %s\n", again.c_str(), wall, failure.c_str());
+      out.rows.push_back({run.label, "failed", failure, {}});
+      continue;
+    }
+    if (r.interrupted_by) {
+      out.interrupted_by = r.interrupted_by;
+      say(opt.log, "%s interrupted after %.1f s (signal %d); the study stops, and a later call goes on from here\n",
+          again.c_str(), wall, r.interrupted_by);
+      break;
+    }
+    row.label = run.label;
+    row.status = r.blew_up ? "blow-up" : "completed";
+    row.message = r.blew_up ? r.diagnosis : r.stop_reason;
+    row.figures = r.figures;
+    row.gbdvib_version = version();  // run_case ran in this process: this build
+    row.source_commit = source_commit();
+    write_row(dir, plan, run, row, wall);
+    // The tables are written from what row.toml holds, so a resumed study gives the same bytes.
+    if (!read_finished_row(dir, run.digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
+    ++out.ran;
+    if (r.blew_up) {
+      ++out.blew_up;
+      say(opt.log, "%s blow-up after %.1f s, recorded: %s\n", again.c_str(), wall, r.diagnosis.c_str());
+    } else {
+      say(opt.log, "%s done in %.1f s%s\n", again.c_str(), wall, peak_text(row).c_str());
+    }
+    out.rows.push_back(std::move(row));
+  }
+
+  if (opt.shards > 1)
+    say(opt.log, "study %s: shard %d/%d; of the other shards' %d runs, %d are finished and %d not yet: the tables "
+                 "hold every finished run\n",
+        plan.name.c_str(), opt.shard, opt.shards, out.other_finished + out.other_pending, out.other_finished,
+        out.other_pending);
+  write_study_csv(out.out_dir + "/study.csv", plan, out.rows);
+  write_summary_csv(out.out_dir + "/study_summary.csv", plan, out.rows);
+  say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
+               "study_summary.csv\n",
+      plan.name.c_str(), out.ran, out.skipped, out.failed, out.blew_up, out.out_dir.c_str());
+  if (has_confining_parameter(plan)) {
+    const std::vector<HoekBrownGroup> fits = study_hoek_brown(plan, out.rows);
+    write_hoek_brown_json(out.out_dir + "/hoek_brown.json", fits);
+    for (const HoekBrownGroup& g : fits) {
+      const std::string who = g.group.empty() ? "" : " [" + g.group + "]";
+      if (!g.ok) {
+        say(opt.log, "study %s: Hoek-Brown fit%s: none: %s\n", plan.name.c_str(), who.c_str(), g.error.c_str());
+        continue;
+      }
+      std::string res;
+      for (double x : g.fit.residuals) res += (res.empty() ? "" : ", ") + shortest(std::round(x * 1e-3) * 1e-3);
+      say(opt.log,
+          "study %s: Hoek-Brown fit%s over %zu confining pressures: sigma_c %.4g MPa, m_i %.4g, RMS residual %.3g MPa, "
+          "R^2 %.6f; residuals (MPa): %s (%s/hoek_brown.json)\n",
+          plan.name.c_str(), who.c_str(), g.sigma3_MPa.size(), g.fit.sigma_c * 1e-6, g.fit.m_i, g.fit.rms_residual * 1e-6,
+          g.fit.r2, res.c_str(), out.out_dir.c_str());
+    }
+  }
+  return out;
+}
+
+}  // namespace gbdvib
