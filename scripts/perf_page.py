@@ -284,7 +284,7 @@ def ensemble_section(results):
             "equilateral lattice, and the lattice's rows turn with the mesh size. On the 20 × 40 mm specimen its "
             "bond-orientation order |⟨e^{6iθ}⟩| is 0.26, 0.82, 0.79 and 0.95 at 2, 1, 0.5 and 0.25 mm, with one bond "
             "family vertical (along the load) at 1 and 0.25 mm and horizontal (across it) at 0.5 mm (measured with "
-            "host/mesh.hpp's orientation_order). Cracks follow cell edges, so the UCS followed the lattice, not the "
+            "host/mesh/mesh.hpp's orientation_order). Cracks follow cell edges, so the UCS followed the lattice, not the "
             "mesh size:" + extra)
         lines.append("")
         lines.append(table(["mesh (mm)", "v (m/s)", "n seeds", "UCS mean (MPa)", "std (MPa)"],
