@@ -18,6 +18,7 @@ function(gbdvib_test name)
 endfunction()
 
 gbdvib_test(test_case_file)
+gbdvib_test(test_shipped_files)
 gbdvib_test(test_case_grains)
 gbdvib_test(test_case_warnings)
 gbdvib_test(test_mesh)
