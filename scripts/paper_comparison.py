@@ -468,7 +468,35 @@ def differs(at, lattice_studies):
         "stress as the traction of the bond's bar (`grain_boundary.contact_stress = \"traction\"`, docs/model.md) "
         "raises σ_t and the UCS by 9 and 11 % and leaves the onsets where they were (0.70 in tension, 0.30 in the UCS). "
         "`cases/paper/calibration/calibrate_granite_triaxial.toml` starts the calibration from that best pair, with "
-        "the paper's triaxial stage (φ and μ against the Hoek–Brown σc and m_i); it has not been run to the end.",
+        "the paper's triaxial stage (φ and μ against the Hoek–Brown σc and m_i). Its triaxial stage, run on its own "
+        "over seed 1 (`calibrate_granite_triaxial_stage.toml`, docs/calibration.md, 5 evaluations), kept m_i between "
+        "12.8 and 15.0 over φ 25–31° and μ × 0.84–1 with σc 162–194 MPa: the best, φ 31°, gives σ1 191 / 240 / 297 / "
+        "413 MPa at σ3 0 / 10 / 20 / 40 (σc 175 MPa, m_i 15.0), 35 % below the experiments' m_i.",
+        "- **The boundary's stress read from its cell (ours).** `grain_boundary.contact_stress = \"cell\"` "
+        "(docs/model.md, \"Contact stress\", which has the table) fails an interface bond by the traction of its "
+        "cell's stress, the continuum's for a homogeneous field, instead of the bond's own force, which also carries "
+        "the lattice's Poisson stretch. Seed 1, 1 mm: with σ̄_n 16.9 MPa the calibrated granite's σ_t is 10.12 MPa "
+        "and its first tension crack comes at 0.86 of it (the paper: 0.85; the force reading 0.76); the UCS's first "
+        "inter-granular crack moves to 0.24 of the UCS (force 0.33) and the best pair's to 0.17 (force 0.07), and "
+        "m_i falls (10.9 against 15.3). Without the minerals' stiffness contrast (every mineral and the boundary at "
+        "feldspar's E and μ) the first UCS crack comes at 0.44 in both readings: the contrast, not the reading, puts "
+        "the early tension on boundaries. In the SFUT's loading, where both side faces are held, the cell reading sees "
+        "the real lateral compression: 33 bonds ruptured at the release (152 MPa), against 1,745 with the force "
+        "reading (`bench/results/cell_stress/`), the first at 69 MPa. The granite calibrated with it "
+        "(`cases/paper/calibrated_cell/`, docs/calibration.md: E 35.35 GPa, σ_t 10.13 MPa, UCS 182.3 MPa over seeds "
+        "1–3, first tension cracks at 0.74 of σ_t, first inter-granular UCS cracks at 0.32) keeps that: its SFUT "
+        "(seed 1, 1 mm, `bench/results/calibration_cell/`) has 32 ruptures at the release (145.8 MPa, 0.8 × 182.3), "
+        "the first at 69 MPa. But the release itself fails it: the peak is the release stress (146.4 MPa), "
+        "inter-granular tensile cracks then run through 46 % of the specimen (20,558 of 25,301 ruptures), and "
+        "one fragment is ejected (6.4 g/m at 20.7 m/s) with 202 pieces of debris, no V-shaped crater (picture "
+        "below). So the cell reading gives the paper's intact loading stage, and not yet its burst. What we think "
+        "limits it (not measured yet): the damage spreads as boundary tensile cracks through the whole specimen "
+        "rather than localizing, the same diffuse pattern as the UCS failure without a through-going shear band. "
+        "Its confined series (seed 1, `bench/readings/calibrated_cell_confined.plan`): σ1 179.8 / 226.3 / 256.0 / "
+        "298.9 MPa at σ3 0 / 10 / 20 / 40, Hoek–Brown σc 189 MPa and m_i 4.4 (the force reading's calibration: 3.8).",
+        "",
+        "<img src=\"images/calibrated_cell_sfut_end.png\" width=\"48%\">",
+        "",
         "",
         "LEVERS_TABLE",
         "- **Modulus.** With the paper's formulas as printed the measured plane-strain modulus is 1.5–1.9 × "
