@@ -92,8 +92,8 @@ add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 # for speed: their UCS error stays within what docs/performance.md claims.
 gbdvib_test(test_skips_bitwise)
 gbdvib_test(test_defaults_accuracy)
-# ParaView (pvpython under xvfb-run) on the snapshot fixture: its readers and filters, and
-# scripts/paraview_open.py's pictures; skipped (exit 77) where ParaView or xvfb-run is missing.
+# ParaView (pvpython on its own Xvfb) on the snapshot fixture: its readers and filters, and
+# scripts/paraview_open.py's pictures; skipped (exit 77) where ParaView or Xvfb is missing.
 add_test(NAME scripts.paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_paraview.sh ${gbdvib_snapshot_fixture}
   ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.paraview PROPERTIES FIXTURES_REQUIRED snapshot_file SKIP_RETURN_CODE 77)

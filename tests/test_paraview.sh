@@ -1,20 +1,37 @@
 #!/usr/bin/env bash
-# ParaView end to end on the snapshot fixture, with Debian's pvpython under xvfb-run: its readers
+# ParaView end to end on the snapshot fixture, with Debian's pvpython on a virtual X server: its readers
 # and filters on the series (check_paraview.py), then scripts/paraview_open.py: a picture per
 # snapshot, none blank, the crack classes in their colours, the legends' names taken from the
 # file (a renamed mineral shows up renamed), clear errors for a missing run and an unknown field.
-# Exit 77 (CTest's SKIP_RETURN_CODE) with a message where pvpython or xvfb-run is not installed.
+# Exit 77 (CTest's SKIP_RETURN_CODE) with a message where pvpython or Xvfb is not installed.
+#
+# One Xvfb serves every pvpython call, and Xvfb picks a free display number itself (-displayfd):
+# `xvfb-run -a` per call raced (CI, stop 17): it chooses the number from the lock files in /tmp
+# before its server runs, so a server still going down, or another job's, left pvpython with
+# "bad X server connection. DISPLAY=:99" in two of nine checks.
 set -u
 fixture=$(cd "$1" && pwd)   # a folder holding snapshots.h5, snapshots.xdmf, snapshots_reference.xdmf
 root=$(cd "$2" && pwd)
-for p in pvpython xvfb-run; do
+for p in pvpython Xvfb; do
   command -v "$p" >/dev/null || {
     echo "skipped: $p is not installed (Debian: apt-get install paraview python3-paraview xvfb)"
     exit 77
   }
 done
 source "$(dirname "${BASH_SOURCE[0]}")/cli_common.sh"
-pv() { xvfb-run -a pvpython "$@"; }
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null; rm -rf "$work"' EXIT
+# -displayfd writes the number once the server accepts connections
+for _ in $(seq 200); do
+  grep -q '^[0-9][0-9]*$' "$work/display" 2>/dev/null && break
+  kill -0 $xvfb 2>/dev/null || break
+  sleep 0.05
+done
+grep -q '^[0-9][0-9]*$' "$work/display" 2>/dev/null ||
+  { echo "FAILED: Xvfb did not start (10 s):"; cat "$work/xvfb.log"; exit 1; }
+export DISPLAY=":$(cat "$work/display")"
+pv() { pvpython "$@"; }
 check_png=(/usr/bin/python3 "$root/tests/check_paraview_pictures.py")
 
 pv "$root/tests/check_paraview.py" "$fixture" >c.txt 2>&1 && ok "ParaView's readers and filters on the series" ||
