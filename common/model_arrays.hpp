@@ -43,6 +43,7 @@ struct CellBlockArrays {
 struct RuptureStrains {
   double eps_r = 0;      // critical bond strain ε_r
   double eps_theta = 0;  // critical bond-angle strain ε_θ (rad)
+  double angle_friction = 0;  // growth of ε_θ per unit compressive bond strain (ours; 0: the paper's)
 };
 
 struct ModelArrays {

@@ -63,6 +63,7 @@ struct CellForces {
     // forces, moments and their sums, proportional to the deformation, stay in Real.
     Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], G[NB];
     Real stretch_of[NB], energy_of[NB];  // of the interface bonds the cell reading defers
+    Real strain[NB];                     // ε_b = s/l0 of the intact bonds (the angles' friction)
     std::uint32_t deferred = 0;
     double dphi[NB];
     for (int b = 0; b < NB; ++b) {
@@ -80,6 +81,7 @@ struct CellForces {
       if (WithAngles) dphi[b] = bond_rotation(dx, dy, inv_rd, double(cb.e0x(k)), double(cb.e0y(k)));
       const Real L0 = cb.l0(k), A = cb.A(k);
       const Real stretch = bond_stretch(r2, inv_rd, L0);
+      if (WithAngles) strain[b] = stretch / L0;
       if (old_mask & rupture_mask::bond_bit(b)) {
         crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
@@ -118,7 +120,7 @@ struct CellForces {
     // moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x, the moments gather per
     // bond into G_b = Σ ±m, applied once per bond in pass 3.
     const double released_by_bonds = released;
-    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, released, energy);
+    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, strain, G, newly_angles, released, energy);
 
     // The cell reading's interface bonds: failed by the traction of the cell's stress (bonds,
     // angles and faces as they act now); a failure ends the angles it is a lifeline of, so the
@@ -135,7 +137,7 @@ struct CellForces {
         }
         newly_bonds |= failed;
         newly_angles = 0;
-        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, released, energy);
+        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, strain, G, newly_angles, released, energy);
       }
     }
 
@@ -171,9 +173,11 @@ struct CellForces {
   }
 
   // Pass 2 over the cell's angles, given the rupture mask before this step and the bonds'
-  // mask now: sets G per bond, the angles that rupture, the energy they release (and the stored
-  // energy in EnergyOnly mode).
-  KOKKOS_INLINE_FUNCTION void angles(int c, std::uint32_t old_mask, std::uint32_t bond_mask, const double* dphi, Real* G,
+  // mask now: sets G per bond, the angles that rupture (by ε_θ, grown by the compression of
+  // their two bonds where the material has an angle friction), the energy they release (and the
+  // stored energy in EnergyOnly mode).
+  KOKKOS_INLINE_FUNCTION void angles(int c, std::uint32_t old_mask, std::uint32_t bond_mask, const double* dphi,
+                                     const Real* strain, Real* G,
                                      std::uint32_t& newly_angles, double& released, double& energy) const {
     constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
     for (int b = 0; b < NB; ++b) G[b] = Real(0);
@@ -195,7 +199,9 @@ struct CellForces {
         energy += half_l_d2;
         continue;
       }
-      if ((bond_mask & lifeline) || angle_ruptures(d, mat.eps_theta(cb.angle_mat(k)))) {
+      const int am = cb.angle_mat(k);
+      if ((bond_mask & lifeline) ||
+          angle_ruptures(d, angle_rupture_strain(mat.eps_theta(am), mat.angle_friction(am), strain[b1], strain[b2]))) {
         // dies with a bond ruptured this step, or ruptures itself: its energy is released
         if (!(bond_mask & lifeline)) newly_angles |= abit;
         released += half_l_d2;

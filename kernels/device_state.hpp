@@ -44,6 +44,7 @@ struct CellBlock {
 template <class Real>
 struct MaterialTable {
   View1<Real> eps_r, eps_theta;
+  View1<Real> angle_friction;  // β of angle_rupture_strain (0: the paper's fixed ε_θ)
 };
 
 struct NodeState {

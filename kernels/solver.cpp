@@ -91,13 +91,15 @@ class KokkosEngine final : public Engine {
     cp_.k_s = Real(gb.k_s);
     cp_.joint_normal = gb.joint_normal;
     cp_.cell_stress = gb.cell_stress;
-    std::vector<double> er, et;
+    std::vector<double> er, et, af;
     for (const RuptureStrains& r : m.rupture) {
       er.push_back(r.eps_r);
       et.push_back(r.eps_theta);
+      af.push_back(r.angle_friction);
     }
     mat_.eps_r = upload<Real>("eps_r", er);
     mat_.eps_theta = upload<Real>("eps_theta", et);
+    mat_.angle_friction = upload<Real>("angle_friction", af);
 
     ns_.nnode = int(m.num_nodes());
     ns_.x = upload<double>("x", m.x);

@@ -60,7 +60,7 @@ std::vector<Bad> bad_rows() {
       {"NoMinerals", "minerals = []\n", {f + "minerals = 0 entries: must hold 1 to 255 entries"}},
       {"MineralUnknownKey", two({{"E_Gpa", "1"}}),
        {f + "minerals[2].E_Gpa: unknown key; allowed in [[minerals]]: name, E_GPa, mu, "
-            "density_kg_m3, eps_r, eps_theta, fraction"}},
+            "density_kg_m3, eps_r, eps_theta, angle_friction, fraction"}},
       {"MineralNameMissing", two({{"name", ""}}),
        {f + "minerals[2].name" + missing + "a string"}},
       {"MineralEMissing", two({{"E_GPa", ""}}), {f + "minerals[2].E_GPa" + missing + "> 0 (GPa)"}},
@@ -95,6 +95,8 @@ std::vector<Bad> bad_rows() {
        {f + "minerals[2].eps_theta = 0.0: must be in (0, 1) (rad)"}},
       {"MineralEpsThetaOne", two({{"eps_theta", "1"}}),
        {f + "minerals[2].eps_theta = 1: must be in (0, 1) (rad)"}},
+      {"MineralAngleFrictionNegative", two({{"angle_friction", "-1"}}),
+       {f + "minerals[2].angle_friction = -1: must be in [0, 100)"}},
       {"MineralFractionZero", two({{"fraction", "0"}}),
        {f + "minerals[2].fraction = 0: must be in (0, 1]"}},
       {"MineralFractionAboveOne", two({{"fraction", "1.5"}}),

@@ -54,6 +54,20 @@ KOKKOS_INLINE_FUNCTION bool angle_ruptures(Real d, Real eps_theta) {
   return km::abs(d) > eps_theta;
 }
 
+// The angle's rupture strain under compression (ours, not the paper's; docs/model.md "Angle
+// friction"). The paper's ε_θ is fixed, so an intra-granular shear crack needs the same angle
+// change at any confinement, and confined strength grows only through the grain boundary's
+// Mohr–Coulomb and the crack faces' friction. With the angle friction β ≥ 0 the capacity grows
+// with the compression of the angle's own two bonds, Mohr–Coulomb's τ_c = c + σ_n tan φ read in
+// strain: ε_θ + β ⟨−(ε_1 + ε_2)/2⟩, ε_b = (r_b − l0_b)/l0_b (compression negative). β = 0
+// returns ε_θ itself: the paper's law, bit for bit.
+template <class Real>
+KOKKOS_INLINE_FUNCTION Real angle_rupture_strain(Real eps_theta, Real beta, Real eps1, Real eps2) {
+  if (beta == Real(0)) return eps_theta;
+  const Real compression = -Real(0.5) * (eps1 + eps2);
+  return compression > Real(0) ? km::fma(beta, compression, eps_theta) : eps_theta;
+}
+
 // The bonds whose rupture ends the angle (a rupture-mask subset): its own two. A negative λ
 // (μ > 0.25) only softens a cell that all its bonds hold together; in a cell that has lost a
 // bond, its two bonds and the angle are a hinge of negative stiffness, which snaps (energy out

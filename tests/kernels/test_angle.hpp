@@ -102,6 +102,28 @@ TEST(AngleLaw, NegativeStiffnessDiesWithTheCellsFirstBond) {
 
 // The series branch is multiplications and explicit FMAs: the same bits on every backend. (The
 // atan2 branch is the backend's library function, whose last bit may differ.)
+// The angle friction's rupture strain on the device: ε_θ + β ⟨−(ε_1 + ε_2)/2⟩, by hand.
+struct RuptureStrainOf {
+  double eps_theta, beta, e1, e2;
+  KOKKOS_INLINE_FUNCTION void operator()(double* out) const { out[0] = angle_rupture_strain(eps_theta, beta, e1, e2); }
+};
+
+TEST(AngleLaw, FrictionGrowsTheRuptureStrainWithCompressionOnly) {
+  const double eps = 3.06e-3;
+  // β = 0 is the paper's ε_θ whatever the bonds do (bit for bit)
+  for (double e : {-5e-3, 0.0, 4e-3}) EXPECT_TRUE(same_bits(on_device(RuptureStrainOf{eps, 0.0, e, -e / 2}, 1)[0], eps)) << e;
+  // compressed bonds: mean compression 2e-3, β = 1.5 adds 3e-3 (fma: one rounding)
+  EXPECT_NEAR(on_device(RuptureStrainOf{eps, 1.5, -1e-3, -3e-3}, 1)[0], eps + 1.5 * 2e-3, 1e-18);
+  // one bond stretched more than the other is compressed: no compression on the mean, no gain
+  EXPECT_EQ(on_device(RuptureStrainOf{eps, 1.5, 3e-3, -1e-3}, 1)[0], eps);
+  EXPECT_EQ(on_device(RuptureStrainOf{eps, 1.5, 2e-3, 2e-3}, 1)[0], eps);
+  // linear in the compression and in β
+  const double a = on_device(RuptureStrainOf{eps, 2.0, -2e-3, -2e-3}, 1)[0] - eps;
+  const double b = on_device(RuptureStrainOf{eps, 1.0, -4e-3, -4e-3}, 1)[0] - eps;
+  EXPECT_NEAR(a, 4e-3, 1e-17);
+  EXPECT_NEAR(b, 4e-3, 1e-17);
+}
+
 TEST(AngleLaw, SameBitsAsTheHost) {
   for (double d : {1e-7, -3e-4, 0.05, -0.06}) {
     EXPECT_TRUE(same_bits(on_device(RotationOf<double>{0.4, 0.4 + d}, 1)[0], on_host(RotationOf<double>{0.4, 0.4 + d}, 1)[0])) << d;

@@ -34,7 +34,7 @@ std::vector<T> host_of(const View1<T>& d) {
 // material of ε_r, ε_θ; its nodes at x, y. λ = 0 unless given.
 struct OneTriangle {
   std::vector<double> rx{0.0, 1e-3, 0.3e-3}, ry{0.0, 0.0, 0.9e-3};
-  double A = 5e9, lambda = 0.0, eps_r = 3.6e-3, eps_theta = 3.06e-3;
+  double A = 5e9, lambda = 0.0, eps_r = 3.6e-3, eps_theta = 3.06e-3, angle_friction = 0.0;
   std::uint32_t iface = 0;
   std::vector<double> c_n{0, 0, 0}, c_s{0, 0, 0};
   ContactParams<double> cp = {};
@@ -78,6 +78,7 @@ struct OneTriangle {
     cb.friction = view_of<double>({0.0});
     mat.eps_r = view_of<double>({eps_r});
     mat.eps_theta = view_of<double>({eps_theta});
+    mat.angle_friction = view_of<double>({angle_friction});
     x = view_of(px);
     y = view_of(py);
     vx = view_of<double>({0, 0, 0});
@@ -291,6 +292,55 @@ TEST(CellKernel, AnIntactCellGivesTheSameBitsWithTheFaceTermsSkipped) {
 // kernel's EnergyOnly pass, and σ̄_n (then c) set 1e-4 below and above the traction it gives:
 // the two interface bonds of node 0 (in its own grain) fail together, in the mode asked, or not
 // at all. With angles (λ ~ A l0²/10), so their share of S is in it.
+// The angle friction in the cell: a triangle compressed by 2e-3 and sheared by γ, whose
+// angles change by up to about γ. Which angles rupture is worked out here from the positions
+// alone (each angle's change from atan2 of its two edge vectors, each bond's strain from its
+// length): |θ − θ0| > ε_θ + β ⟨−(ε_1 + ε_2)/2⟩. With β = 0 some angles rupture; with β = 1 the
+// compression lifts their threshold past their change and fewer do (none here).
+TEST(CellKernel, AngleFrictionLiftsTheAnglesThresholdByItsBondsCompression) {
+  GBDVIB_NEEDS_CELLS();
+  using Topo = CellTopology<3>;
+  const double e = 2e-3, gamma = 4.2e-3;
+  for (double beta : {0.0, 1.0}) {
+    OneTriangle t;
+    t.lambda = 0.1 * t.A * 1e-6;
+    t.eps_r = 1e-2;  // no bond ruptures: the angles alone
+    t.angle_friction = beta;
+    std::vector<double> px(3), py(3);
+    for (int n = 0; n < 3; ++n) {  // x' = (1 − e)(x + γ y), y' = (1 − e) y
+      px[n] = (1 - e) * (t.rx[n] + gamma * t.ry[n]);
+      py[n] = (1 - e) * t.ry[n];
+    }
+    t.place(px, py);
+    t.run<true, false>();
+    std::uint32_t expected = 0;
+    int ruptured = 0;
+    const auto strain_of = [&](int b) {
+      const int i = Topo::bi(b), j = Topo::bj(b);
+      return (std::hypot(px[j] - px[i], py[j] - py[i]) - t.l0(b)) / t.l0(b);
+    };
+    for (int a = 0; a < Topo::NA; ++a) {
+      const int c0 = Topo::ac(a), i = Topo::ai(a), k = Topo::ak(a);
+      const auto angle = [&](const std::vector<double>& X, const std::vector<double>& Y) {
+        const double ux = X[i] - X[c0], uy = Y[i] - Y[c0], wx = X[k] - X[c0], wy = Y[k] - Y[c0];
+        return std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
+      };
+      const double d = angle(px, py) - angle(t.rx, t.ry);
+      const double comp = -0.5 * (strain_of(Topo::bond_of(c0, i)) + strain_of(Topo::bond_of(c0, k)));
+      const double threshold = t.eps_theta + beta * std::max(0.0, comp);
+      EXPECT_GT(comp, 1e-3) << a;                                   // the bonds are compressed
+      EXPECT_GT(std::abs(std::abs(d) - threshold), 1e-5) << a;     // no angle on the edge
+      if (std::abs(d) > threshold) {
+        expected |= rupture_mask::angle_bit(Topo::NB, a);
+        ++ruptured;
+      }
+    }
+    EXPECT_EQ(host_of(t.cb.broken)[0], expected) << "beta " << beta;
+    if (beta == 0.0) EXPECT_GT(ruptured, 0);
+    if (beta == 1.0) EXPECT_EQ(ruptured, 0);
+  }
+}
+
 TEST(CellKernel, CellReadingFailsTheBoundaryByItsCellsTraction) {
   GBDVIB_NEEDS_CELLS();
   const double lambda = 0.1 * 5e9 * 1e-6;
