@@ -202,6 +202,14 @@ class H5Reader {
     return v;
   }
 
+  // A dataset that a file of this kind must hold: a missing one means the file is not one
+  // ("<path>: not a <kind> (no dataset <name>)").
+  template <class T>
+  std::vector<T> required(const char* name, const char* kind) const {
+    if (!exists(name)) throw std::runtime_error(path_ + ": not a " + kind + " (no dataset " + name + ")");
+    return dataset<T>(name);
+  }
+
   // A one-dimensional dataset of fixed-length strings (H5Writer::strings).
   std::vector<std::string> strings(const char* name) const {
     const hid_t ds = H5Dopen2(file_, name, H5P_DEFAULT);

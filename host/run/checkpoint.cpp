@@ -6,6 +6,7 @@
 #include "host/case/atomic_file.hpp"
 #include "host/case/digest.hpp"
 #include "host/io/h5_writer.hpp"
+#include "host/io/state_file.hpp"
 #include "host/version.hpp"
 
 namespace gbdvib {
@@ -73,10 +74,10 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
 }
 
 // A dataset of the checkpoint; a missing one means the file is not a checkpoint.
+constexpr const char* kCheckpoint = "gbdvib checkpoint";
 template <class T>
 std::vector<T> read_ds(const H5Reader& r, const char* name) {
-  if (!r.exists(name)) throw std::runtime_error(r.path() + ": not a gbdvib checkpoint (no dataset " + name + ")");
-  return r.dataset<T>(name);
+  return r.required<T>(name, kCheckpoint);
 }
 
 // A string attribute of the file; "" when it has none (or one that is not a string).
@@ -123,12 +124,7 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     for (const SeriesRow& r : s.series) pack_row(r, rows);
     w.dataset("series", rows, kRowFields, "time-series rows (host/checkpoint.cpp)");
     const StateSnapshot& st = e.state;
-    w.dataset("x", st.x, 0, "m");
-    w.dataset("y", st.y, 0, "m");
-    w.dataset("vx", st.vx, 0, "m/s");
-    w.dataset("vy", st.vy, 0, "m/s");
-    w.dataset("broken", st.broken, 0, "rupture mask per cell");
-    w.dataset("shear_force", st.shear_force, 0, "N/m");
+    write_state_datasets(w, st, /*reference=*/nullptr);  // the mesh is the case's
     w.dataset("damp_diss", e.damp_diss, 0, "J/m");
     w.dataset("work_ext", e.work_ext, 0, "J/m");
     w.dataset("work_load", e.work_load, 0, "J/m");
@@ -162,12 +158,7 @@ void read_checkpoint(const std::string& path, const std::string& case_digest, En
   s.series.clear();
   for (std::size_t k = 0; k + kRowFields <= rows.size(); k += kRowFields) s.series.push_back(unpack_row(&rows[k]));
   StateSnapshot& st = e.state;
-  st.x = read_ds<double>(f, "x");
-  st.y = read_ds<double>(f, "y");
-  st.vx = read_ds<double>(f, "vx");
-  st.vy = read_ds<double>(f, "vy");
-  st.broken = read_ds<std::uint32_t>(f, "broken");
-  st.shear_force = read_ds<double>(f, "shear_force");
+  read_state_datasets(f, st, kCheckpoint);
   e.damp_diss = read_ds<double>(f, "damp_diss");
   e.work_ext = read_ds<double>(f, "work_ext");
   e.work_load = read_ds<double>(f, "work_load");
