@@ -74,6 +74,10 @@ gbdvib_layer(pictures LAYERS io SOURCES
 gbdvib_layer(run LAYERS pictures SOURCES
   run/protocol.cpp
   run/run.cpp
+  run/phases.cpp
+  run/end_criteria.cpp
+  run/output_schedule.cpp
+  run/run_finish.cpp
   run/energy_guard.cpp
   run/checkpoint.cpp
   run/interrupt.cpp

@@ -114,9 +114,9 @@ TEST(Protocols, SfutReleasesAtTheFractionAndFreesTheRightFace) {
   opt.out_dir = dir;
   const RunResult r = run_case(cs, opt);
   ASSERT_FALSE(r.blew_up) << r.diagnosis;
-  ASSERT_TRUE(r.released) << "the stress never reached 80 MPa: peak " << r.peak_stress * 1e-6 << " MPa";
-  EXPECT_GE(r.release_stress, 80e6);
-  EXPECT_LT(std::abs(r.release_stress / 80e6 - 1.0), 0.02) << r.release_stress * 1e-6 << " MPa";
+  ASSERT_TRUE(r.release.done) << "the stress never reached 80 MPa: peak " << r.peak_stress * 1e-6 << " MPa";
+  EXPECT_GE(r.release.stress, 80e6);
+  EXPECT_LT(std::abs(r.release.stress / 80e6 - 1.0), 0.02) << r.release.stress * 1e-6 << " MPa";
   // After the release the right face moves in x; the left face stays where it was.
   const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
   const Constraints bc = make_platens(mesh, cs);
@@ -135,7 +135,7 @@ TEST(Protocols, SfutReleasesAtTheFractionAndFreesTheRightFace) {
   }
   EXPECT_EQ(moved, inner);
   // The strain energy at the release is recorded, and the phases follow each other.
-  EXPECT_GT(r.release_strain_energy, 0.0);
+  EXPECT_GT(r.release.strain_energy, 0.0);
   bool seen_unloading = false;
   for (const SeriesRow& row : r.series) {
     if (row.phase == Phase::unloading) seen_unloading = true;
@@ -155,7 +155,7 @@ TEST(Protocols, GraniteSfutBurstsAndClosesItsEnergyBalance) {
                                  "output.progress=false", "output.sample_every=100"});
   const RunResult r = run_case(cs, RunOptions{});
   ASSERT_FALSE(r.blew_up) << r.diagnosis;
-  ASSERT_TRUE(r.released);
+  ASSERT_TRUE(r.release.done);
   EXPECT_LT(r.balance_error, 0.02);
   EXPECT_GT(r.series.back().broken_bonds, 0);
   EXPECT_EQ(r.series.back().phase, Phase::flight) << r.stop_reason;

@@ -133,18 +133,18 @@ TEST(RestartSfut, BitwiseAfterTheRelease) {
   RunOptions ref;
   ref.out_dir = dir("sfut_reference");
   const RunResult r = run_case(cs, ref);
-  ASSERT_TRUE(r.released);
-  ASSERT_GT(r.steps, r.release_step + 2000);
+  ASSERT_TRUE(r.release.done);
+  ASSERT_GT(r.steps, r.release.step + 2000);
   RunOptions a;
   a.out_dir = dir("sfut");
-  a.interrupt_at_step = r.release_step + 1000 + 13;
+  a.interrupt_at_step = r.release.step + 1000 + 13;
   ASSERT_NE(run_case(cs, a).interrupted_by, 0);
   RunOptions b;
   b.out_dir = a.out_dir;
   b.restart = a.out_dir + "/checkpoint.h5";
   const RunResult c = run_case(cs, b);
   EXPECT_EQ(c.state_digest, r.state_digest);
-  EXPECT_EQ(c.release_step, r.release_step);
+  EXPECT_EQ(c.release.step, r.release.step);
   EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
   // The release's cell accounts travel in the checkpoint: the account of what flies is the same.
   ASSERT_TRUE(r.flying);

@@ -128,9 +128,9 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   r.series[4].ejected_kinetic_energy = 5.0;
   r.series[3].flying_kinetic_energy = 11.0;  // the largest
   r.series[4].flying_kinetic_energy = 9.0;
-  r.release_stress = 32e6;
-  r.release_strain = 1.2e-3;
-  r.release_strain_energy = 40.0;
+  r.release.stress = 32e6;
+  r.release.strain = 1.2e-3;
+  r.release.strain_energy = 40.0;
   FragmentStats b;
   b.ejected = 2;
   b.ejected_kinetic_energy = 6.0;
@@ -169,7 +169,7 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   EXPECT_EQ(v.at("flying_pieces_reach_at_release_J_per_m"), 4.0);
 
   // No strain energy at the release: the ratios are 0, not a division by zero.
-  r.release_strain_energy = 0.0;
+  r.release.strain_energy = 0.0;
   v = by_name(run_figures(cs, r, b));
   EXPECT_EQ(v.at("ejected_kinetic_energy_ratio"), 0.0);
 }

@@ -55,8 +55,8 @@ void expect_identical(const RunResult& on, const RunResult& off) {
     for (std::size_t k = 0; k < sizeof ia / sizeof ia[0]; ++k)
       ASSERT_EQ(ia[k], ib[k]) << "row " << i << ", integer field " << k;
   }
-  EXPECT_EQ(on.released, off.released);
-  EXPECT_EQ(on.release_step, off.release_step);
+  EXPECT_EQ(on.release.done, off.release.done);
+  EXPECT_EQ(on.release.step, off.release.step);
 }
 
 }  // namespace
@@ -72,7 +72,7 @@ TEST(SkipsBitwise, GraniteSfut) {
                                                 "output.pictures=false", "output.snapshot_events=false"});
   const auto [on, off] = run_both(cs);
   expect_identical(on, off);
-  EXPECT_TRUE(on.released) << "the SFUT must reach its release, or the unloading phase is not tested";
+  EXPECT_TRUE(on.release.done) << "the SFUT must reach its release, or the unloading phase is not tested";
 }
 
 TEST(SkipsBitwise, HomogeneousEveryLambdaZero) {

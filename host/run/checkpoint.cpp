@@ -41,8 +41,8 @@ SeriesRow unpack_row(const double* v) {
 // The loop's scalars, in a fixed order (integers are exact as doubles below 2^53).
 std::vector<double> pack_loop(const LoopState& s) {
   return {double(s.step), s.t, s.disp, double(int(s.phase)), s.t_load0, s.peak, s.strain_at_peak,
-          double(s.near_release), double(s.released), double(s.release_step), s.release_time,
-          s.release_stress, s.release_strain, s.release_U, double(s.post_peak_event), double(s.failed),
+          double(s.near_release), double(s.release.done), double(s.release.step), s.release.time,
+          s.release.stress, s.release.strain, s.release.strain_energy, double(s.post_peak_event), double(s.failed),
           s.failure_time, s.next_snapshot_strain, s.next_frame_time, double(s.bb), double(s.ba),
           s.next_snapshot_time};
 }
@@ -57,12 +57,12 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
   s.peak = v[5];
   s.strain_at_peak = v[6];
   s.near_release = v[7] != 0;
-  s.released = v[8] != 0;
-  s.release_step = (long long)v[9];
-  s.release_time = v[10];
-  s.release_stress = v[11];
-  s.release_strain = v[12];
-  s.release_U = v[13];
+  s.release.done = v[8] != 0;
+  s.release.step = (long long)v[9];
+  s.release.time = v[10];
+  s.release.stress = v[11];
+  s.release.strain = v[12];
+  s.release.strain_energy = v[13];
   s.post_peak_event = v[14] != 0;
   s.failed = v[15] != 0;
   s.failure_time = v[16];

@@ -15,9 +15,7 @@ struct LoopState {
   double t_load0 = 0;      // s: when the platens started to move
   double peak = 0, strain_at_peak = 0;
   bool near_release = false;  // SFUT: close enough to check the release at every step
-  bool released = false;
-  long long release_step = 0;
-  double release_time = 0, release_stress = 0, release_strain = 0, release_U = 0;
+  Release release;         // SFUT
   // SFUT: per cell at the release, the strain energy, rupture energy and crack-face friction
   // (the baseline of the account of what flies, host/analysis/fragment_energy.hpp); empty before it.
   std::vector<double> release_cell_strain, release_cell_rupture, release_cell_friction;

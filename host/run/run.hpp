@@ -32,6 +32,15 @@ struct SeriesRow {
   double flying_kinetic_energy = 0;   // J per m: every node moving out faster than the threshold
 };
 
+// The SFUT's release of its right face, at sfut.release_fraction of the reference UCS: whether
+// it came, and the specimen's state at its step (the row of that step).
+struct Release {
+  bool done = false;
+  long long step = 0;
+  double time = 0, stress = 0, strain = 0;  // s, Pa, 1
+  double strain_energy = 0;                 // U (J per m)
+};
+
 // One headline number of a run, for summaries and study tables: name (with its unit in it,
 // e.g. "peak_stress_MPa"), value in that unit.
 struct Figure {
@@ -57,11 +66,7 @@ struct RunResult {
   double balance_error = 0;     // |W − (U + K + D + R)| / W at the end
   bool angle_kernel = true;
   std::string state_digest;     // FNV-1a of the final (or last good) state's bits
-  // SFUT: the release of the right face.
-  bool released = false;
-  long long release_step = 0;
-  double release_time = 0, release_stress = 0, release_strain = 0;  // s, Pa, 1
-  double release_strain_energy = 0;  // U at the release (J per m)
+  Release release;              // SFUT: the release of the right face
   // The energy of what flies at the end (host/analysis/fragment_energy.hpp): its pieces and how many
   // carry more kinetic energy than their reach held at the release. Only for an SFUT that
   // released and did not blow up (the account needs the cells' energies at the release).

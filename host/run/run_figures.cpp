@@ -36,16 +36,16 @@ std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const Fr
       max_ke = std::max(max_ke, row.ejected_kinetic_energy);
       max_flying_ke = std::max(max_flying_ke, row.flying_kinetic_energy);
     }
-    f.push_back({"release_stress_MPa", r.release_stress * 1e-6});
-    f.push_back({"release_strain", r.release_strain});
-    f.push_back({"release_strain_energy_J_per_m", r.release_strain_energy});
+    f.push_back({"release_stress_MPa", r.release.stress * 1e-6});
+    f.push_back({"release_strain", r.release.strain});
+    f.push_back({"release_strain_energy_J_per_m", r.release.strain_energy});
     f.push_back({"ejected_fragments", double(b.ejected)});
     f.push_back({"ejected_mass_kg_per_m", b.ejected_mass});
     f.push_back({"max_ejection_speed_m_s", b.max_ejection_speed});
     f.push_back({"mean_ejection_speed_m_s", b.mean_ejection_speed});
     f.push_back({"ejected_kinetic_energy_J_per_m", b.ejected_kinetic_energy});
     f.push_back({"max_ejected_kinetic_energy_J_per_m", max_ke});
-    const auto of_release_U = [&](double e) { return r.release_strain_energy > 0 ? e / r.release_strain_energy : 0.0; };
+    const auto of_release_U = [&](double e) { return r.release.strain_energy > 0 ? e / r.release.strain_energy : 0.0; };
     f.push_back({"ejected_kinetic_energy_ratio", of_release_U(b.ejected_kinetic_energy)});
     // What flies (docs/model.md, "Fragments and burst figures"): debris apart from fragments,
     // every node moving out whatever it is bonded to, the crater, fragments by size.

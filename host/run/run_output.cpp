@@ -66,8 +66,8 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   if (cs.test == TestKind::sfut)
     std::fprintf(f, "  \"release\": {\"released\": %s, \"step\": %lld, \"time_s\": %.9g, \"stress_MPa\": %.9g, "
                     "\"strain\": %.9g, \"strain_energy_J_per_m\": %.9g, \"target_stress_MPa\": %.9g},\n",
-                 r.released ? "true" : "false", r.release_step, r.release_time, r.release_stress * 1e-6,
-                 r.release_strain, r.release_strain_energy, cs.sfut.release_fraction * cs.sfut.reference_ucs * 1e-6);
+                 r.release.done ? "true" : "false", r.release.step, r.release.time, r.release.stress * 1e-6,
+                 r.release.strain, r.release.strain_energy, cs.sfut.release_fraction * cs.sfut.reference_ucs * 1e-6);
   std::fprintf(f, "  \"fragments\": {\"count\": %d, \"main_body_mass_kg_per_m\": %.9g, \"detached\": %d, "
                   "\"ejected\": %d, \"ejected_mass_kg_per_m\": %.9g, \"max_ejection_speed_m_s\": %.9g, "
                   "\"mean_ejection_speed_m_s\": %.9g, \"ejected_kinetic_energy_J_per_m\": %.9g, "

@@ -1,0 +1,77 @@
+#include "host/run/phases.hpp"
+
+#include <algorithm>
+
+#include "host/model/cell_energy.hpp"
+
+namespace gbdvib {
+
+Phases::Phases(const CaseSpec& cs, const Constraints& bc, const HostModel& model, Engine& engine, LoopState& ls,
+               double dt)
+    : cs_(cs),
+      bc_(bc),
+      model_(model),
+      engine_(engine),
+      ls_(ls),
+      dt_(dt),
+      sfut_(cs.test == TestKind::sfut),
+      confined_(cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0),
+      release_target_(cs.sfut.release_fraction * cs.sfut.reference_ucs),
+      confining_end_(cs.confining_ramp_time + cs.confining_hold_time) {}
+
+double Phases::begin_step() {
+  const double tm = ls_.t + 0.5 * dt_;
+  if (confined_) engine_.set_load_scale(std::min(1.0, tm / cs_.confining_ramp_time));
+  if (ls_.phase == Phase::confining && ls_.t >= confining_end_) {
+    ls_.phase = Phase::loading;
+    ls_.t_load0 = ls_.t;
+  }
+  return ls_.phase == Phase::confining ? 0.0 : ramp_scale(cs_, tm - ls_.t_load0);
+}
+
+void Phases::track_peak() {
+  engine_.track_peak(bc_.stress_sign * 0.5 / bc_.loaded_width, -bc_.stress_sign * ls_.disp / cs_.height);
+}
+
+bool Phases::release_now(bool last) {
+  if (last || !sfut_ || ls_.release.done || !ls_.near_release) return false;
+  double top, bottom;
+  engine_.platen_forces(top, bottom);
+  if (bc_.stress_sign * 0.5 * (top - bottom) / bc_.loaded_width < release_target_) return false;
+  engine_.set_held_masks(released_masks(bc_));
+  engine_.set_damping(cs_.sfut.damping_after_release);
+  return true;
+}
+
+SeriesRow Phases::row_of(const Sample& s) const {
+  SeriesRow row{ls_.t, -bc_.stress_sign * ls_.disp / cs_.height + 0.0,
+                bc_.stress_sign * 0.5 * (s.top_force - s.bottom_force) / bc_.loaded_width, s.broken_bonds,
+                s.broken_angles, s.strain_energy, s.kinetic_energy, s.external_work,
+                s.damping_dissipation, s.rupture_energy, s.intra_tensile, s.intra_shear,
+                s.inter_tensile, s.inter_shear};
+  row.phase = ls_.phase;
+  row.broken_cells = s.broken_cells;
+  return row;
+}
+
+void Phases::step_taken(double scale) {
+  ls_.disp += bc_.top_velocity * scale * dt_;
+  ls_.t += dt_;
+  ++ls_.step;
+}
+
+void Phases::after_sample(SeriesRow& row, bool released_now, long long step) {
+  if (released_now) {
+    ls_.release = Release{true, step, row.time, row.stress, row.strain, row.U};
+    ls_.phase = row.phase = Phase::unloading;
+    ls_.next_frame_time = ls_.t;
+    // The baseline of the account of what flies: where the energy is at the release.
+    const EngineCheckpoint at = engine_.checkpoint(ls_.step, ls_.t);
+    ls_.release_cell_strain = cell_strain_energy(model_, at.state, cs_.grain_boundary, at.crack_faces);
+    ls_.release_cell_rupture = at.released;
+    ls_.release_cell_friction = at.friction;
+  }
+  if (sfut_ && !ls_.release.done && row.stress >= 0.9 * release_target_) ls_.near_release = true;
+}
+
+}  // namespace gbdvib

@@ -1,0 +1,53 @@
+// The protocol's phases step by step (run.hpp's Phase: confining, loading, unloading, flight):
+// what the engine is set to for each step (the confining load, the platens' rate), the
+// protocol's measures of a step (axial strain over the height, stress over the loaded width),
+// and the SFUT's release of its right face with its Release record and the baseline of what
+// flies.
+#pragma once
+#include "host/case/case_spec.hpp"
+#include "host/model/model.hpp"
+#include "host/run/loop_state.hpp"
+#include "host/run/protocol.hpp"
+#include "kernels/engine.hpp"
+
+namespace gbdvib {
+
+class Phases {
+ public:
+  Phases(const CaseSpec& cs, const Constraints& bc, const HostModel& model, Engine& engine, LoopState& ls, double dt);
+
+  // The phase a run starts in: confining under a confining pressure, else loading.
+  Phase first() const { return confined_ ? Phase::confining : Phase::loading; }
+  double release_target() const { return release_target_; }  // Pa: the SFUT's release stress
+
+  // The settings for the step from t to t + dt, at its midpoint: the confining load on the
+  // engine, the change from confining to loading once the pressure has been held. Returns the
+  // platens' rate, a fraction of full speed.
+  double begin_step();
+  // The running peak of the axial stress, over the forces of the step just computed.
+  void track_peak();
+  // SFUT: whether the right face is released at this step. Once near the target the platen
+  // stress is checked at every step (not at the `last`, whose advance is not kept); when it reaches the
+  // target, the face is free from this step's update on, and the dynamic phase's damping too.
+  bool release_now(bool last);
+  // The row of a sampled step, at its start (t, the platen displacement); its phase is the loop's.
+  SeriesRow row_of(const Sample& s) const;
+  // The step is taken at `scale`: the platen displacement, the time, the step count move on.
+  void step_taken(double scale);
+  // After the sample of `step` (released_now: the face was released at it): the Release record,
+  // the unloading phase (the row's too), the first frame, where the energy is at the release;
+  // before the release, whether the stress is near the target (90 % of it).
+  void after_sample(SeriesRow& row, bool released_now, long long step);
+
+ private:
+  const CaseSpec& cs_;
+  const Constraints& bc_;
+  const HostModel& model_;
+  Engine& engine_;
+  LoopState& ls_;
+  const double dt_;
+  const bool sfut_, confined_;
+  const double release_target_, confining_end_;
+};
+
+}  // namespace gbdvib

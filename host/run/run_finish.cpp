@@ -1,0 +1,65 @@
+#include "host/run/run_finish.hpp"
+
+#include <cmath>
+
+#include "host/analysis/fragment_energy.hpp"
+#include "host/analysis/modulus.hpp"
+#include "host/io/state_file.hpp"
+#include "host/model/cell_energy.hpp"
+#include "host/run/run_figures.hpp"
+#include "host/run/run_output.hpp"
+
+namespace gbdvib {
+
+void finish_run(const CaseSpec& cs, const Mesh& mesh, const HostModel& model, const Engine& engine,
+                LoopState& ls, OutputSchedule& out, const FragmentOptions& fo,
+                std::chrono::steady_clock::time_point t_start, RunResult& res) {
+  const bool sfut = cs.test == TestKind::sfut;
+  res.series = ls.series;
+  engine.peak(ls.peak, ls.strain_at_peak);
+  res.peak_stress = ls.peak;
+  res.strain_at_peak = ls.strain_at_peak;
+  res.release = ls.release;
+  {
+    // The modulus of the loading phase before any release (the SFUT's is laterally held).
+    std::vector<double> strains, stresses;
+    for (const SeriesRow& r : ls.series)
+      if (r.phase == Phase::loading) {
+        strains.push_back(r.strain);
+        stresses.push_back(r.stress);
+      }
+    const ModulusFit fit = fit_modulus(strains, stresses);
+    const bool confined = cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0;
+    res.youngs_modulus = fit.E;
+    res.modulus_method = fit.method + (sfut ? "; loading phase with both lateral faces held in x (a constrained modulus)"
+                                            : confined ? "; loading phase under the confining pressure" : "");
+  }
+  if (!ls.series.empty()) {
+    const SeriesRow& r = ls.series.back();
+    res.balance_error = r.W > 0 ? std::abs(r.W - (r.U + r.K + r.D + r.R)) / r.W : 0.0;
+  }
+  const StateSnapshot final_state = res.blew_up ? engine.good_state() : engine.current_state(ls.step, ls.t);
+  res.state_digest = state_digest(final_state);
+  // The components of the final state, found once for the fragment statistics and the account.
+  const Components pieces = find_components(model, final_state);
+  const FragmentStats burst = analyse_fragments(model, final_state, pieces, fo);
+  if (sfut && ls.release.done && !res.blew_up && !ls.release_cell_strain.empty()) {
+    const EngineCheckpoint end = engine.checkpoint(ls.step, ls.t);
+    const CellAccounts at{ls.release_cell_strain, ls.release_cell_rupture, ls.release_cell_friction};
+    const CellAccounts now{cell_strain_energy(model, final_state, cs.grain_boundary, end.crack_faces), end.released,
+                           end.friction};
+    res.flying = flying_energy(model, final_state, pieces, fo, at, now);
+  }
+  if (out.files()) {
+    if (res.flying) write_flying_energy_csv(out.path("fragments.csv"), *res.flying);
+    write_state(out.path(res.blew_up ? "last_good_state.h5" : "final_state.h5"), model, final_state);
+    if (!res.blew_up && !res.interrupted_by) out.event("end");
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  res.figures = run_figures(cs, res, burst);
+  if (out.files())
+    write_summary(out.path("summary.json"), cs, res, burst, mesh.num_tri(), mesh.num_quad(),
+                  kernel_concurrency());
+}
+
+}  // namespace gbdvib
