@@ -1,12 +1,17 @@
 // run_figures (host/run/run_figures.hpp): a run's headline numbers from a made-up time series and
-// fragment statistics, against values worked by hand.
+// fragment statistics, against values worked by hand; summary.json's numbers when one is not
+// finite.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "host/case/case_file.hpp"
 #include "host/run/run_figures.hpp"
+#include "host/run/run_output.hpp"
+#include "temp_dir.hpp"
 
 using namespace gbdvib;
 
@@ -172,4 +177,25 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   r.release.strain_energy = 0.0;
   v = by_name(run_figures(cs, r, b));
   EXPECT_EQ(v.at("ejected_kinetic_energy_ratio"), 0.0);
+}
+
+// summary.json is JSON: a figure or a number that is not finite (a modulus without a loading
+// phase, a ratio of nothing) is written null, never nan or inf, which no JSON reader takes.
+TEST(RunFigures, SummaryWritesNullForANumberThatIsNotFinite) {
+  const gbdvib::testing::TempDir d("summary_null");
+  const CaseSpec cs = parse_case("", "summary_null.toml", {}, d.path.string());
+  RunResult r = uniaxial_run();
+  r.youngs_modulus = std::numeric_limits<double>::quiet_NaN();
+  r.figures = {{"finite_MPa", 1.5}, {"not_a_number", std::numeric_limits<double>::quiet_NaN()},
+               {"infinite", std::numeric_limits<double>::infinity()},
+               {"minus_infinite", -std::numeric_limits<double>::infinity()}};
+  write_summary(d / "summary.json", cs, r, FragmentStats{}, 0, 0, 1);
+  const std::string s = gbdvib::testing::read(d.path / "summary.json");
+  EXPECT_NE(s.find("\"youngs_modulus_GPa\": null,"), std::string::npos);
+  EXPECT_NE(s.find("\"figures\": {\"finite_MPa\": 1.5, \"not_a_number\": null, \"infinite\": null, "
+                   "\"minus_infinite\": null}"),
+            std::string::npos)
+      << s;
+  for (const char* bad : {": nan", ": -nan", ": inf", ": -inf"}) EXPECT_EQ(s.find(bad), std::string::npos) << bad;
+  EXPECT_FALSE(d.has_tmp_files());
 }

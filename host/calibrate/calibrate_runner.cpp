@@ -92,6 +92,12 @@ bool json_figures(const std::string& s, std::vector<Figure>& out) {
     Figure f;
     f.name = json_string(s, i);
     while (i < s.size() && (s[i] == ' ' || s[i] == ':')) ++i;
+    if (s.compare(i, 4, "null") == 0) {  // a figure that is not finite (json_number)
+      f.value = std::numeric_limits<double>::quiet_NaN();
+      i += 4;
+      out.push_back(std::move(f));
+      continue;
+    }
     char* end = nullptr;
     f.value = std::strtod(s.c_str() + i, &end);
     if (end == s.c_str() + i) return false;

@@ -11,7 +11,7 @@
 
 namespace gbdvib {
 
-void write_text_file(const std::string& path, const std::string& text) {
+void write_text_file(const std::string& path, const std::string& text, bool durable) {
   AtomicFile file(path, "the file");
   {
     std::ofstream f(file.tmp(), std::ios::binary | std::ios::trunc);
@@ -20,7 +20,7 @@ void write_text_file(const std::string& path, const std::string& text) {
     f.flush();
     if (!f) throw std::runtime_error(path + ": cannot write the file");
   }
-  file.commit();
+  file.commit(durable);
 }
 
 std::string xml_escape(const std::string& s) {
@@ -43,6 +43,13 @@ std::string shortest(double x) {
   char b[32];
   const auto r = std::to_chars(b, b + sizeof b, x);
   return std::string(b, r.ptr);
+}
+
+std::string json_number(double x, const char* format) {
+  if (!std::isfinite(x)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, format, x);
+  return b;
 }
 
 std::string toml_float(double x) {

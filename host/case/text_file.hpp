@@ -9,9 +9,9 @@
 namespace gbdvib {
 
 // Writes `text` to path.tmp and renames it into place (host/case/atomic_file.hpp): a reader never
-// sees half a file.
+// sees half a file. `durable`: on disk before it replaces the old file (fsync).
 // Throws std::runtime_error naming `path` when the file cannot be created, written or moved.
-void write_text_file(const std::string& path, const std::string& text);
+void write_text_file(const std::string& path, const std::string& text, bool durable = false);
 
 // `s` with & < > " replaced by their XML entities (for attribute values and element text).
 std::string xml_escape(const std::string& s);
@@ -20,6 +20,9 @@ std::string xml_escape(const std::string& s);
 std::string shortest(double x);
 // A TOML float: the shortest text, with ".0" where it would read as an integer.
 std::string toml_float(double x);
+// A JSON number: x in printf's `format`; null where x is not finite (JSON has no nan or inf, and
+// a reader of summary.json would fail on the whole file).
+std::string json_number(double x, const char* format = "%.9g");
 // A TOML basic string, also a JSON string: \" \\ \n \t \r escaped, other control characters
 // (and DEL) as \uXXXX. The case files' resolved text uses it too, so it is part of case_digest.
 std::string toml_string(const std::string& s);

@@ -44,6 +44,8 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   std::FILE* f = std::fopen(file.tmp().c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write the summary");
   const SeriesRow last = r.series.empty() ? SeriesRow{} : r.series.back();
+  // Every number through json_number: a figure that is not finite is null, never nan or inf.
+  const auto num = [](double x, const char* format = "%.9g") { return json_number(x, format); };
   std::fprintf(f, "{\n");
   const long long broken_bonds = last.broken_bonds, broken_angles = last.broken_angles;
   std::fprintf(f, "  \"status\": %s,\n",
@@ -54,9 +56,9 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
   if (!r.restarted_from.empty()) std::fprintf(f, "  \"restarted_from\": %s,\n", toml_string(r.restarted_from).c_str());
   std::fprintf(f, "  \"stop_reason\": %s,\n", toml_string(r.stop_reason).c_str());
   if (r.blew_up) std::fprintf(f, "  \"diagnosis\": %s,\n", toml_string(r.diagnosis).c_str());
-  std::fprintf(f, "  \"peak_stress_MPa\": %.9g,\n", r.peak_stress * 1e-6);
-  std::fprintf(f, "  \"strain_at_peak\": %.9g,\n", r.strain_at_peak);
-  std::fprintf(f, "  \"youngs_modulus_GPa\": %.9g,\n", r.youngs_modulus * 1e-9);
+  std::fprintf(f, "  \"peak_stress_MPa\": %s,\n", num(r.peak_stress * 1e-6).c_str());
+  std::fprintf(f, "  \"strain_at_peak\": %s,\n", num(r.strain_at_peak).c_str());
+  std::fprintf(f, "  \"youngs_modulus_GPa\": %s,\n", num(r.youngs_modulus * 1e-9).c_str());
   std::fprintf(f, "  \"youngs_modulus_method\": %s,\n", toml_string(r.modulus_method).c_str());
   std::fprintf(f, "  \"broken_bonds\": %lld,\n", broken_bonds);
   std::fprintf(f, "  \"broken_angles\": %lld,\n", broken_angles);
@@ -64,50 +66,58 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
                   "\"inter_granular_tensile\": %lld, \"inter_granular_shear\": %lld},\n",
                last.intra_tensile, last.intra_shear, last.inter_tensile, last.inter_shear);
   if (cs.test == TestKind::sfut)
-    std::fprintf(f, "  \"release\": {\"released\": %s, \"step\": %lld, \"time_s\": %.9g, \"stress_MPa\": %.9g, "
-                    "\"strain\": %.9g, \"strain_energy_J_per_m\": %.9g, \"target_stress_MPa\": %.9g},\n",
-                 r.release.done ? "true" : "false", r.release.step, r.release.time, r.release.stress * 1e-6,
-                 r.release.strain, r.release.strain_energy, cs.sfut.release_fraction * cs.sfut.reference_ucs * 1e-6);
-  std::fprintf(f, "  \"fragments\": {\"count\": %d, \"main_body_mass_kg_per_m\": %.9g, \"detached\": %d, "
-                  "\"ejected\": %d, \"ejected_mass_kg_per_m\": %.9g, \"max_ejection_speed_m_s\": %.9g, "
-                  "\"mean_ejection_speed_m_s\": %.9g, \"ejected_kinetic_energy_J_per_m\": %.9g, "
-                  "\"ejection_speed_threshold_m_s\": %.9g, \"failure_area_mm2\": %.9g, \"failure_area_fraction\": %.9g, "
-                  "\"tensile_cracks\": %lld, \"shear_cracks\": %lld, \"tensile_shear_ratio\": %.9g, "
-                  "\"components\": %d, \"debris\": %d, \"debris_mass_kg_per_m\": %.9g, "
-                  "\"flying_mass_kg_per_m\": %.9g, \"flying_kinetic_energy_J_per_m\": %.9g, "
-                  "\"crater_area_mm2\": %.9g, \"crater_depth_mm\": %.9g},\n",
-               b.fragments, b.main_body_mass, b.detached, b.ejected, b.ejected_mass, b.max_ejection_speed,
-               b.mean_ejection_speed, b.ejected_kinetic_energy, cs.sfut.ejection_speed, b.failure_area * 1e6,
-               b.failure_area_fraction, b.tensile_cracks, b.shear_cracks, b.tensile_shear_ratio, b.components,
-               b.debris, b.debris_mass, b.flying_mass, b.flying_kinetic_energy, b.crater_area * 1e6,
-               b.crater_depth * 1e3);
+    std::fprintf(f, "  \"release\": {\"released\": %s, \"step\": %lld, \"time_s\": %s, \"stress_MPa\": %s, "
+                    "\"strain\": %s, \"strain_energy_J_per_m\": %s, \"target_stress_MPa\": %s},\n",
+                 r.release.done ? "true" : "false", r.release.step, num(r.release.time).c_str(),
+                 num(r.release.stress * 1e-6).c_str(), num(r.release.strain).c_str(),
+                 num(r.release.strain_energy).c_str(),
+                 num(cs.sfut.release_fraction * cs.sfut.reference_ucs * 1e-6).c_str());
+  std::fprintf(f, "  \"fragments\": {\"count\": %d, \"main_body_mass_kg_per_m\": %s, \"detached\": %d, "
+                  "\"ejected\": %d, \"ejected_mass_kg_per_m\": %s, \"max_ejection_speed_m_s\": %s, "
+                  "\"mean_ejection_speed_m_s\": %s, \"ejected_kinetic_energy_J_per_m\": %s, "
+                  "\"ejection_speed_threshold_m_s\": %s, \"failure_area_mm2\": %s, \"failure_area_fraction\": %s, "
+                  "\"tensile_cracks\": %lld, \"shear_cracks\": %lld, \"tensile_shear_ratio\": %s, "
+                  "\"components\": %d, \"debris\": %d, \"debris_mass_kg_per_m\": %s, "
+                  "\"flying_mass_kg_per_m\": %s, \"flying_kinetic_energy_J_per_m\": %s, "
+                  "\"crater_area_mm2\": %s, \"crater_depth_mm\": %s},\n",
+               b.fragments, num(b.main_body_mass).c_str(), b.detached, b.ejected, num(b.ejected_mass).c_str(),
+               num(b.max_ejection_speed).c_str(), num(b.mean_ejection_speed).c_str(),
+               num(b.ejected_kinetic_energy).c_str(), num(cs.sfut.ejection_speed).c_str(),
+               num(b.failure_area * 1e6).c_str(), num(b.failure_area_fraction).c_str(), b.tensile_cracks,
+               b.shear_cracks, num(b.tensile_shear_ratio).c_str(), b.components, b.debris, num(b.debris_mass).c_str(),
+               num(b.flying_mass).c_str(), num(b.flying_kinetic_energy).c_str(), num(b.crater_area * 1e6).c_str(),
+               num(b.crater_depth * 1e3).c_str());
   std::fprintf(f, "  \"figures\": {");
   for (std::size_t k = 0; k < r.figures.size(); ++k)
-    std::fprintf(f, "%s\"%s\": %.9g", k ? ", " : "", r.figures[k].name.c_str(), r.figures[k].value);
+    std::fprintf(f, "%s\"%s\": %s", k ? ", " : "", r.figures[k].name.c_str(), num(r.figures[k].value).c_str());
   std::fprintf(f, "},\n");
   std::fprintf(f, "  \"cells\": %zu,\n  \"triangles\": %zu,\n  \"quads\": %zu,\n", r.cells, num_tri, num_quad);
   std::fprintf(f, "  \"nodes\": %zu,\n", r.nodes);
-  std::fprintf(f, "  \"mesh_algorithm\": \"%s\",\n  \"mesh_orientation_order\": %.4f,\n",
+  std::fprintf(f, "  \"mesh_algorithm\": \"%s\",\n  \"mesh_orientation_order\": %s,\n",
                cs.mesh_file.empty() ? (cs.mesh_algorithm == MeshAlgorithm::delaunay ? "delaunay" : "frontal") : "file",
-               r.mesh_orientation_order);
+               num(r.mesh_orientation_order, "%.4f").c_str());
   std::fprintf(f, "  \"steps\": %lld,\n", r.steps);
   // The time of the state the summary describes: the last row's (which is the final step's) for
   // a completed run, the checkpoint's for an interrupted one (rows are sampled), the last good
   // sample's after a blow-up.
-  std::fprintf(f, "  \"simulated_time_s\": %.9g,\n", r.blew_up ? last.time : r.time);
-  std::fprintf(f, "  \"dt_s\": %.9g,\n  \"dt_bound_s\": %.9g,\n", r.dt, r.dt_bound);
+  std::fprintf(f, "  \"simulated_time_s\": %s,\n", num(r.blew_up ? last.time : r.time).c_str());
+  std::fprintf(f, "  \"dt_s\": %s,\n  \"dt_bound_s\": %s,\n", num(r.dt).c_str(), num(r.dt_bound).c_str());
   std::fprintf(f, "  \"angle_kernel\": %s,\n", r.angle_kernel ? "true" : "false");
-  std::fprintf(f, "  \"energy_J_per_m\": {\"external_work\": %.9g, \"strain\": %.9g, \"kinetic\": %.9g, "
-                  "\"damping\": %.9g, \"rupture\": %.9g},\n", last.W, last.U, last.K, last.D, last.R);
-  std::fprintf(f, "  \"energy_balance_relative_error\": %.6g,\n", r.balance_error);
-  std::fprintf(f, "  \"wall_time_s\": %.6g,\n  \"time_loop_wall_s\": %.6g,\n", r.wall_s, r.loop_wall_s);
-  std::fprintf(f, "  \"cell_steps_per_s\": %.6g,\n",
-               r.loop_wall_s > 0 ? double(r.cells) * double(r.steps) / r.loop_wall_s : 0.0);
+  std::fprintf(f, "  \"energy_J_per_m\": {\"external_work\": %s, \"strain\": %s, \"kinetic\": %s, "
+                  "\"damping\": %s, \"rupture\": %s},\n",
+               num(last.W).c_str(), num(last.U).c_str(), num(last.K).c_str(), num(last.D).c_str(), num(last.R).c_str());
+  std::fprintf(f, "  \"energy_balance_relative_error\": %s,\n", num(r.balance_error, "%.6g").c_str());
+  std::fprintf(f, "  \"wall_time_s\": %s,\n  \"time_loop_wall_s\": %s,\n", num(r.wall_s, "%.6g").c_str(),
+               num(r.loop_wall_s, "%.6g").c_str());
+  std::fprintf(f, "  \"cell_steps_per_s\": %s,\n",
+               num(r.loop_wall_s > 0 ? double(r.cells) * double(r.steps) / r.loop_wall_s : 0.0, "%.6g").c_str());
   std::fprintf(f, "  \"threads\": %d,\n", threads);
   std::fprintf(f, "  \"state_digest\": %s,\n", toml_string(r.state_digest).c_str());
   std::fprintf(f, "  \"resolved_case\": %s\n}\n", cs.resolved_json.empty() ? "{}" : cs.resolved_json.c_str());
   std::fclose(f);
-  file.commit();
+  // On disk before it replaces the previous one, like the checkpoint: the run's record (a study
+  // reads a finished run from it) is the old one or the whole new one after a crash.
+  file.commit(/*durable=*/true);
 }
 
 }  // namespace gbdvib

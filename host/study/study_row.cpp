@@ -72,7 +72,9 @@ void write_row_file(const std::string& dir, const StudyRow& row, const RowRecord
   for (const auto& [key, value] : rec.parameters) t += toml_string(key) + " = " + value + "\n";
   t += "\n[figures]  # name (with its unit) = value\n";
   for (const Figure& g : row.figures) t += toml_key(g.name) + " = " + toml_float(g.value) + "\n";
-  write_text_file(dir + "/row.toml", t);
+  // On disk before it is taken as the run's: a study or calibration resumed after a crash reads
+  // a finished run's row, or none (and runs it again), never a lost one it skips.
+  write_text_file(dir + "/row.toml", t, /*durable=*/true);
 }
 
 }  // namespace gbdvib
