@@ -154,7 +154,7 @@ Drift long_run(const Material& mat, Precision p, long long steps, long long ever
   }
   s.vx.assign(s.x.size(), 0.0);
   s.vy.assign(s.x.size(), 0.0);
-  s.broken.assign(m.num_cells(), 0);
+  s.rupture_mask.assign(m.num_cells(), 0);
   e->set_state(s);
   std::vector<double> energy;
   for (long long k = 0; k <= steps; ++k) {
@@ -331,7 +331,7 @@ void part_d() {
         }
         s.vx.assign(m.num_nodes(), 0.0);
         s.vy.assign(m.num_nodes(), 0.0);
-        s.broken.assign(m.num_cells(), 0);
+        s.rupture_mask.assign(m.num_cells(), 0);
         e->set_state(s);
         e->compute_forces();
         worst = std::max(worst, eq_strain(e->advance_sampled(1.0).strain_energy, mat.E, area));
@@ -356,7 +356,7 @@ void part_d() {
         s.vx[n] = V - omega * (m.y[n] - cy);
         s.vy[n] = 0.5 * V + omega * (m.x[n] - cx);
       }
-      s.broken.assign(m.num_cells(), 0);
+      s.rupture_mask.assign(m.num_cells(), 0);
       e->set_state(s);
       const long long steps = 200000;
       double worst = 0, k0 = 0, kdev = 0;

@@ -41,13 +41,13 @@ struct CellForces {
       px[a] = x(nd[a]);
       py[a] = y(nd[a]);
     }
-    const std::uint32_t old_mask = cb.broken(c);
+    const std::uint32_t old_mask = cb.rupture_mask(c);
     const std::uint32_t iface = WithInterfaces ? cb.iface(c) : 0u;
     // A bond that ruptures in this step is stretched past l0: its face carries nothing before
     // the next step, when the mask has its bit.
     const bool faces = FacesEverywhere || (old_mask & rupture_mask::bond_bits(NB)) != 0;
     std::uint32_t newly_bonds = 0, newly_angles = 0, newly_shear = 0;
-    double released = 0.0, energy = 0.0, friction = 0.0;
+    double rupture_energy = 0.0, energy = 0.0, friction = 0.0;
 
     // Pass 1, bonds: length, stretch, rupture (ε_r, or the contact criterion for an interface
     // bond), the central force f_n/r, and the bond's rotation Δφ from its reference direction
@@ -108,7 +108,7 @@ struct CellForces {
       }
       if (rupture) {
         newly_bonds |= rupture_mask::bond_bit(b);
-        released += bond_released_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(k), cp));
+        rupture_energy += bond_released_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(k), cp));
         continue;
       }
       f_over_r[b] = fn * inv_r[b];
@@ -117,8 +117,8 @@ struct CellForces {
     // Pass 2, angles: θ − θ0 from the rotations of bonds c–i and c–k, rupture by ε_θ, and the
     // moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x, the moments gather per
     // bond into G_b = Σ ±m, applied once per bond in pass 3.
-    const double released_by_bonds = released;
-    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, released, energy);
+    const double rupture_energy_of_bonds = rupture_energy;
+    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, rupture_energy, energy);
 
     // The cell reading's interface bonds: failed by the traction of the cell's stress (bonds,
     // angles and faces as they act now); a failure ends the angles it is a lifeline of, so the
@@ -126,16 +126,17 @@ struct CellForces {
     if (WithInterfaces && !EnergyOnly && deferred) {
       const std::uint32_t failed = cell_stress_failures(c, deferred, vxb, vyb, inv_r, f_over_r, ft, G, faces, newly_shear);
       if (failed) {
-        released = released_by_bonds;
+        rupture_energy = rupture_energy_of_bonds;
         for (int b = 0; b < NB; ++b) {
           if (!(failed & rupture_mask::bond_bit(b))) continue;
           const int k = c * NB + b;
-          released += bond_released_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(k), cb.Ac(k), cp));
+          rupture_energy +=
+              bond_released_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(k), cb.Ac(k), cp));
           f_over_r[b] = Real(0);
         }
         newly_bonds |= failed;
         newly_angles = 0;
-        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, released, energy);
+        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, G, newly_angles, rupture_energy, energy);
       }
     }
 
@@ -144,8 +145,8 @@ struct CellForces {
       return;
     }
     if (newly_bonds | newly_angles) {
-      cb.broken(c) = old_mask | newly_bonds | newly_angles | newly_shear;
-      cb.released(c) += released;
+      cb.rupture_mask(c) = old_mask | newly_bonds | newly_angles | newly_shear;
+      cb.rupture_energy(c) += rupture_energy;
     }
     if (friction != 0.0) cb.friction(c) += friction;
     // Pass 3: per bond, the central force along v, the angle force G_b perp(v)/|v|²
@@ -174,7 +175,7 @@ struct CellForces {
   // mask now: sets G per bond, the angles that rupture, the energy they release (and the stored
   // energy in EnergyOnly mode).
   KOKKOS_INLINE_FUNCTION void angles(int c, std::uint32_t old_mask, std::uint32_t bond_mask, const double* dphi, Real* G,
-                                     std::uint32_t& newly_angles, double& released, double& energy) const {
+                                     std::uint32_t& newly_angles, double& rupture_energy, double& energy) const {
     constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
     for (int b = 0; b < NB; ++b) G[b] = Real(0);
     for (int a = 0; a < NA; ++a) {
@@ -198,7 +199,7 @@ struct CellForces {
       if ((bond_mask & lifeline) || angle_ruptures(d, mat.eps_theta(cb.angle_mat(k)))) {
         // dies with a bond ruptured this step, or ruptures itself: its energy is released
         if (!(bond_mask & lifeline)) newly_angles |= abit;
-        released += half_l_d2;
+        rupture_energy += half_l_d2;
         continue;
       }
       const Real m = angle_moment(lam, d);

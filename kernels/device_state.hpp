@@ -26,8 +26,8 @@ struct CellBlock {
   View1<std::uint8_t> angle_mat;  // ncell·NA
   // Rupture state per cell: bit b (< NB) = bond b ruptured by ε_r; bit NB+a = angle a
   // ruptured by ε_θ. An angle whose bond ruptured is inactive without its own bit set.
-  View1<std::uint32_t> broken;
-  View1<double> released;         // energy released by this cell's ruptures so far (J per m)
+  View1<std::uint32_t> rupture_mask;
+  View1<double> rupture_energy;      // energy released by this cell's ruptures so far (J per m)
   View1<double> energy;           // scratch: strain energy per cell at sampling steps (J per m)
   // Interface cells only: bit b set for an interface bond; c_n = (e0·n)/A_c, c_s = (e0·s)/A_c
   // per bond (n, s the boundary's normal and tangent, A_c its contact area), or (n_x, n_y)/√V in

@@ -40,7 +40,7 @@ struct StateSnapshot {
   long long step = 0;
   double time = 0;
   std::vector<double> x, y, vx, vy;
-  std::vector<std::uint32_t> broken;  // rupture mask per cell, blocks in ModelArrays::blocks() order
+  std::vector<std::uint32_t> rupture_mask;  // per cell, blocks in ModelArrays::blocks() order
   std::vector<double> shear_force;     // crack-face shear force per bond, same order (N per m)
 };
 
@@ -51,7 +51,8 @@ struct EngineCheckpoint {
   std::vector<double> damp_diss;   // per node (J per m)
   std::vector<double> work_ext;    // per held node (J per m)
   std::vector<double> work_load;   // per node, empty without confining loads (J per m)
-  std::vector<double> released, friction;  // per cell, block order (J per m)
+  // per cell, block order (J per m): what its ruptures released, its crack faces' friction
+  std::vector<double> rupture_energy, friction;
   std::vector<std::uint8_t> held_mask;     // per held node
   double damping = 0, load_scale = 0;
   bool crack_faces = false;  // any crack face acting (kept in the file; a restore needs no switch)

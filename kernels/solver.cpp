@@ -67,8 +67,8 @@ CellBlock<Real> upload_block(const CellBlockArrays& h, const ModelArrays& m) {
   b.iface = h.iface.empty() ? View1<std::uint32_t>("cell_iface", h.ncell) : upload<std::uint32_t>("cell_iface", h.iface);
   b.c_n = h.c_n.empty() ? View1<Real>("bond_c_n", h.l0.size()) : upload<Real>("bond_c_n", h.c_n);
   b.c_s = h.c_s.empty() ? View1<Real>("bond_c_s", h.l0.size()) : upload<Real>("bond_c_s", h.c_s);
-  b.broken = View1<std::uint32_t>("cell_broken", h.ncell);
-  b.released = View1<double>("cell_released", h.ncell);
+  b.rupture_mask = View1<std::uint32_t>("cell_rupture_mask", h.ncell);
+  b.rupture_energy = View1<double>("cell_rupture_energy", h.ncell);
   b.energy = View1<double>("cell_energy", h.ncell);
   return b;
 }
@@ -153,7 +153,7 @@ class KokkosEngine final : public Engine {
     long long n = 0;
     for (const auto& cb : blocks_) {
       if (cb.ncell == 0) continue;
-      const View1<std::uint32_t> br = cb.broken;
+      const View1<std::uint32_t> br = cb.rupture_mask;
       const std::uint32_t bonds = rupture_mask::bond_bits(cb.N * (cb.N - 1) / 2);
       long long nb = 0;
       Kokkos::parallel_reduce(
@@ -269,8 +269,8 @@ class KokkosEngine final : public Engine {
     c.work_ext = download(ns_.work_ext);
     if (loaded_) c.work_load = download(ns_.work_load);
     for (const auto& cb : blocks_) {
-      const auto r = download(cb.released), f = download(cb.friction);
-      c.released.insert(c.released.end(), r.begin(), r.end());
+      const auto r = download(cb.rupture_energy), f = download(cb.friction);
+      c.rupture_energy.insert(c.rupture_energy.end(), r.begin(), r.end());
       c.friction.insert(c.friction.end(), f.begin(), f.end());
     }
     c.held_mask = download(ns_.held_mask);
@@ -285,7 +285,7 @@ class KokkosEngine final : public Engine {
     std::size_t ncell = 0;
     for (const auto& cb : blocks_) ncell += cb.ncell;
     if (c.damp_diss.size() != std::size_t(ns_.nnode) || c.work_ext.size() != ns_.work_ext.extent(0) ||
-        c.work_load.size() != (loaded_ ? std::size_t(ns_.nnode) : 0) || c.released.size() != ncell ||
+        c.work_load.size() != (loaded_ ? std::size_t(ns_.nnode) : 0) || c.rupture_energy.size() != ncell ||
         c.friction.size() != ncell || c.held_mask.size() != ns_.held_mask.extent(0))
       throw std::invalid_argument("restore: the checkpoint does not match the model's sizes");
     copy_in(ns_.damp_diss, c.damp_diss, 0);
@@ -293,7 +293,7 @@ class KokkosEngine final : public Engine {
     if (loaded_) copy_in(ns_.work_load, c.work_load, 0);
     std::size_t oc = 0;
     for (auto& cb : blocks_) {
-      copy_in(cb.released, c.released, oc);
+      copy_in(cb.rupture_energy, c.rupture_energy, oc);
       copy_in(cb.friction, c.friction, oc);
       oc += cb.ncell;
     }
@@ -326,7 +326,7 @@ class KokkosEngine final : public Engine {
       nbond += cb.fs.extent(0);
     }
     if (st.x.size() != nn || st.y.size() != nn || st.vx.size() != nn || st.vy.size() != nn ||
-        st.broken.size() != ncell || (!st.shear_force.empty() && st.shear_force.size() != nbond))
+        st.rupture_mask.size() != ncell || (!st.shear_force.empty() && st.shear_force.size() != nbond))
       throw std::invalid_argument("set_state: the state does not match the model's sizes");
     copy_in(ns_.x, st.x, 0);
     copy_in(ns_.y, st.y, 0);
@@ -334,7 +334,7 @@ class KokkosEngine final : public Engine {
     copy_in(ns_.vy, st.vy, 0);
     std::size_t oc = 0, ob = 0;
     for (auto& cb : blocks_) {
-      copy_in(cb.broken, st.broken, oc);
+      copy_in(cb.rupture_mask, st.rupture_mask, oc);
       if (!st.shear_force.empty()) copy_in(cb.fs, st.shear_force, ob);
       else Kokkos::deep_copy(cb.fs, Real(0));
       oc += cb.ncell;
@@ -354,7 +354,7 @@ class KokkosEngine final : public Engine {
     for (int k = 0; k < 4; ++k) {
       dispatch<true>(k);
       s.strain_energy += sum_cells(blocks_[k].ncell, blocks_[k].energy);
-      s.rupture_energy += sum_cells(blocks_[k].ncell, blocks_[k].released);
+      s.rupture_energy += sum_cells(blocks_[k].ncell, blocks_[k].rupture_energy);
       s.friction_dissipation += sum_cells(blocks_[k].ncell, blocks_[k].friction);
       count_broken(blocks_[k], s);
     }
@@ -386,7 +386,7 @@ class KokkosEngine final : public Engine {
     keep(good_vx_, ns_.vx, "good_vx");
     keep(good_vy_, ns_.vy, "good_vy");
     for (int k = 0; k < 4; ++k) {
-      keep(good_broken_[k], blocks_[k].broken, "good_broken");
+      keep(good_rupture_mask_[k], blocks_[k].rupture_mask, "good_rupture_mask");
       keep(good_fs_[k], blocks_[k].fs, "good_fs");
     }
     good_step_ = step;
@@ -397,7 +397,7 @@ class KokkosEngine final : public Engine {
     std::array<View1<std::uint32_t>, 4> br;
     std::array<View1<Real>, 4> fs;
     for (int k = 0; k < 4; ++k) {
-      br[k] = good_broken_[k];
+      br[k] = good_rupture_mask_[k];
       fs[k] = good_fs_[k];
     }
     return snapshot(good_step_, good_time_, good_x_, good_y_, good_vx_, good_vy_, br, fs);
@@ -407,7 +407,7 @@ class KokkosEngine final : public Engine {
     std::array<View1<std::uint32_t>, 4> br;
     std::array<View1<Real>, 4> fs;
     for (int k = 0; k < 4; ++k) {
-      br[k] = blocks_[k].broken;
+      br[k] = blocks_[k].rupture_mask;
       fs[k] = blocks_[k].fs;
     }
     return snapshot(step, time, ns_.x, ns_.y, ns_.vx, ns_.vy, br, fs);
@@ -461,7 +461,7 @@ class KokkosEngine final : public Engine {
   void count_broken(const CellBlock<Real>& cb, Sample& s) {
     if (cb.ncell == 0) return;
     const int nb = cb.N * (cb.N - 1) / 2;
-    const View1<std::uint32_t> br = cb.broken, ifc = cb.iface;
+    const View1<std::uint32_t> br = cb.rupture_mask, ifc = cb.iface;
     long long bonds = 0, classes = 0;
     Kokkos::parallel_reduce(
         "count_broken", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell),
@@ -492,7 +492,7 @@ class KokkosEngine final : public Engine {
 
   static StateSnapshot snapshot(long long step, double time, const View1<double>& x, const View1<double>& y,
                                 const View1<double>& vx, const View1<double>& vy,
-                                const std::array<View1<std::uint32_t>, 4>& broken,
+                                const std::array<View1<std::uint32_t>, 4>& masks,
                                 const std::array<View1<Real>, 4>& fs) {
     StateSnapshot s;
     s.step = step;
@@ -502,8 +502,8 @@ class KokkosEngine final : public Engine {
     s.vx = download(vx);
     s.vy = download(vy);
     for (int k = 0; k < 4; ++k) {
-      const auto b = download(broken[k]);
-      s.broken.insert(s.broken.end(), b.begin(), b.end());
+      const auto b = download(masks[k]);
+      s.rupture_mask.insert(s.rupture_mask.end(), b.begin(), b.end());
       const auto f = download(fs[k]);
       s.shear_force.insert(s.shear_force.end(), f.begin(), f.end());
     }
@@ -524,7 +524,7 @@ class KokkosEngine final : public Engine {
   View1<double> peak_ = View1<double>("axial_stress_peak", 2);  // σ_peak (Pa), strain at it
   View1<Real> fx_slot_, fy_slot_;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;
-  std::array<View1<std::uint32_t>, 4> good_broken_;
+  std::array<View1<std::uint32_t>, 4> good_rupture_mask_;
   std::array<View1<Real>, 4> good_fs_;
   long long good_step_ = 0;
   double good_time_ = 0;

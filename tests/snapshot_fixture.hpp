@@ -114,15 +114,16 @@ inline SnapshotFixture make_snapshot_fixture() {
       st.vx[n] = 0.1 * s + 1e-3 * double(n % 7);
       st.vy[n] = -0.2 * s - 1e-3 * double(n % 5);
     }
-    st.broken.assign(m.num_cells(), 0u);
+    st.rupture_mask.assign(m.num_cells(), 0u);
     st.shear_force.assign(nb, 0.0);
     if (s >= 1) {  // the tensile cracks at the peak, the shear ones by the end
-      st.broken[f.crack[0].global] |= 1u << f.crack[0].bond;
-      st.broken[f.crack[2].global] |= 1u << f.crack[2].bond;
+      st.rupture_mask[f.crack[0].global] |= 1u << f.crack[0].bond;
+      st.rupture_mask[f.crack[2].global] |= 1u << f.crack[2].bond;
     }
     if (s >= 2) {
-      st.broken[f.crack[1].global] |= 1u << (m.tri.bonds_per_cell() + f.crack[1].angle);
-      st.broken[f.crack[3].global] |= (1u << f.crack[3].bond) | (1u << (rupture_mask::shear_bit0 + f.crack[3].bond));
+      st.rupture_mask[f.crack[1].global] |= 1u << (m.tri.bonds_per_cell() + f.crack[1].angle);
+      st.rupture_mask[f.crack[3].global] |=
+          (1u << f.crack[3].bond) | (1u << (rupture_mask::shear_bit0 + f.crack[3].bond));
       for (std::size_t k = 0; k < nb; k += 97) st.shear_force[k] = 1e3 * double(k % 13) - 5e3;
     }
     f.states.push_back(st);

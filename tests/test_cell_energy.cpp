@@ -36,7 +36,7 @@ StateSnapshot damaged(const HostModel& m, unsigned seed) {
       std::uint32_t mask = 0;
       for (int k = 0; k < bits; ++k)
         if (u(rng) < 0.2) mask |= 1u << k;
-      s.broken[cell] = mask;
+      s.rupture_mask[cell] = mask;
     }
     nbond += b->ncell * std::size_t(b->bonds_per_cell());
   }
@@ -90,6 +90,6 @@ TEST(CellEnergy, IntactSpecimenWithoutFacesMatchesToo) {
 TEST(CellEnergy, MismatchedStateThrows) {
   const HostModel m = model_of(mesh_rectangle(0.004, 0.004, 0.002, CellShape::triangle), material(0.2));
   StateSnapshot s = gbdvib::testing::perturbed(m, 0.0, 1);
-  s.broken.pop_back();
+  s.rupture_mask.pop_back();
   EXPECT_THROW(cell_strain_energy(m, s, GrainBoundary{}, false), std::invalid_argument);
 }

@@ -29,7 +29,7 @@ TEST(CrackFace, RupturedCellPushedClosedRepels) {
     y[n] = m.y[n] - 1e-3 * (m.y[n] - 0.3e-3);
   }
   StateSnapshot st = at_rest(m, x, y);
-  st.broken = {7u};  // all three bonds ruptured: only crack faces act
+  st.rupture_mask = {7u};  // all three bonds ruptured: only crack faces act
   e->set_state(st);
   ASSERT_TRUE(e->crack_faces_active());
   e->compute_forces();
@@ -62,7 +62,7 @@ TEST(CrackFace, SlidingUnderNormalLoadCappedByFriction) {
   std::vector<double> x = m.x, y = m.y;
   x[1] -= 1e-6;  // bond 0 (nodes 0–1, along x) closed by 1e-6 m
   StateSnapshot st = at_rest(m, x, y);
-  st.broken = {1u};  // bond 0 ruptured
+  st.rupture_mask = {1u};  // bond 0 ruptured
   st.vy[1] = 2.0;    // node 1 slides along +y, tangential to bond 0
   const double l0 = m.tri.l0[0], r = l0 - 1e-6;
   const double fn = m.tri.A[0] * (r - l0);

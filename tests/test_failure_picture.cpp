@@ -48,7 +48,7 @@ TEST(FailurePicture, SizeColoursAndCracksWhereExpected) {
       << "mineral " << minerals[qg];
   // an interface quad: the interface shade of its first node's mineral
   const std::size_t qi = m.quad_if.ncell / 3, qig = block_start(m, 3) + qi;
-  ASSERT_EQ(st.broken[qig], 0u);
+  ASSERT_EQ(st.rupture_mask[qig], 0u);
   {
     cx = cy = 0;
     for (int a = 0; a < 4; ++a)
@@ -81,9 +81,9 @@ TEST(FailurePicture, SizeColoursAndCracksWhereExpected) {
 
 TEST(FailurePicture, CountsMatchTheSampleCounting) {
   const SnapshotFixture& f = fixture();
-  const CrackClassCounts k = count_crack_classes(f.model(), f.states.back().broken);
+  const CrackClassCounts k = count_crack_classes(f.model(), f.states.back().rupture_mask);
   EXPECT_EQ(k.n, (std::array<long long, 4>{1, 1, 1, 1}));
-  const CrackClassCounts k1 = count_crack_classes(f.model(), f.states[1].broken);
+  const CrackClassCounts k1 = count_crack_classes(f.model(), f.states[1].rupture_mask);
   EXPECT_EQ(k1.n, (std::array<long long, 4>{1, 0, 1, 0}));
 }
 

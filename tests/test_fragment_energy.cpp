@@ -30,7 +30,7 @@ struct CutBlock {
       for (std::size_t c = 0; c < b->ncell; ++c, ++cell)
         for (int k = 0; k < CellTopology<3>::NB; ++k)
           if (in[b->nodes[c * 3 + CellTopology<3>::bi(k)]] != in[b->nodes[c * 3 + CellTopology<3>::bj(k)]])
-            st.broken[cell] |= 1u << k;
+            st.rupture_mask[cell] |= 1u << k;
     for (std::size_t n = 0; n < m.num_nodes(); ++n)
       if (in[n]) st.vx[n] = v;
   }

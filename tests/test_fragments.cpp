@@ -60,7 +60,7 @@ std::vector<std::uint32_t> cut_masks() {
 
 StateSnapshot state_of(const HostModel& m, std::vector<std::uint32_t> broken) {
   StateSnapshot s = gbdvib::testing::at_rest(m, m.x, m.y);
-  s.broken = std::move(broken);
+  s.rupture_mask = std::move(broken);
   return s;
 }
 

@@ -45,7 +45,7 @@ void rupture(const HostModel& m, StateSnapshot& st, Cut&& cut) {
     for (std::size_t c = 0; c < b->ncell; ++c, ++cell)
       for (int e = 0; e < b->bonds_per_cell(); ++e) {
         const auto ij = bond_ends(*b, c, e);
-        if (cut(ij[0], ij[1])) st.broken[cell] |= 1u << e;
+        if (cut(ij[0], ij[1])) st.rupture_mask[cell] |= 1u << e;
       }
 }
 
@@ -57,7 +57,7 @@ StateSnapshot wedge(double cut, double vx, bool cut_free) {
   std::fill(st.vx.begin(), st.vx.end(), 0.0);
   std::fill(st.vy.begin(), st.vy.end(), 0.0);
   st.x = m.x, st.y = m.y;
-  std::fill(st.broken.begin(), st.broken.end(), 0u);
+  std::fill(st.rupture_mask.begin(), st.rupture_mask.end(), 0u);
   for (std::size_t n = 0; n < m.num_nodes(); ++n)
     if (m.x[n] > cut) st.vx[n] = vx;
   if (cut_free) rupture(m, st, [&](int i, int j) { return (m.x[i] > cut) != (m.x[j] > cut); });
@@ -96,7 +96,7 @@ TEST(PictureModes, ValuesPerCell) {
       EXPECT_NEAR(v[q0 + c], 10.0, 1e-12);
     }
   }
-  EXPECT_EQ(cell_values(m, st, ColourBy::damage), cell_damage(m, st.broken));
+  EXPECT_EQ(cell_values(m, st, ColourBy::damage), cell_damage(m, st.rupture_mask));
   EXPECT_DOUBLE_EQ(scale_top(ColourBy::damage, {0.1}), 1.0);
   EXPECT_DOUBLE_EQ(scale_top(ColourBy::velocity, v), *std::max_element(v.begin(), v.end()));
   EXPECT_THROW(cell_values(m, st, ColourBy::fragment), std::invalid_argument);

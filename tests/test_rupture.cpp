@@ -45,13 +45,13 @@ struct Evaluated {
 // Evaluates the state (forces, ruptures), keeping the engine's rupture state.
 Evaluated evaluate(Engine& e, StateSnapshot st) {
   const StateSnapshot now = e.current_state(0, 0);
-  st.broken = now.broken;
+  st.rupture_mask = now.rupture_mask;
   st.shear_force = now.shear_force;
   e.set_state(st);
   e.compute_forces();
   Evaluated r{e.advance_sampled(1.0), 0};
   const StateSnapshot after = e.current_state(0, 0);
-  r.mask = after.broken[0];
+  r.mask = after.rupture_mask[0];
   return r;
 }
 
@@ -93,7 +93,7 @@ TEST(Rupture, BondsRuptureAtEpsRAndStayRuptured) {
   EXPECT_EQ(back.s.broken_bonds, 3);
   std::vector<double> fx, fy;
   StateSnapshot stretched = deformed(m, 1.001, 0, 0, 1.001);
-  stretched.broken = e->current_state(0, 0).broken;
+  stretched.rupture_mask = e->current_state(0, 0).rupture_mask;
   e->set_state(stretched);
   e->compute_forces();
   e->node_forces(fx, fy);
@@ -112,7 +112,7 @@ TEST(Rupture, OneBondRupturesAlone) {
   EXPECT_EQ(r.mask & 7u, 1u);
   // Its two angles (centres 0 and 1) are now inactive; the third (centre 2) still acts.
   StateSnapshot sheared = deformed(m, 1, 0.002, 0, 1);
-  sheared.broken = e->current_state(0, 0).broken;
+  sheared.rupture_mask = e->current_state(0, 0).rupture_mask;
   e->set_state(sheared);
   EXPECT_GT(strain_energy(*e), 0.0);
 }

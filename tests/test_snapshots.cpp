@@ -254,14 +254,14 @@ TEST(Snapshots, EverySnapshotFieldReadsBack) {
       ASSERT_EQ(disp[3 * n + 2], 0.0);
       ASSERT_EQ(vel[3 * n + 2], 0.0);
     }
-    EXPECT_EQ(read<std::uint32_t>(file, g + "/rupture_mask", H5T_NATIVE_UINT32, d), st.broken);
+    EXPECT_EQ(read<std::uint32_t>(file, g + "/rupture_mask", H5T_NATIVE_UINT32, d), st.rupture_mask);
     EXPECT_EQ(read<double>(file, g + "/crack_face_shear_force_N_per_m", H5T_NATIVE_DOUBLE, d), st.shear_force);
     // damage: the placed cracks' cells only, one bit of NB + NA each
     const auto damage = read<double>(file, g + "/damage_fraction", H5T_NATIVE_DOUBLE, d);
     ASSERT_EQ(d, (std::vector<hsize_t>{nc}));
     std::vector<double> expect_damage(nc, 0.0);
     for (const PlacedCrack& c : f.crack)
-      if (st.broken[c.global]) {
+      if (st.rupture_mask[c.global]) {
         const CellBlockHost& b = *m.blocks()[c.block];
         expect_damage[c.global] = 1.0 / (b.bonds_per_cell() + b.angles_per_cell());
       }
@@ -275,7 +275,7 @@ TEST(Snapshots, EverySnapshotFieldReadsBack) {
       std::size_t first = 0;  // the cell's first bond
       for (int b = 0; b < c.block; ++b) first += m.blocks()[b]->ncell * m.blocks()[b]->bonds_per_cell();
       first += c.cell * m.blocks()[c.block]->bonds_per_cell();
-      if (st.broken[c.global]) expect_state[first + c.bond] = classes[k];
+      if (st.rupture_mask[c.global]) expect_state[first + c.bond] = classes[k];
     }
     EXPECT_EQ(state, expect_state);
     // crack classes per cell: the placed cracks' cells in their classes (the angle rupture
@@ -284,7 +284,7 @@ TEST(Snapshots, EverySnapshotFieldReadsBack) {
     ASSERT_EQ(d, (std::vector<hsize_t>{nc}));
     std::vector<std::uint8_t> expect_class(nc, cell_intact);
     for (int k = 0; k < 4; ++k)
-      if (st.broken[f.crack[k].global]) expect_class[f.crack[k].global] = std::uint8_t(1 + k);
+      if (st.rupture_mask[f.crack[k].global]) expect_class[f.crack[k].global] = std::uint8_t(1 + k);
     EXPECT_EQ(crack_class, expect_class);
     if (s + 1 == f.states.size()) {
       EXPECT_EQ(crack_class[f.crack[1].global], cell_intra_shear);
@@ -418,7 +418,7 @@ TEST(Snapshots, SnapshotOfAnotherSizeIsRefused) {
   TempDir dir("snapshots_size");
   SnapshotWriter w(dir / "s.h5", dir / "s.xdmf", f.model());
   StateSnapshot st = f.states[0];
-  st.broken.pop_back();
+  st.rupture_mask.pop_back();
   EXPECT_THROW(w.write(st, f.metas[0]), std::invalid_argument);
   st = f.states[0];
   st.shear_force.clear();  // allowed: written as zeros
@@ -455,7 +455,7 @@ TEST(Snapshots, ReaderGivesBackModelAndStates) {
     EXPECT_EQ(st.step, f.states[s].step);
     EXPECT_EQ(st.x, f.states[s].x);
     EXPECT_EQ(st.vy, f.states[s].vy);
-    EXPECT_EQ(st.broken, f.states[s].broken);
+    EXPECT_EQ(st.rupture_mask, f.states[s].rupture_mask);
     EXPECT_EQ(st.shear_force, f.states[s].shear_force);
     EXPECT_EQ(r.entries()[s].meta.event, f.metas[s].event);
     EXPECT_DOUBLE_EQ(r.entries()[s].meta.stress, f.metas[s].stress);

@@ -17,7 +17,7 @@ TEST(StateFile, RoundTripIsBitwise) {
   s.step = 1234;
   s.time = 5.5e-4;
   for (std::size_t n = 0; n < s.vx.size(); ++n) s.vx[n] = 1e-3 * double(n) - 0.3;
-  for (std::size_t c = 0; c < s.broken.size(); ++c) s.broken[c] = std::uint32_t(c * 2654435761u);
+  for (std::size_t c = 0; c < s.rupture_mask.size(); ++c) s.rupture_mask[c] = std::uint32_t(c * 2654435761u);
   s.shear_force.assign(m.quad.ncell * 6, 0.0);
   for (std::size_t k = 0; k < s.shear_force.size(); ++k) s.shear_force[k] = 1.0 / (k + 1.0);
   const auto dir = std::filesystem::temp_directory_path() / "gbdvib_state_test";
@@ -32,7 +32,7 @@ TEST(StateFile, RoundTripIsBitwise) {
   EXPECT_EQ(r.y, s.y);
   EXPECT_EQ(r.vx, s.vx);
   EXPECT_EQ(r.vy, s.vy);
-  EXPECT_EQ(r.broken, s.broken);
+  EXPECT_EQ(r.rupture_mask, s.rupture_mask);
   EXPECT_EQ(r.shear_force, s.shear_force);
   std::filesystem::remove_all(dir);
 }

@@ -42,7 +42,7 @@ inline StateSnapshot at_rest(const HostModel& m, const std::vector<double>& x, c
   s.y = y;
   s.vx.assign(x.size(), 0.0);
   s.vy.assign(x.size(), 0.0);
-  s.broken.assign(m.num_cells(), 0);
+  s.rupture_mask.assign(m.num_cells(), 0);
   return s;
 }
 

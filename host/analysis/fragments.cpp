@@ -49,22 +49,22 @@ void unite_intact(const CellBlockHost& b, const std::uint32_t* mask, DisjointSet
   }
 }
 
-void check_masks(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  if (broken.size() != m.num_cells())
-    throw std::invalid_argument("fragments: " + std::to_string(broken.size()) + " rupture masks for a model of " +
+void check_masks(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  if (masks.size() != m.num_cells())
+    throw std::invalid_argument("fragments: " + std::to_string(masks.size()) + " rupture masks for a model of " +
                                 std::to_string(m.num_cells()) + " cells");
 }
 
 }  // namespace
 
-std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  check_masks(m, broken);
+std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  check_masks(m, masks);
   DisjointSets ds(m.num_nodes());
   std::size_t offset = 0;
   for (const CellBlockHost* b : m.blocks()) {
     if (b->ncell > 0) {
-      if (b->N == 3) unite_intact<3>(*b, broken.data() + offset, ds);
-      else if (b->N == 4) unite_intact<4>(*b, broken.data() + offset, ds);
+      if (b->N == 3) unite_intact<3>(*b, masks.data() + offset, ds);
+      else if (b->N == 4) unite_intact<4>(*b, masks.data() + offset, ds);
       else throw std::invalid_argument("fragments: a cell block of " + std::to_string(b->N) + " nodes per cell");
     }
     offset += b->ncell;
@@ -98,14 +98,14 @@ CrackCounts cell_crack_counts(std::uint32_t mask, std::uint32_t iface, int nb) {
   return k;
 }
 
-CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  check_masks(m, broken);
+CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  check_masks(m, masks);
   CrackCounts k;
   std::size_t offset = 0;
   for (const CellBlockHost* b : m.blocks()) {
     for (std::size_t c = 0; c < b->ncell; ++c) {
       const std::uint32_t iface = b->iface.empty() ? 0u : b->iface[c];  // grain blocks carry none
-      const CrackCounts n = cell_crack_counts(broken[offset + c], iface, b->bonds_per_cell());
+      const CrackCounts n = cell_crack_counts(masks[offset + c], iface, b->bonds_per_cell());
       k.intra_tensile += n.intra_tensile;
       k.intra_shear += n.intra_shear;
       k.inter_tensile += n.inter_tensile;
@@ -120,10 +120,10 @@ namespace {
 
 // Calls f(block, cell, mask, nodes) for every cell, blocks in HostModel::blocks() order.
 template <class F>
-void for_each_cell(const HostModel& m, const std::vector<std::uint32_t>& broken, F&& f) {
+void for_each_cell(const HostModel& m, const std::vector<std::uint32_t>& masks, F&& f) {
   std::size_t offset = 0;
   for (const CellBlockHost* b : m.blocks()) {
-    for (std::size_t c = 0; c < b->ncell; ++c) f(*b, c, broken[offset + c], &b->nodes[c * b->N]);
+    for (std::size_t c = 0; c < b->ncell; ++c) f(*b, c, masks[offset + c], &b->nodes[c * b->N]);
     offset += b->ncell;
   }
 }
@@ -139,7 +139,7 @@ Components find_components(const HostModel& m, const StateSnapshot& st) {
     throw std::invalid_argument("fragments: the state's positions do not match the model's " + std::to_string(nn) +
                                 " nodes");
   Components k;
-  k.label = fragment_labels(m, st.broken);
+  k.label = fragment_labels(m, st.rupture_mask);
   int nc = 0;
   for (int l : k.label) nc = std::max(nc, l + 1);
   k.pieces.assign(nc, Component{});
@@ -147,7 +147,7 @@ Components find_components(const HostModel& m, const StateSnapshot& st) {
   // Per node its lumped area (Σ V/N over its cells); per component whether it holds an intact
   // cell (no ruptured bond: all its nodes are then in the component).
   k.node_area.assign(nn, 0.0);
-  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
+  for_each_cell(m, st.rupture_mask, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int* nd) {
     // a model read back from snapshots.h5 carries no cell volumes: its areas read 0
     const double v = b.volume.empty() ? 0.0 : b.volume[c];
     k.total_area += v;
@@ -190,7 +190,7 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
   const int nc = s.components;
   const double total = k.total_area;
   // The failure area: cells with any ruptured bond or angle (a shear bit never stands alone).
-  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int*) {
+  for_each_cell(m, st.rupture_mask, [&](const CellBlockHost& b, std::size_t c, std::uint32_t mask, const int*) {
     if (mask & rupture_mask::rupture_bits) s.failure_area += b.volume[c];
   });
   if (total > 0) s.failure_area_fraction = s.failure_area / total;
@@ -282,13 +282,13 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
     past[n] = 1;
     s.crater_depth = std::max(s.crater_depth, face - (m.x[n] * nx + m.y[n] * ny));
   }
-  for_each_cell(m, st.broken, [&](const CellBlockHost& b, std::size_t c, std::uint32_t, const int* nd) {
+  for_each_cell(m, st.rupture_mask, [&](const CellBlockHost& b, std::size_t c, std::uint32_t, const int* nd) {
     for (int a = 0; a < b.N; ++a)
       if (!past[nd[a]]) return;
     s.crater_area += b.volume[c];
   });
 
-  s.cracks = count_cracks(m, st.broken);
+  s.cracks = count_cracks(m, st.rupture_mask);
   s.tensile_cracks = s.cracks.intra_tensile + s.cracks.inter_tensile;
   s.shear_cracks = s.cracks.intra_shear + s.cracks.inter_shear;
   s.tensile_shear_ratio = s.shear_cracks > 0 ? double(s.tensile_cracks) / double(s.shear_cracks) : 0.0;

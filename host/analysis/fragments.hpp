@@ -85,9 +85,9 @@ struct FragmentStats {
 
 // Per node: the component it belongs to (0 … fragments−1, ordered by the lowest node id).
 // `broken` holds one rupture mask per cell in HostModel::blocks() order. O(cells).
-std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint32_t>& broken);
+std::vector<int> fragment_labels(const HostModel& m, const std::vector<std::uint32_t>& masks);
 
-CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& broken);
+CrackCounts count_cracks(const HostModel& m, const std::vector<std::uint32_t>& masks);
 // The same for one cell: its rupture mask, its interface-bond mask (0 in a grain block) and
 // its bonds per cell.
 CrackCounts cell_crack_counts(std::uint32_t mask, std::uint32_t iface, int bonds_per_cell);

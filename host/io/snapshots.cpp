@@ -223,16 +223,16 @@ const char* bond_state_name(int s) {
   }
 }
 
-std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  if (broken.size() != m.num_cells())
-    throw std::invalid_argument("cell_crack_classes: " + std::to_string(broken.size()) + " rupture masks for " +
+std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  if (masks.size() != m.num_cells())
+    throw std::invalid_argument("cell_crack_classes: " + std::to_string(masks.size()) + " rupture masks for " +
                                 std::to_string(m.num_cells()) + " cells");
   std::vector<std::uint8_t> v;
-  v.reserve(broken.size());
+  v.reserve(masks.size());
   std::size_t cell = 0;
   for (const CellBlockHost* b : m.blocks())
     for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
-      const CrackCounts k = cell_crack_counts(broken[cell], b->iface.empty() ? 0u : b->iface[c], b->bonds_per_cell());
+      const CrackCounts k = cell_crack_counts(masks[cell], b->iface.empty() ? 0u : b->iface[c], b->bonds_per_cell());
       const long long n[4] = {k.intra_tensile, k.intra_shear, k.inter_tensile, k.inter_shear};
       int best = -1;
       for (int i = 0; i < 4; ++i)
@@ -242,33 +242,33 @@ std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vect
   return v;
 }
 
-std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  if (broken.size() != m.num_cells())
-    throw std::invalid_argument("bond_states: " + std::to_string(broken.size()) + " rupture masks for " +
+std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  if (masks.size() != m.num_cells())
+    throw std::invalid_argument("bond_states: " + std::to_string(masks.size()) + " rupture masks for " +
                                 std::to_string(m.num_cells()) + " cells");
   std::vector<std::uint8_t> v;
   v.reserve(num_bonds(m));
   std::size_t cell = 0;
   for (const CellBlockHost* b : m.blocks())
     for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
-      const std::uint32_t mask = broken[cell], iface = b->iface.empty() ? 0u : b->iface[c];
+      const std::uint32_t mask = masks[cell], iface = b->iface.empty() ? 0u : b->iface[c];
       for (int e = 0; e < b->bonds_per_cell(); ++e) v.push_back(std::uint8_t(bond_crack(mask, iface, e)));
     }
   return v;
 }
 
-std::vector<double> cell_damage(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  if (broken.size() != m.num_cells())
-    throw std::invalid_argument("cell_damage: " + std::to_string(broken.size()) + " rupture masks for " +
+std::vector<double> cell_damage(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  if (masks.size() != m.num_cells())
+    throw std::invalid_argument("cell_damage: " + std::to_string(masks.size()) + " rupture masks for " +
                                 std::to_string(m.num_cells()) + " cells");
   std::vector<double> v;
-  v.reserve(broken.size());
+  v.reserve(masks.size());
   std::size_t cell = 0;
   for (const CellBlockHost* b : m.blocks()) {
     const int n = b->bonds_per_cell() + b->angles_per_cell();
     const std::uint32_t bits = (1u << n) - 1u;
     for (std::size_t c = 0; c < b->ncell; ++c, ++cell)
-      v.push_back(double(std::bitset<32>(broken[cell] & bits).count()) / n);
+      v.push_back(double(std::bitset<32>(masks[cell] & bits).count()) / n);
   }
   return v;
 }
@@ -381,19 +381,20 @@ void SnapshotWriter::write(const StateSnapshot& st, const SnapshotMeta& meta) {
   Impl& d = *impl_;
   const std::size_t nn = d.k.nodes;
   if (st.x.size() != nn || st.y.size() != nn || st.vx.size() != nn || st.vy.size() != nn ||
-      st.broken.size() != d.k.cells || (!st.shear_force.empty() && st.shear_force.size() != d.k.bonds))
+      st.rupture_mask.size() != d.k.cells || (!st.shear_force.empty() && st.shear_force.size() != d.k.bonds))
     throw std::invalid_argument(d.h5 + ": a snapshot whose sizes are not the model's (" + std::to_string(st.x.size()) +
-                                " positions for " + std::to_string(nn) + " nodes, " + std::to_string(st.broken.size()) +
-                                " masks for " + std::to_string(d.k.cells) + " cells)");
+                                " positions for " + std::to_string(nn) + " nodes, " +
+                                std::to_string(st.rupture_mask.size()) + " masks for " + std::to_string(d.k.cells) +
+                                " cells)");
   char name[32];
   std::snprintf(name, sizeof name, "%06lld", d.next_index);
   const std::string g = std::string("/snapshots/") + name;
   const std::vector<double> pos = xyz(st.x, st.y), vel = xyz(st.vx, st.vy);
   std::vector<double> disp(3 * nn, 0.0);
   for (std::size_t n = 0; n < nn; ++n) disp[3 * n] = st.x[n] - d.x0[n], disp[3 * n + 1] = st.y[n] - d.y0[n];
-  const std::vector<std::uint8_t> state = bond_states(d.model, st.broken);
-  const std::vector<std::uint8_t> crack_class = cell_crack_classes(d.model, st.broken);
-  const std::vector<double> damage = cell_damage(d.model, st.broken);
+  const std::vector<std::uint8_t> state = bond_states(d.model, st.rupture_mask);
+  const std::vector<std::uint8_t> crack_class = cell_crack_classes(d.model, st.rupture_mask);
+  const std::vector<double> damage = cell_damage(d.model, st.rupture_mask);
   const std::vector<double> shear = st.shear_force.empty() ? std::vector<double>(d.k.bonds, 0.0) : st.shear_force;
   {
     const std::unique_ptr<H5Writer> wp = open_for_append(d.h5);
@@ -408,7 +409,7 @@ void SnapshotWriter::write(const StateSnapshot& st, const SnapshotMeta& meta) {
       w.dataset((g + "/cell_crack_class").c_str(), crack_class, 0,
                 "0 intact, 1 intra-granular tensile, 2 intra-granular shear, 3 inter-granular tensile, "
                 "4 inter-granular shear (the class of most of the cell's ruptures)");
-      w.dataset((g + "/rupture_mask").c_str(), st.broken, 0,
+      w.dataset((g + "/rupture_mask").c_str(), st.rupture_mask, 0,
                 "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26");
       w.dataset((g + "/bond_state").c_str(), state, 0,
                 "0 intact, 1 intra-granular tensile, 2 inter-granular tensile, 3 inter-granular shear");
@@ -526,8 +527,8 @@ StateSnapshot SnapshotReader::state(std::size_t i) const {
     s.x[n] = pos[k * n], s.y[n] = pos[k * n + 1];
     s.vx[n] = vel[k * n], s.vy[n] = vel[k * n + 1];
   }
-  s.broken = r.dataset<std::uint32_t>((e.group + "/rupture_mask").c_str());
-  if (s.broken.size() != model_.num_cells())
+  s.rupture_mask = r.dataset<std::uint32_t>((e.group + "/rupture_mask").c_str());
+  if (s.rupture_mask.size() != model_.num_cells())
     throw std::runtime_error(path_ + ": " + e.group + "/rupture_mask: not one per cell");
   s.shear_force = r.dataset<double>((e.group + "/crack_face_shear_force_N_per_m").c_str());
   return s;

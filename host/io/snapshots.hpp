@@ -70,12 +70,12 @@ const char* bond_state_name(int state);  // "intact", "intra-granular tensile", 
 enum CellCrackClass : std::uint8_t {
   cell_intact = 0, cell_intra_tensile = 1, cell_intra_shear = 2, cell_inter_tensile = 3, cell_inter_shear = 4
 };
-std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken);
+std::vector<std::uint8_t> cell_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& masks);
 
 // The state of every bond from the rupture masks (one per cell, block order).
-std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& broken);
+std::vector<std::uint8_t> bond_states(const HostModel& m, const std::vector<std::uint32_t>& masks);
 // Per cell: the fraction of its bonds and angles ruptured (1).
-std::vector<double> cell_damage(const HostModel& m, const std::vector<std::uint32_t>& broken);
+std::vector<double> cell_damage(const HostModel& m, const std::vector<std::uint32_t>& masks);
 // Per cell, block order: the mineral of the grain of its first node.
 std::vector<int> cell_minerals(const HostModel& m);
 

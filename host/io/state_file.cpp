@@ -31,7 +31,7 @@ void write_state_datasets(H5Writer& w, const StateSnapshot& s, const HostModel* 
   }
   // Each file keeps the description it has always had: the final state, read without the code,
   // names the bits.
-  w.dataset("broken", s.broken, 0,
+  w.dataset("broken", s.rupture_mask, 0,
             reference ? "bit mask per cell: bonds, then angles, then shear-failed interface bonds from bit 26"
                       : "rupture mask per cell");
   w.dataset("shear_force", s.shear_force, 0, "N/m");
@@ -42,7 +42,7 @@ void read_state_datasets(const H5Reader& r, StateSnapshot& s, const char* kind) 
   s.y = r.required<double>("y", kind);
   s.vx = r.required<double>("vx", kind);
   s.vy = r.required<double>("vy", kind);
-  s.broken = r.required<std::uint32_t>("broken", kind);
+  s.rupture_mask = r.required<std::uint32_t>("broken", kind);
   s.shear_force = r.required<double>("shear_force", kind);
 }
 

@@ -22,7 +22,7 @@ void block_energy(const CellBlockHost& b, const StateSnapshot& st, const GrainBo
   constexpr std::uint32_t all_bonds = (1u << NB) - 1u;
   for (std::size_t c = 0; c < b.ncell; ++c) {
     const int* nd = &b.nodes[c * N];
-    const std::uint32_t mask = st.broken[cell0 + c];
+    const std::uint32_t mask = st.rupture_mask[cell0 + c];
     double e = 0.0;
     for (int bb = 0; bb < NB; ++bb) {
       const int i = nd[Topo::bi(bb)], j = nd[Topo::bj(bb)];
@@ -59,9 +59,9 @@ void block_energy(const CellBlockHost& b, const StateSnapshot& st, const GrainBo
 
 std::vector<double> cell_strain_energy(const HostModel& m, const StateSnapshot& st, const GrainBoundary& contact,
                                        bool crack_faces) {
-  if (st.x.size() != m.num_nodes() || st.y.size() != m.num_nodes() || st.broken.size() != m.num_cells())
+  if (st.x.size() != m.num_nodes() || st.y.size() != m.num_nodes() || st.rupture_mask.size() != m.num_cells())
     throw std::invalid_argument("cell_strain_energy: the state (" + std::to_string(st.x.size()) + " nodes, " +
-                                std::to_string(st.broken.size()) + " cells) is not of the model (" +
+                                std::to_string(st.rupture_mask.size()) + " cells) is not of the model (" +
                                 std::to_string(m.num_nodes()) + " nodes, " + std::to_string(m.num_cells()) + " cells)");
   std::vector<double> out(m.num_cells(), 0.0);
   std::size_t cell0 = 0, bond0 = 0;

@@ -22,9 +22,9 @@ namespace {
 
 void check_snapshot(const HostModel& m, const StateSnapshot& st) {
   const std::size_t nn = m.num_nodes();
-  if (st.x.size() != nn || st.y.size() != nn || st.broken.size() != m.num_cells())
+  if (st.x.size() != nn || st.y.size() != nn || st.rupture_mask.size() != m.num_cells())
     throw std::invalid_argument("failure picture: a snapshot of " + std::to_string(st.x.size()) + " nodes and " +
-                                std::to_string(st.broken.size()) + " cells for a model of " + std::to_string(nn) +
+                                std::to_string(st.rupture_mask.size()) + " cells for a model of " + std::to_string(nn) +
                                 " nodes and " + std::to_string(m.num_cells()) + " cells");
 }
 
@@ -148,8 +148,8 @@ std::array<double, 3> fragment_colour(int rank) {
 }
 
 // The counting of host/analysis/fragments.cpp (one implementation), in the legend's order.
-CrackClassCounts count_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken) {
-  const CrackCounts c = count_cracks(m, broken);
+CrackClassCounts count_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& masks) {
+  const CrackCounts c = count_cracks(m, masks);
   CrackClassCounts k;
   k.n[crack_intra_tensile] = c.intra_tensile;
   k.n[crack_intra_shear] = c.intra_shear;
@@ -273,7 +273,7 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
     for (const CellBlockHost* b : m.blocks()) {
       const int nb = b->bonds_per_cell(), na = b->angles_per_cell();
       for (std::size_t c = 0; c < b->ncell; ++c, ++cell) {
-        const std::uint32_t mask = st.broken[cell], iface = b->iface.empty() ? 0u : b->iface[c];
+        const std::uint32_t mask = st.rupture_mask[cell], iface = b->iface.empty() ? 0u : b->iface[c];
         if (!mask) continue;
         const int* nd = &b->nodes[c * b->N];
         if (k == crack_intra_shear) {

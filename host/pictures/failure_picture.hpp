@@ -23,7 +23,7 @@ struct CrackClassCounts {
   std::array<long long, 4> n{};  // by CrackClass: ruptured bonds (tensile, inter shear), ruptured angles (intra shear)
 };
 // The crack classes counted from the rupture masks, as the run's samples count them.
-CrackClassCounts count_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& broken);
+CrackClassCounts count_crack_classes(const HostModel& m, const std::vector<std::uint32_t>& masks);
 // A saturated colour per crack class, apart from every mineral colour of the first palette.
 std::array<double, 3> crack_colour(int crack_class);
 // The fill of an interface cell whose first node's grain is of mineral `index`: a darker shade

@@ -28,7 +28,7 @@ Scene scene_of(const HostModel& m, const StateSnapshot& st, const FailurePicture
     throw std::invalid_argument(std::string("failure picture: the cracks-only view colours no cells, so it takes no "
                                             "colour mode (asked for ") + colour_by_name(o.colour_by) + ")");
   Scene sc;
-  sc.counts = count_crack_classes(m, st.broken);
+  sc.counts = count_crack_classes(m, st.rupture_mask);
   sc.cracks = !is_scalar(o.colour_by);
   const double font = failure_font(o.width_px);
   const double crack_w = o.cracks_only ? 3.0 : 2.0;

@@ -65,7 +65,7 @@ std::vector<double> cell_values(const HostModel& m, const StateSnapshot& st, Col
     throw std::invalid_argument("cell_values: a state of " + std::to_string(st.x.size()) + " nodes for a model of " +
                                 std::to_string(nn));
   switch (c) {
-    case ColourBy::damage: return cell_damage(m, st.broken);
+    case ColourBy::damage: return cell_damage(m, st.rupture_mask);
     case ColourBy::displacement:
       return node_mean(m, [&](int n) { return std::hypot(st.x[n] - m.x[n], st.y[n] - m.y[n]); });
     case ColourBy::velocity:

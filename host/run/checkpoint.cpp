@@ -128,7 +128,7 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     w.dataset("damp_diss", e.damp_diss, 0, "J/m");
     w.dataset("work_ext", e.work_ext, 0, "J/m");
     w.dataset("work_load", e.work_load, 0, "J/m");
-    w.dataset("released", e.released, 0, "J/m");
+    w.dataset("released", e.rupture_energy, 0, "J/m");
     w.dataset("friction", e.friction, 0, "J/m");
     w.dataset("held_mask", e.held_mask, 0, "bit 0 x, bit 1 y");
     w.dataset("engine", std::vector<double>{double(st.step), st.time, e.damping, e.load_scale,
@@ -162,7 +162,7 @@ void read_checkpoint(const std::string& path, const std::string& case_digest, En
   e.damp_diss = read_ds<double>(f, "damp_diss");
   e.work_ext = read_ds<double>(f, "work_ext");
   e.work_load = read_ds<double>(f, "work_load");
-  e.released = read_ds<double>(f, "released");
+  e.rupture_energy = read_ds<double>(f, "released");
   e.friction = read_ds<double>(f, "friction");
   e.held_mask = read_ds<std::uint8_t>(f, "held_mask");
   const std::vector<double> eng = read_ds<double>(f, "engine");
@@ -180,8 +180,9 @@ void read_checkpoint(const std::string& path, const std::string& case_digest, En
     s.release_cell_strain = read_ds<double>(f, "release_cell_strain");
     s.release_cell_rupture = read_ds<double>(f, "release_cell_rupture");
     s.release_cell_friction = read_ds<double>(f, "release_cell_friction");
-    if (s.release_cell_strain.size() != st.broken.size() || s.release_cell_rupture.size() != st.broken.size() ||
-        s.release_cell_friction.size() != st.broken.size())
+    const std::size_t cells = st.rupture_mask.size();
+    if (s.release_cell_strain.size() != cells || s.release_cell_rupture.size() != cells ||
+        s.release_cell_friction.size() != cells)
       throw std::runtime_error(path + ": the release's cell accounts do not match its cells");
   }
 }

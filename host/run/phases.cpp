@@ -68,7 +68,7 @@ void Phases::after_sample(SeriesRow& row, bool released_now, long long step) {
     // The baseline of the account of what flies: where the energy is at the release.
     const EngineCheckpoint at = engine_.checkpoint(ls_.step, ls_.t);
     ls_.release_cell_strain = cell_strain_energy(model_, at.state, cs_.grain_boundary, at.crack_faces);
-    ls_.release_cell_rupture = at.released;
+    ls_.release_cell_rupture = at.rupture_energy;
     ls_.release_cell_friction = at.friction;
   }
   if (sfut_ && !ls_.release.done && row.stress >= 0.9 * release_target_) ls_.near_release = true;

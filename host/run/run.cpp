@@ -98,7 +98,7 @@ const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGT
 std::string state_digest(const StateSnapshot& st) {
   Fnv1a h;
   for (const auto* v : {&st.x, &st.y, &st.vx, &st.vy}) h.add(v->data(), v->size() * sizeof(double));
-  h.add(st.broken.data(), st.broken.size() * sizeof(std::uint32_t));
+  h.add(st.rupture_mask.data(), st.rupture_mask.size() * sizeof(std::uint32_t));
   h.add(st.shear_force.data(), st.shear_force.size() * sizeof(double));
   return h.hex();
 }

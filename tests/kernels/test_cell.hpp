@@ -42,7 +42,7 @@ struct OneTriangle {
   CellBlock<double> cb;
   MaterialTable<double> mat;
   View1<double> x, y, vx, vy, fx, fy;
-  std::uint32_t broken = 0;  // the rupture mask the cell starts from
+  std::uint32_t rupture_mask = 0;  // the one the cell starts from
 
   double l0(int b) const {
     const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
@@ -67,8 +67,8 @@ struct OneTriangle {
     cb.bond_mat = view_of<std::uint8_t>({0, 0, 0});
     cb.lambda = view_of<double>({lambda, lambda, lambda});
     cb.angle_mat = view_of<std::uint8_t>({0, 0, 0});
-    cb.broken = view_of<std::uint32_t>({broken});
-    cb.released = view_of<double>({0.0});
+    cb.rupture_mask = view_of<std::uint32_t>({rupture_mask});
+    cb.rupture_energy = view_of<double>({0.0});
     cb.energy = view_of<double>({0.0});
     cb.iface = view_of<std::uint32_t>({iface});
     cb.c_n = view_of(c_n);
@@ -118,7 +118,7 @@ TEST(CellKernel, StretchedBondPullsItsEndsTogether) {
     EXPECT_NEAR(fy[n], ey[n], 1e-9 * t.A * dx) << n;
   }
   EXPECT_GT(fx[0], 0.0);
-  EXPECT_EQ(host_of(t.cb.broken)[0], 0u);
+  EXPECT_EQ(host_of(t.cb.rupture_mask)[0], 0u);
 }
 
 TEST(CellKernel, RuptureSetsTheBitAndReleasesTheEnergy) {
@@ -127,10 +127,10 @@ TEST(CellKernel, RuptureSetsTheBitAndReleasesTheEnergy) {
   const double dx = 5e-6;  // strain 5e-3 > ε_r on bond 0
   t.place({0.0, 1e-3 + dx, 0.3e-3}, {0.0, 0.0, 0.9e-3});
   t.run<false, false>();
-  const std::uint32_t mask = host_of(t.cb.broken)[0];
+  const std::uint32_t mask = host_of(t.cb.rupture_mask)[0];
   EXPECT_TRUE(mask & rupture_mask::bond_bit(0));
   EXPECT_EQ(mask & ~rupture_mask::bond_bit(0), 0u);  // nothing else, no angle with λ = 0
-  EXPECT_NEAR(host_of(t.cb.released)[0], 0.5 * t.A * dx * dx, 1e-6 * 0.5 * t.A * dx * dx);
+  EXPECT_NEAR(host_of(t.cb.rupture_energy)[0], 0.5 * t.A * dx * dx, 1e-6 * 0.5 * t.A * dx * dx);
 }
 
 TEST(CellKernel, InterfaceBondFailsInShearWithItsShearBit) {
@@ -143,7 +143,7 @@ TEST(CellKernel, InterfaceBondFailsInShearWithItsShearBit) {
   const double dx = -2e-6;  // compressed: f_n = −1e4 N per m, |τ| = 100 MPa > c
   t.place({0.0, 1e-3 + dx, 0.3e-3}, {0.0, 0.0, 0.9e-3});
   t.run<false, false, true>();
-  const std::uint32_t mask = host_of(t.cb.broken)[0];
+  const std::uint32_t mask = host_of(t.cb.rupture_mask)[0];
   EXPECT_TRUE(mask & rupture_mask::bond_bit(0));
   EXPECT_TRUE(mask & rupture_mask::shear_bit(0));
   EXPECT_EQ(bond_crack(mask, t.iface, 0), BondCrack::inter_shear);
@@ -223,7 +223,7 @@ TEST(CellKernel, ForcesAreMinusTheSlopeOfTheEnergy) {
     };
     t.place(px, py);
     t.run<true, false>();
-    ASSERT_EQ(host_of(t.cb.broken)[0], 0u) << "the test's deformation must stay below rupture";
+    ASSERT_EQ(host_of(t.cb.rupture_mask)[0], 0u) << "the test's deformation must stay below rupture";
     const auto fx = host_of(t.fx), fy = host_of(t.fy);
     double largest = 0.0;
     for (int n = 0; n < 3; ++n) largest = std::max({largest, std::abs(fx[n]), std::abs(fy[n])});
@@ -245,7 +245,7 @@ TEST(CellKernel, ARupturedBondsFaceActsWithoutAnySwitch) {
   const double dx = -2e-6;  // bond 0 (nodes 0–1, along x) closed by 2e-6 m
   const std::vector<double> px{0.0, 1e-3 + dx, 0.3e-3}, py{0.0, 0.0, 0.9e-3};
   OneTriangle t, everywhere;
-  t.broken = everywhere.broken = rupture_mask::bond_bit(0);
+  t.rupture_mask = everywhere.rupture_mask = rupture_mask::bond_bit(0);
   t.place(px, py);
   everywhere.place(px, py);
   t.run<false, false>();
@@ -264,7 +264,7 @@ TEST(CellKernel, ARupturedBondsFaceActsWithoutAnySwitch) {
     EXPECT_TRUE(same_bits(fx[n], ex[n]) && same_bits(fy[n], ey[n])) << n;
   }
   EXPECT_LT(fx[0], 0.0);  // node 0 pushed away from node 1
-  EXPECT_EQ(host_of(t.cb.broken)[0], rupture_mask::bond_bit(0));
+  EXPECT_EQ(host_of(t.cb.rupture_mask)[0], rupture_mask::bond_bit(0));
 }
 
 // A cell without a ruptured bond skips the face terms: the same bits as running them, with
@@ -336,7 +336,7 @@ TEST(CellKernel, CellReadingFailsTheBoundaryByItsCellsTraction) {
     t.cp.cohesion = cohesion;
     t.place(px, py);
     t.run<true, false, true>();
-    return host_of(t.cb.broken)[0];
+    return host_of(t.cb.rupture_mask)[0];
   };
   constexpr double margin = 1e-4;
   EXPECT_EQ(failed(sigma_n * (1 + margin), 1e30), 0u);
