@@ -1,12 +1,17 @@
 // run_figures (host/run/run_figures.hpp): a run's headline numbers from a made-up time series and
-// fragment statistics, against values worked by hand.
+// fragment statistics, against values worked by hand; summary.json's numbers when one is not
+// finite.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "host/case/case_file.hpp"
 #include "host/run/run_figures.hpp"
+#include "host/run/run_output.hpp"
+#include "temp_dir.hpp"
 
 using namespace gbdvib;
 
@@ -128,9 +133,9 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   r.series[4].ejected_kinetic_energy = 5.0;
   r.series[3].flying_kinetic_energy = 11.0;  // the largest
   r.series[4].flying_kinetic_energy = 9.0;
-  r.release_stress = 32e6;
-  r.release_strain = 1.2e-3;
-  r.release_strain_energy = 40.0;
+  r.release.stress = 32e6;
+  r.release.strain = 1.2e-3;
+  r.release.strain_energy = 40.0;
   FragmentStats b;
   b.ejected = 2;
   b.ejected_kinetic_energy = 6.0;
@@ -169,7 +174,28 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   EXPECT_EQ(v.at("flying_pieces_reach_at_release_J_per_m"), 4.0);
 
   // No strain energy at the release: the ratios are 0, not a division by zero.
-  r.release_strain_energy = 0.0;
+  r.release.strain_energy = 0.0;
   v = by_name(run_figures(cs, r, b));
   EXPECT_EQ(v.at("ejected_kinetic_energy_ratio"), 0.0);
+}
+
+// summary.json is JSON: a figure or a number that is not finite (a modulus without a loading
+// phase, a ratio of nothing) is written null, never nan or inf, which no JSON reader takes.
+TEST(RunFigures, SummaryWritesNullForANumberThatIsNotFinite) {
+  const gbdvib::testing::TempDir d("summary_null");
+  const CaseSpec cs = parse_case("", "summary_null.toml", {}, d.path.string());
+  RunResult r = uniaxial_run();
+  r.youngs_modulus = std::numeric_limits<double>::quiet_NaN();
+  r.figures = {{"finite_MPa", 1.5}, {"not_a_number", std::numeric_limits<double>::quiet_NaN()},
+               {"infinite", std::numeric_limits<double>::infinity()},
+               {"minus_infinite", -std::numeric_limits<double>::infinity()}};
+  write_summary(d / "summary.json", cs, r, FragmentStats{}, 0, 0, 1);
+  const std::string s = gbdvib::testing::read(d.path / "summary.json");
+  EXPECT_NE(s.find("\"youngs_modulus_GPa\": null,"), std::string::npos);
+  EXPECT_NE(s.find("\"figures\": {\"finite_MPa\": 1.5, \"not_a_number\": null, \"infinite\": null, "
+                   "\"minus_infinite\": null}"),
+            std::string::npos)
+      << s;
+  for (const char* bad : {": nan", ": -nan", ": inf", ": -inf"}) EXPECT_EQ(s.find(bad), std::string::npos) << bad;
+  EXPECT_FALSE(d.has_tmp_files());
 }

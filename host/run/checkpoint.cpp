@@ -6,6 +6,7 @@
 #include "host/case/atomic_file.hpp"
 #include "host/case/digest.hpp"
 #include "host/io/h5_writer.hpp"
+#include "host/io/state_file.hpp"
 #include "host/version.hpp"
 
 namespace gbdvib {
@@ -40,8 +41,8 @@ SeriesRow unpack_row(const double* v) {
 // The loop's scalars, in a fixed order (integers are exact as doubles below 2^53).
 std::vector<double> pack_loop(const LoopState& s) {
   return {double(s.step), s.t, s.disp, double(int(s.phase)), s.t_load0, s.peak, s.strain_at_peak,
-          double(s.near_release), double(s.released), double(s.release_step), s.release_time,
-          s.release_stress, s.release_strain, s.release_U, double(s.post_peak_event), double(s.failed),
+          double(s.near_release), double(s.release.done), double(s.release.step), s.release.time,
+          s.release.stress, s.release.strain, s.release.strain_energy, double(s.post_peak_event), double(s.failed),
           s.failure_time, s.next_snapshot_strain, s.next_frame_time, double(s.bb), double(s.ba),
           s.next_snapshot_time};
 }
@@ -56,12 +57,12 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
   s.peak = v[5];
   s.strain_at_peak = v[6];
   s.near_release = v[7] != 0;
-  s.released = v[8] != 0;
-  s.release_step = (long long)v[9];
-  s.release_time = v[10];
-  s.release_stress = v[11];
-  s.release_strain = v[12];
-  s.release_U = v[13];
+  s.release.done = v[8] != 0;
+  s.release.step = (long long)v[9];
+  s.release.time = v[10];
+  s.release.stress = v[11];
+  s.release.strain = v[12];
+  s.release.strain_energy = v[13];
   s.post_peak_event = v[14] != 0;
   s.failed = v[15] != 0;
   s.failure_time = v[16];
@@ -73,10 +74,10 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
 }
 
 // A dataset of the checkpoint; a missing one means the file is not a checkpoint.
+constexpr const char* kCheckpoint = "gbdvib checkpoint";
 template <class T>
 std::vector<T> read_ds(const H5Reader& r, const char* name) {
-  if (!r.exists(name)) throw std::runtime_error(r.path() + ": not a gbdvib checkpoint (no dataset " + name + ")");
-  return r.dataset<T>(name);
+  return r.required<T>(name, kCheckpoint);
 }
 
 // A string attribute of the file; "" when it has none (or one that is not a string).
@@ -123,16 +124,11 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     for (const SeriesRow& r : s.series) pack_row(r, rows);
     w.dataset("series", rows, kRowFields, "time-series rows (host/checkpoint.cpp)");
     const StateSnapshot& st = e.state;
-    w.dataset("x", st.x, 0, "m");
-    w.dataset("y", st.y, 0, "m");
-    w.dataset("vx", st.vx, 0, "m/s");
-    w.dataset("vy", st.vy, 0, "m/s");
-    w.dataset("broken", st.broken, 0, "rupture mask per cell");
-    w.dataset("shear_force", st.shear_force, 0, "N/m");
+    write_state_datasets(w, st, /*reference=*/nullptr);  // the mesh is the case's
     w.dataset("damp_diss", e.damp_diss, 0, "J/m");
     w.dataset("work_ext", e.work_ext, 0, "J/m");
     w.dataset("work_load", e.work_load, 0, "J/m");
-    w.dataset("released", e.released, 0, "J/m");
+    w.dataset("released", e.rupture_energy, 0, "J/m");
     w.dataset("friction", e.friction, 0, "J/m");
     w.dataset("held_mask", e.held_mask, 0, "bit 0 x, bit 1 y");
     w.dataset("engine", std::vector<double>{double(st.step), st.time, e.damping, e.load_scale,
@@ -162,16 +158,11 @@ void read_checkpoint(const std::string& path, const std::string& case_digest, En
   s.series.clear();
   for (std::size_t k = 0; k + kRowFields <= rows.size(); k += kRowFields) s.series.push_back(unpack_row(&rows[k]));
   StateSnapshot& st = e.state;
-  st.x = read_ds<double>(f, "x");
-  st.y = read_ds<double>(f, "y");
-  st.vx = read_ds<double>(f, "vx");
-  st.vy = read_ds<double>(f, "vy");
-  st.broken = read_ds<std::uint32_t>(f, "broken");
-  st.shear_force = read_ds<double>(f, "shear_force");
+  read_state_datasets(f, st, kCheckpoint);
   e.damp_diss = read_ds<double>(f, "damp_diss");
   e.work_ext = read_ds<double>(f, "work_ext");
   e.work_load = read_ds<double>(f, "work_load");
-  e.released = read_ds<double>(f, "released");
+  e.rupture_energy = read_ds<double>(f, "released");
   e.friction = read_ds<double>(f, "friction");
   e.held_mask = read_ds<std::uint8_t>(f, "held_mask");
   const std::vector<double> eng = read_ds<double>(f, "engine");
@@ -189,8 +180,9 @@ void read_checkpoint(const std::string& path, const std::string& case_digest, En
     s.release_cell_strain = read_ds<double>(f, "release_cell_strain");
     s.release_cell_rupture = read_ds<double>(f, "release_cell_rupture");
     s.release_cell_friction = read_ds<double>(f, "release_cell_friction");
-    if (s.release_cell_strain.size() != st.broken.size() || s.release_cell_rupture.size() != st.broken.size() ||
-        s.release_cell_friction.size() != st.broken.size())
+    const std::size_t cells = st.rupture_mask.size();
+    if (s.release_cell_strain.size() != cells || s.release_cell_rupture.size() != cells ||
+        s.release_cell_friction.size() != cells)
       throw std::runtime_error(path + ": the release's cell accounts do not match its cells");
   }
 }
