@@ -194,6 +194,35 @@ def verdict(rows, key, fig, expect):
     return f"{what} (largest seed spread {spread:.2g}; runs per value: {n}) — {call}"
 
 
+# The same trends on the granite calibrated with the cell reading (cases/paper/calibrated_cell/),
+# five seeds a value; their tables are kept in the repository (bench/results/paper_studies/).
+CELL_TRENDS = [("calibrated_cell_" + t[0], "calibrated_cell_" + t[0]) + t[2:] for t in TRENDS]
+CELL_STUDIES = os.path.join(ROOT, "bench", "results", "paper_studies")
+
+
+def cell_trends(lines, root=CELL_STUDIES):
+    lines.append("## The rock burst on the cell-calibrated granite (section 4)\n")
+    lines.append("The SFUT of cases/paper/calibrated_cell/sfut.toml (grain_boundary.contact_stress = \"cell\"; "
+                 "nearly intact at the release: 32 ruptured bonds at seed 1), H 150 mm, T 60 mm (T 30 mm in the H/T "
+                 "study), 1 mm mesh, release of the right face at 80 % of its calibrated UCS (182.3 MPa), five "
+                 "microstructures (seeds 1–5) per value. Tables from bench/results/paper_studies/<study>/.\n")
+    for study, name, key, label, paper, fig, expect in CELL_TRENDS:
+        lines.append(f"### {label} (cell-calibrated)\n")
+        lines.append(f"The paper: {paper}.\n")
+        rows = load_summary(root, name)
+        if rows is None:
+            lines.append(f"Not run yet: {command(study)} (`--shard 1/2` and `2/2` beside it), then copy its "
+                         f"study.csv and study_summary.csv to bench/results/paper_studies/{name}/.\n")
+            continue
+        lines.append(f"Ours: {command(study)} (release at " + pm(rows[0], "release_stress_MPa") + " MPa).\n")
+        lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
+        lines.append("|---|" + "---|" * len(FIGS))
+        for r in rows:
+            lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in FIGS) + " |")
+        lines.append("")
+        lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
+
+
 def trends(root, lines):
     lines.append("## The rock burst: SFUT trends (section 4)\n")
     lines.append("The SFUT of cases/paper/sfut.toml: H 150 mm, T 60 mm (T 30 mm in the H/T study), 1 mm mesh, "
@@ -542,6 +571,7 @@ def main():
     lab_tests(root, lines)
     confined(root, lines)
     trends(root, lines)
+    cell_trends(lines)
     at = mesh_dependence(lines) or {}
     names = ["paper_lab_tests", "paper_confined_series"] + [t[1] for t in TRENDS]
     lattice_studies = [n for n in names if mesh_of(root, n)[0] and mesh_of(root, n)[0] != {"delaunay"}]
