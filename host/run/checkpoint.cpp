@@ -117,12 +117,10 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     // Which build wrote it: a restart by another build may not give the same bits.
     w.string_attribute(w.file(), "gbdvib_version", version());
     w.string_attribute(w.file(), "source_commit", source_commit());
-    // The descriptions name this file by its path before host/ had layers: kept, so that a
-    // checkpoint is the same bytes as before.
-    w.dataset("loop", pack_loop(s), 0, "loop state (host/checkpoint.cpp)");
+    w.dataset("loop", pack_loop(s), 0, "loop state (host/run/checkpoint.cpp: pack_loop)");
     std::vector<double> rows;
     for (const SeriesRow& r : s.series) pack_row(r, rows);
-    w.dataset("series", rows, kRowFields, "time-series rows (host/checkpoint.cpp)");
+    w.dataset("series", rows, kRowFields, "time-series rows (host/run/checkpoint.cpp)");
     const StateSnapshot& st = e.state;
     write_state_datasets(w, st, /*reference=*/nullptr);  // the mesh is the case's
     w.dataset("damp_diss", e.damp_diss, 0, "J/m");
