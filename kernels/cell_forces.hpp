@@ -62,8 +62,8 @@ struct CellForces {
     // (bench_stability (b), (d)). So rounded, their error is relative to the deformation. The
     // forces, moments and their sums, proportional to the deformation, stay in Real.
     Real vxb[NB], vyb[NB], inv_r[NB], f_over_r[NB], ft[NB], G[NB];
-    Real stretch_of[NB], energy_of[NB];  // of the interface bonds the cell reading defers
-    Real strain[NB];                     // ε_b = s/l0 of the intact bonds (the angles' friction)
+    Real stretch_of[NB];  // s = r − l0 of every bond: the angles' friction, the cell reading's deferred bonds
+    Real energy_of[NB];   // of the interface bonds the cell reading defers
     std::uint32_t deferred = 0;
     double dphi[NB];
     for (int b = 0; b < NB; ++b) {
@@ -81,7 +81,7 @@ struct CellForces {
       if (WithAngles) dphi[b] = bond_rotation(dx, dy, inv_rd, double(cb.e0x(k)), double(cb.e0y(k)));
       const Real L0 = cb.l0(k), A = cb.A(k);
       const Real stretch = bond_stretch(r2, inv_rd, L0);
-      if (WithAngles) strain[b] = stretch / L0;
+      stretch_of[b] = stretch;
       if (old_mask & rupture_mask::bond_bit(b)) {
         crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
@@ -96,7 +96,6 @@ struct CellForces {
       if (WithInterfaces && cp.cell_stress && (iface & rupture_mask::bond_bit(b))) {
         // the cell reading decides after the angles, from the cell's whole stress
         deferred |= rupture_mask::bond_bit(b);
-        stretch_of[b] = stretch;
         energy_of[b] = half_A_s2;
         f_over_r[b] = fn * inv_r[b];
         continue;
@@ -120,7 +119,7 @@ struct CellForces {
     // moment m = λ (θ − θ0). Since ∂θ/∂x = ∂φ(c–k)/∂x − ∂φ(c–i)/∂x, the moments gather per
     // bond into G_b = Σ ±m, applied once per bond in pass 3.
     const double rupture_energy_of_bonds = rupture_energy;
-    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, strain, G, newly_angles, rupture_energy, energy);
+    if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, stretch_of, G, newly_angles, rupture_energy, energy);
 
     // The cell reading's interface bonds: failed by the traction of the cell's stress (bonds,
     // angles and faces as they act now); a failure ends the angles it is a lifeline of, so the
@@ -138,7 +137,7 @@ struct CellForces {
         }
         newly_bonds |= failed;
         newly_angles = 0;
-        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, strain, G, newly_angles, rupture_energy, energy);
+        if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, stretch_of, G, newly_angles, rupture_energy, energy);
       }
     }
 
@@ -178,7 +177,7 @@ struct CellForces {
   // their two bonds where the material has an angle friction), the energy they release (and the
   // stored energy in EnergyOnly mode).
   KOKKOS_INLINE_FUNCTION void angles(int c, std::uint32_t old_mask, std::uint32_t bond_mask, const double* dphi,
-                                     const Real* strain, Real* G, std::uint32_t& newly_angles,
+                                     const Real* stretch, Real* G, std::uint32_t& newly_angles,
                                      double& rupture_energy, double& energy) const {
     constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
     for (int b = 0; b < NB; ++b) G[b] = Real(0);
@@ -202,7 +201,7 @@ struct CellForces {
       }
       const int am = cb.angle_mat(k);
       if ((bond_mask & lifeline) ||
-          angle_ruptures(d, angle_rupture_strain(mat.eps_theta(am), mat.angle_friction(am), strain[b1], strain[b2]))) {
+          angle_ruptures(d, rupture_strain(c, am, stretch, b1, b2))) {
         // dies with a bond ruptured this step, or ruptures itself: its energy is released
         if (!(bond_mask & lifeline)) newly_angles |= abit;
         rupture_energy += half_l_d2;
@@ -212,6 +211,14 @@ struct CellForces {
       G[b2] += m;
       G[b1] -= m;
     }
+  }
+
+  // The rupture strain of an angle of material am on bonds b1, b2: ε_θ, grown by their compression
+  // where the material has an angle friction (their strains s/l0 formed only then).
+  KOKKOS_INLINE_FUNCTION Real rupture_strain(int c, int am, const Real* stretch, int b1, int b2) const {
+    const Real beta = mat.angle_friction(am);
+    if (beta == Real(0)) return mat.eps_theta(am);
+    return angle_rupture_strain(mat.eps_theta(am), beta, stretch[b1] / cb.l0(c * NB + b1), stretch[b2] / cb.l0(c * NB + b2));
   }
 
   // The virial S = Σ_b v_b ⊗ q_b of the cell's pair forces (q_b as pass 3 applies it, on the

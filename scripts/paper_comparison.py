@@ -194,6 +194,16 @@ def verdict(rows, key, fig, expect):
     return f"{what} (largest seed spread {spread:.2g}; runs per value: {n}) — {call}"
 
 
+def trend_table(lines, rows, key, label, fig, expect):
+    """A trend study's figures per value, then the verdict on the paper's direction."""
+    lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
+    lines.append("|---|" + "---|" * len(FIGS))
+    for r in rows:
+        lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in FIGS) + " |")
+    lines.append("")
+    lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
+
+
 # The same trends on the granite calibrated with the cell reading (cases/paper/calibrated_cell/),
 # five seeds a value; their tables are kept in the repository (bench/results/paper_studies/).
 CELL_TRENDS = [("calibrated_cell_" + t[0], "calibrated_cell_" + t[0]) + t[2:] for t in TRENDS]
@@ -215,12 +225,7 @@ def cell_trends(lines, root=CELL_STUDIES):
                          f"study.csv and study_summary.csv to bench/results/paper_studies/{name}/.\n")
             continue
         lines.append(f"Ours: {command(study)} (release at " + pm(rows[0], "release_stress_MPa") + " MPa).\n")
-        lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
-        lines.append("|---|" + "---|" * len(FIGS))
-        for r in rows:
-            lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in FIGS) + " |")
-        lines.append("")
-        lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
+        trend_table(lines, rows, key, label, fig, expect)
 
 
 def trends(root, lines):
@@ -241,12 +246,7 @@ def trends(root, lines):
         ucs = sorted(mesh_of(root, name)[1])
         lines.append(f"Ours: {command(study)} (release at 80 % of " + (", ".join(f"{u:g}" for u in ucs) or "?")
                      + f" MPa). {mesh_line(root, name)}\n")
-        lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
-        lines.append("|---|" + "---|" * len(FIGS))
-        for r in rows:
-            lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in FIGS) + " |")
-        lines.append("")
-        lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
+        trend_table(lines, rows, key, label, fig, expect)
 
 
 def ensemble_rows(path, quantity="UCS"):
