@@ -8,7 +8,10 @@
 # One Xvfb serves every pvpython call, and Xvfb picks a free display number itself (-displayfd):
 # `xvfb-run -a` per call raced (CI, stop 17): it chooses the number from the lock files in /tmp
 # before its server runs, so a server still going down, or another job's, left pvpython with
-# "bad X server connection. DISPLAY=:99" in two of nine checks.
+# "bad X server connection. DISPLAY=:99" in two of nine checks. -noreset: an X server resets when
+# its last client leaves, and a pvpython that connects during the reset is refused the same way
+# (CI, stop 19: "bad X server connection. DISPLAY=:0" in the fourth check, after three had passed;
+# measured on the dev VM: xdpyinfo right after a GLX client, 9 of 500 refused without it, 0 of 500 with).
 set -u
 fixture=$(cd "$1" && pwd)   # a folder holding snapshots.h5, snapshots.xdmf, snapshots_reference.xdmf
 root=$(cd "$2" && pwd)
@@ -19,7 +22,7 @@ for p in pvpython Xvfb; do
   }
 done
 source "$(dirname "${BASH_SOURCE[0]}")/cli_common.sh"
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
+Xvfb -displayfd 3 -noreset -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null; rm -rf "$work"' EXIT
 # -displayfd writes the number once the server accepts connections
