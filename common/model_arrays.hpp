@@ -70,7 +70,7 @@ struct ModelArrays {
 // The held nodes and loads of a test, as the node kernels need them.
 struct BoundaryArrays {
   std::vector<int> held;            // nodes with at least one held component
-  std::vector<std::uint8_t> mask;   // per held node: bit 0 x held, bit 1 y held
+  std::vector<std::uint8_t> mask;   // per held node: held_bits (bit 0 x held, bit 1 y held, bit 2 x a wall)
   std::vector<double> vx, vy;       // per held node: prescribed velocity (m/s) at full rate
   std::vector<int> top, bottom;     // platen nodes (node ids): their reaction forces
   // Confining loads at the full pressure (N per m), pointing into the specimen; empty unless

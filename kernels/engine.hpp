@@ -96,6 +96,9 @@ class Engine {
   virtual void set_damping(double alpha) = 0;
   virtual void set_load_scale(double s) = 0;
   virtual void set_held_masks(const std::vector<std::uint8_t>& mask) = 0;
+  // The prescribed velocities of the held components (per held node, m/s at full rate), e.g.
+  // the SFUT's retreating wall; not in the checkpoint: the protocol sets them again.
+  virtual void set_held_velocities(const std::vector<double>& vx, const std::vector<double>& vy) = 0;
   // Σ internal y force on the top and bottom platen nodes from the last compute_forces()
   // (N per m): a cheap check between samples (the SFUT's release).
   virtual void platen_forces(double& top, double& bottom) = 0;

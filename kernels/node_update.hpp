@@ -4,6 +4,7 @@
 // bookkeeping uses v(n) = (v(n−½) + v(n+½))/2, which makes the discrete kinetic-energy balance
 // exact: damping dissipation and the work of the constraints are accumulated per node.
 #pragma once
+#include "common/held_bits.hpp"
 #include "compat.hpp"
 #include "device_state.hpp"
 
@@ -85,14 +86,21 @@ struct HeldNodeUpdate {
 
   KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
     const int n = ns.held_nodes(k);
-    const std::uint8_t mask = ns.held_mask(k);
+    std::uint8_t mask = ns.held_mask(k);
     double fx, fy;
     gather_force(ns, fxs, fys, n, fx, fy);
     const double m = ns.mass(n), dt_over_m = dt / m;
     double diss = 0.0, work = 0.0, wload = 0.0;
     const double vx0 = ns.vx(n), vy0 = ns.vy(n);
     double vx1, vy1;
-    if (mask & 1u) {
+    // A wall on the +x side pushes only: where holding the node at the wall's velocity would
+    // take a pull (+x), the node leaves it, this step and for good (its own bit, per node:
+    // no order between threads).
+    if ((mask & held_bits::x_wall) && m * (ns.held_vx(k) * scale - vx0) / dt - fx > 0.0) {
+      mask = std::uint8_t(mask & ~(held_bits::x | held_bits::x_wall));
+      ns.held_mask(k) = mask;
+    }
+    if (mask & held_bits::x) {
       vx1 = ns.held_vx(k) * scale;
       work += (m * (vx1 - vx0) / dt - fx) * 0.5 * (vx0 + vx1) * dt;
     } else {
@@ -100,7 +108,7 @@ struct HeldNodeUpdate {
       vx1 = free_component<true>(vx0, fx + lx, dt_over_m, dt, alpha, diss);
       if (Loaded) wload += lx * 0.5 * (vx0 + vx1) * dt;
     }
-    if (mask & 2u) {
+    if (mask & held_bits::y) {
       vy1 = ns.held_vy(k) * scale;
       work += (m * (vy1 - vy0) / dt - fy) * 0.5 * (vy0 + vy1) * dt;
     } else {

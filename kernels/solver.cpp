@@ -226,6 +226,12 @@ class KokkosEngine final : public Engine {
       throw std::invalid_argument("set_held_masks: one mask per held node expected");
     copy_in(ns_.held_mask, mask, 0);
   }
+  void set_held_velocities(const std::vector<double>& vx, const std::vector<double>& vy) override {
+    if (vx.size() != ns_.held_vx.extent(0) || vy.size() != ns_.held_vy.extent(0))
+      throw std::invalid_argument("set_held_velocities: one velocity per held node expected");
+    copy_in(ns_.held_vx, vx, 0);
+    copy_in(ns_.held_vy, vy, 0);
+  }
   void platen_forces(double& top, double& bottom) override {
     top = platen_force(top_);
     bottom = platen_force(bottom_);

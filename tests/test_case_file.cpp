@@ -128,6 +128,8 @@ TEST(CaseFileBad, SafetyFactorAboveTwo) {
 }
 TEST(CaseFileBad, DtNegative) {
   expect_one("[solver]\ndt_s = -1e-9\n", {kFile + ": solver.dt_s = -1e-9: must be >= 0 (s"});
+  expect_one("[sfut]\nrelease_speed_m_s = -0.1\n",
+             {kFile + ": sfut.release_speed_m_s = -0.1: must be in [0, 10] (m/s; 0: the face is freed at once"});
 }
 TEST(CaseFileBad, SampleEveryZero) {
   expect_one("[output]\nsample_every = 0\n",
@@ -267,8 +269,9 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 57u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 58u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_EQ(t["material"]["angle_friction"].value<double>(), 0.0);  // the paper's fixed ε_θ unless asked
+  EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_FALSE(t.contains("grains"));
   EXPECT_FALSE(t.contains("minerals"));
   EXPECT_EQ(t["grain_boundary"]["mu"].value<std::string>(), "mean");

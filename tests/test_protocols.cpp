@@ -2,6 +2,7 @@
 // compression, the SFUT's lateral holds and their release, and whole runs of both.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -144,6 +145,65 @@ TEST(Protocols, SfutReleasesAtTheFractionAndFreesTheRightFace) {
     }
   }
   EXPECT_TRUE(seen_unloading);
+}
+
+// sfut.release_speed_m_s: the right face's support retreats as a wall that only pushes, instead
+// of vanishing at once. An elastic specimen (no ruptures) released at 80 MPa, at once and by a
+// wall at 0.1 m/s (the face's elastic recovery, 0.038 mm, takes about 0.4 ms, some 35 P-wave
+// transits of its 20 mm width): the sudden release rings with the kinetic energy of the release
+// wave, the wall leaves a small fraction of it; both close the energy balance (the wall's work
+// is in the external work), and the face stops short of the wall's travel: its nodes have left
+// it. Measured: 2.17 J/m sudden, 0.028 J/m with the wall; balance error 8.9e-5 both; the face
+// 0.038 mm out, the wall 0.100 mm.
+TEST(Protocols, SfutRetreatingWallUnloadsTheFaceWithoutTheReleaseWave) {
+  CaseSpec cs = homogeneous(TestKind::sfut);
+  cs.material.eps_r = 1.0;  // elastic: what rings is the release alone
+  cs.material.eps_theta = 1.0;
+  cs.sfut.reference_ucs = 100e6;
+  cs.sfut.release_fraction = 0.8;
+  cs.stop_strain = 0.006;  // past the release (the test above)
+  const RunResult first = run_case(cs, RunOptions{});
+  ASSERT_TRUE(first.release.done);
+  const double window = 5e-4, v_wall = 0.1;  // s after the release, m/s
+  cs.stop_strain = 1.0;
+  cs.stop_time = first.release.time + 2.0 * window;
+  auto ke_max = [&](const RunResult& r) {  // J/m over the window
+    double k = 0.0;
+    for (const SeriesRow& row : r.series)
+      if (row.time > r.release.time && row.time <= r.release.time + window) k = std::max(k, row.K);
+    return k;
+  };
+  const RunResult sudden = run_case(cs, RunOptions{});
+  cs.sfut.release_speed = v_wall;
+  const std::string dir = ::testing::TempDir() + "gbdvib_sfut_wall";
+  RunOptions opt;
+  opt.out_dir = dir;
+  const RunResult wall = run_case(cs, opt);
+  ASSERT_FALSE(sudden.blew_up || wall.blew_up) << sudden.diagnosis << wall.diagnosis;
+  ASSERT_EQ(wall.release.step, sudden.release.step);  // the same loading up to the release
+  EXPECT_EQ(sudden.series.back().broken_bonds + wall.series.back().broken_bonds, 0);
+  const double k_s = ke_max(sudden), k_w = ke_max(wall);
+  ASSERT_GT(k_s, 0.0);
+  EXPECT_LT(k_w, 0.1 * k_s) << "max kinetic energy after the release: sudden " << k_s << " J/m, wall " << k_w << " J/m";
+  EXPECT_LT(sudden.balance_error, 1e-3);
+  EXPECT_LT(wall.balance_error, 1e-3);
+  // The face has come out (its elastic recovery) and stopped short of the wall, which went on.
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
+  const Constraints bc = make_platens(mesh, cs);
+  const StateSnapshot st = read_state(dir + "/final_state.h5");
+  const double travel = v_wall * (wall.time - wall.release.time);
+  int out = 0, inner = 0;
+  double most = 0.0;
+  for (int n : bc.right) {
+    if (std::find(bc.top.begin(), bc.top.end(), n) != bc.top.end() ||
+        std::find(bc.bottom.begin(), bc.bottom.end(), n) != bc.bottom.end())
+      continue;
+    ++inner;
+    out += st.x[n] > mesh.x[n] + 1e-9;
+    most = std::max(most, st.x[n] - mesh.x[n]);
+  }
+  EXPECT_EQ(out, inner);
+  EXPECT_LT(most, 0.6 * travel) << "face out by " << most * 1e3 << " mm, the wall by " << travel * 1e3 << " mm";
 }
 
 TEST(Protocols, GraniteSfutBurstsAndClosesItsEnergyBalance) {

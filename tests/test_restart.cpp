@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "common/held_bits.hpp"
 #include "host/case/case_file.hpp"
 #include "host/run/checkpoint.hpp"
 #include "host/run/run.hpp"
@@ -152,4 +153,36 @@ TEST(RestartSfut, BitwiseAfterTheRelease) {
   EXPECT_EQ(c.flying->pieces.size(), r.flying->pieces.size());
   EXPECT_EQ(c.flying->reach_at_release, r.flying->reach_at_release);
   EXPECT_TRUE(slurp(b.out_dir + "/fragments.csv") == slurp(ref.out_dir + "/fragments.csv")) << "fragments.csv differ";
+}
+
+// The retreating wall (sfut.release_speed_m_s): which nodes have left it lives in the
+// checkpoint's held masks (the device clears a node's bits), its speed comes from the case
+// again, so a restart from while the face is unloading ends in the same bits.
+TEST(RestartSfut, BitwiseWhileTheWallRetreats) {
+  const CaseSpec cs = load_case(kCases + "paper/sfut.toml",
+                                {"geometry.height_mm=60", "geometry.thickness_mm=30", "sfut.reference_ucs_MPa=40",
+                                 "sfut.release_speed_m_s=0.05", "sfut.after_failure_time_s=5e-4", "output.progress=false",
+                                 "output.sample_every=100", "output.pictures=false", "output.snapshot_events=false"});
+  RunOptions ref;
+  ref.out_dir = dir("wall_reference");
+  const RunResult r = run_case(cs, ref);
+  ASSERT_TRUE(r.release.done);
+  const long long k = r.release.step + (long long)(1e-4 / r.dt) + 13;  // 0.1 ms after the release
+  ASSERT_GT(r.steps, k + 1000);
+  RunOptions a;
+  a.out_dir = dir("wall");
+  a.interrupt_at_step = k;
+  ASSERT_NE(run_case(cs, a).interrupted_by, 0);
+  EngineCheckpoint e;
+  LoopState ls;
+  read_checkpoint(a.out_dir + "/checkpoint.h5", restart_digest(cs.resolved_toml), e, ls);
+  int on_wall = 0;
+  for (std::uint8_t m : e.held_mask) on_wall += (m & held_bits::x_wall) != 0;
+  EXPECT_GT(on_wall, 0);  // the face is still unloading at the checkpoint
+  RunOptions b;
+  b.out_dir = a.out_dir;
+  b.restart = a.out_dir + "/checkpoint.h5";
+  const RunResult c = run_case(cs, b);
+  EXPECT_EQ(c.state_digest, r.state_digest);
+  EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
 }

@@ -40,7 +40,7 @@ const std::vector<Section> kSchema = {
       "confining_ramp_time_s", "confining_hold_time_s"}},
     {"sfut",
      {"release_fraction", "reference_ucs_MPa", "reference_summary", "damping_after_release",
-      "after_failure_time_s", "ejection_speed_m_s"}},
+      "release_speed_m_s", "after_failure_time_s", "ejection_speed_m_s"}},
     {"stop", {"post_peak_fraction", "strain", "time_s", "steps"}},
     {"solver", {"safety_factor", "dt_s", "precision"}},
     {"output",
@@ -241,6 +241,8 @@ void read_sfut(Reader& r, CaseSpec& c) {
            "sfut.release_fraction of it), or set sfut.reference_summary to a UCS run's summary.json");
   }
   s.damping_after_release = r.number("damping_after_release", 0.05, {0, 1, true, true}, "");
+  s.release_speed = r.number("release_speed_m_s", 0.0, {0, 10, false, false},
+                             "m/s; 0: the face is freed at once (the paper's)");
   s.after_failure_time = r.number("after_failure_time_s", 2e-3, at_least(0), "s");
   s.ejection_speed = r.number("ejection_speed_m_s", 1.0, above(0), "m/s");
 }

@@ -138,6 +138,7 @@ struct CaseSpec {
     double reference_ucs = 0.0;        // Pa; from reference_ucs_MPa or reference_summary
     std::string reference_summary;     // a UCS run's summary.json the reference came from
     double damping_after_release = 0.05;  // local damping α after the release (dynamic phase)
+    double release_speed = 0.0;        // m/s the face's support retreats at (a wall that only pushes); 0: at once
     double after_failure_time = 2e-3;  // s the fragments fly after failure
     double ejection_speed = 1.0;       // m/s out of the free face: a detached fragment is ejected
   } sfut;

@@ -128,7 +128,7 @@ void write_checkpoint(const std::string& path, const std::string& case_digest, c
     w.dataset("work_load", e.work_load, 0, "J/m");
     w.dataset("released", e.rupture_energy, 0, "J/m");
     w.dataset("friction", e.friction, 0, "J/m");
-    w.dataset("held_mask", e.held_mask, 0, "bit 0 x, bit 1 y");
+    w.dataset("held_mask", e.held_mask, 0, "bit 0 x, bit 1 y, bit 2 x a retreating wall (common/held_bits.hpp)");
     w.dataset("engine", std::vector<double>{double(st.step), st.time, e.damping, e.load_scale,
                                             double(e.crack_faces)}, 0, "step, time (s), damping, load scale, crack faces");
     if (!s.release_cell_strain.empty()) {  // SFUT after its release: the baseline of what flies

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/held_bits.hpp"
 #include "host/model/cell_energy.hpp"
 
 namespace gbdvib {
@@ -15,12 +16,32 @@ Phases::Phases(const CaseSpec& cs, const Constraints& bc, const HostModel& model
       ls_(ls),
       dt_(dt),
       sfut_(cs.test == TestKind::sfut),
+      retreating_wall_(sfut_ && cs.sfut.release_speed > 0.0),
       confined_(cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0),
       release_target_(cs.sfut.release_fraction * cs.sfut.reference_ucs),
-      confining_end_(cs.confining_ramp_time + cs.confining_hold_time) {}
+      confining_end_(cs.confining_ramp_time + cs.confining_hold_time) {
+  if (!retreating_wall_) return;
+  // The face's x holds become a wall that pushes only and moves out at sfut.release_speed_m_s:
+  // the nodes the sudden release would free keep their x hold with the wall bit.
+  wall_ = released_masks(bc_);
+  for (std::size_t k = 0; k < bc_.held.size(); ++k)
+    if ((bc_.mask[k] & held_bits::x) && !(wall_[k] & held_bits::x))
+      wall_[k] = std::uint8_t(wall_[k] | held_bits::x | held_bits::x_wall);
+}
+
+void Phases::set_wall_speed() {
+  std::vector<double> vx = bc_.vx;
+  for (std::size_t k = 0; k < bc_.held.size(); ++k)
+    if (wall_[k] & held_bits::x_wall) vx[k] = cs_.sfut.release_speed;  // outward, +x
+  engine_.set_held_velocities(vx, bc_.vy);
+  wall_moving_ = true;
+}
 
 double Phases::begin_step() {
   const double tm = ls_.t + 0.5 * dt_;
+  // After a restart past the release: the wall's speed is the case's, not in the checkpoint
+  // (the masks, with the nodes that have left the wall, are).
+  if (retreating_wall_ && ls_.release.done && !wall_moving_) set_wall_speed();
   if (confined_) engine_.set_load_scale(std::min(1.0, tm / cs_.confining_ramp_time));
   if (ls_.phase == Phase::confining && ls_.t >= confining_end_) {
     ls_.phase = Phase::loading;
@@ -38,7 +59,12 @@ bool Phases::release_now(bool last) {
   double top, bottom;
   engine_.platen_forces(top, bottom);
   if (bc_.stress_sign * 0.5 * (top - bottom) / bc_.loaded_width < release_target_) return false;
-  engine_.set_held_masks(released_masks(bc_));
+  if (retreating_wall_) {
+    engine_.set_held_masks(wall_);
+    set_wall_speed();
+  } else {
+    engine_.set_held_masks(released_masks(bc_));
+  }
   engine_.set_damping(cs_.sfut.damping_after_release);
   return true;
 }

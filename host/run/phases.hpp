@@ -28,7 +28,9 @@ class Phases {
   void track_peak();
   // SFUT: whether the right face is released at this step. Once near the target the platen
   // stress is checked at every step (not at the `last`, whose advance is not kept); when it reaches the
-  // target, the face is free from this step's update on, and the dynamic phase's damping too.
+  // target, the face is free from this step's update on, and the dynamic phase's damping too;
+  // with sfut.release_speed_m_s > 0 its x holds become a wall that moves out at that speed and
+  // only pushes: each node leaves it when the wall would have to pull it.
   bool release_now(bool last);
   // The row of a sampled step, at its start (t, the platen displacement); its phase is the loop's.
   SeriesRow row_of(const Sample& s) const;
@@ -46,8 +48,12 @@ class Phases {
   Engine& engine_;
   LoopState& ls_;
   const double dt_;
-  const bool sfut_, confined_;
+  void set_wall_speed();  // the retreating wall's nodes move out at sfut.release_speed_m_s
+
+  const bool sfut_, retreating_wall_, confined_;
   const double release_target_, confining_end_;
+  std::vector<std::uint8_t> wall_;  // the held masks with the face as a retreating wall
+  bool wall_moving_ = false;        // its speed is on the engine
 };
 
 }  // namespace gbdvib

@@ -1,5 +1,7 @@
 // Local damping (kernels/node_update.hpp): F_d = −α |F| sign(v) per component, on a node with
 // its force given, against values worked by hand; and its dissipation F_d · v(n) dt booked.
+// The SFUT's retreating wall (held_bits::x_wall): a held node stays on it while the wall pushes,
+// and leaves it, for good, at the step it would pull.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -7,10 +9,38 @@
 #include <initializer_list>
 #include <string>
 
+#include "common/held_bits.hpp"
 #include "kernels/node_update.hpp"
 #include "on_device.hpp"
 
 namespace gbdvib::ktest {
+
+// A device view holding these values.
+inline View1<double> view(const std::string& name, std::initializer_list<double> v) {
+  View1<double> d(name, v.size());
+  auto h = Kokkos::create_mirror_view(d);
+  int i = 0;
+  for (double x : v) h(i++) = x;
+  Kokkos::deep_copy(d, h);
+  return d;
+}
+inline double get(const View1<double>& d) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d)(0); }
+// Node 0's force is slot 0, the only one.
+inline void one_slot(NodeState& ns) {
+  View1<int> slot_ptr("slot_ptr", 2), slot_idx("slot_idx", 1);
+  auto sp = Kokkos::create_mirror_view(slot_ptr);
+  sp(0) = 0;
+  sp(1) = 1;
+  Kokkos::deep_copy(slot_ptr, sp);
+  Kokkos::deep_copy(slot_idx, 0);
+  ns.slot_ptr = slot_ptr;
+  ns.slot_idx = slot_idx;
+}
+inline View1<int> node_list() {  // the list {0}
+  View1<int> l("nodes", 1);
+  Kokkos::deep_copy(l, 0);
+  return l;
+}
 
 // One component's update: out = {v(n+½), dissipation}.
 struct DampedComponent {
@@ -62,14 +92,6 @@ TEST(LocalDamping, OneNodeUpdateBooksItsDissipation) {
   const double dt = 1e-3, m = 2.0, alpha = 0.8;
   NodeState ns;
   ns.nnode = 1;
-  auto view = [](const std::string& name, std::initializer_list<double> v) {
-    View1<double> d(name, v.size());
-    auto h = Kokkos::create_mirror_view(d);
-    int i = 0;
-    for (double x : v) h(i++) = x;
-    Kokkos::deep_copy(d, h);
-    return d;
-  };
   ns.x = view("x", {0.01});
   ns.y = view("y", {0.02});
   ns.vx = view("vx", {0.5});
@@ -78,21 +100,12 @@ TEST(LocalDamping, OneNodeUpdateBooksItsDissipation) {
   ns.damp_diss = view("damp_diss", {1e-3});  // booked before this step
   ns.ke = view("ke", {0.0});
   ns.ke_half = view("ke_half", {0.0});
-  View1<int> slot_ptr("slot_ptr", 2), slot_idx("slot_idx", 1), free_nodes("free_nodes", 1);
-  auto sp = Kokkos::create_mirror_view(slot_ptr);
-  sp(0) = 0;
-  sp(1) = 1;
-  Kokkos::deep_copy(slot_ptr, sp);
-  Kokkos::deep_copy(slot_idx, 0);
-  Kokkos::deep_copy(free_nodes, 0);
-  ns.slot_ptr = slot_ptr;
-  ns.slot_idx = slot_idx;
-  ns.free_nodes = free_nodes;
+  one_slot(ns);
+  ns.free_nodes = node_list();
   const View1<double> fxs = view("fxs", {-3.0}), fys = view("fys", {4.0});
   FreeNodeUpdate<double, true, true> up{ns, fxs, fys, dt, alpha};
   Kokkos::parallel_for("one_node", Kokkos::RangePolicy<ExecSpace>(0, 1), up);
   Kokkos::fence();
-  auto get = [](const View1<double>& d) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d)(0); };
   // x: as above with F = −3, v1 = 0.4973, 1.19676e-3 J/m. y: v0 = −0.25, F = 4: F_d = +0.8·4 = 3.2,
   // v1 = −0.25 + 0.5e-3·7.2 = −0.2464, dissipation = −3.2 · (−0.25 − 0.2464)/2 · 1e-3 = 7.9424e-4.
   const double vx1 = 0.4973, vy1 = -0.2464;
@@ -103,6 +116,50 @@ TEST(LocalDamping, OneNodeUpdateBooksItsDissipation) {
   EXPECT_NEAR(get(ns.y), 0.02 + dt * vy1, 1e-15);
   EXPECT_NEAR(get(ns.ke), 0.5 * m * (0.5 * vx1 + -0.25 * vy1), 1e-12);
   EXPECT_NEAR(get(ns.ke_half), 0.5 * m * (vx1 * vx1 + vy1 * vy1), 1e-12);
+}
+
+// One held node on a wall moving out at 0.1 m/s (x held with the wall bit, y free), m = 2 kg/m,
+// dt = 1 ms, no damping, moving with the wall (v0 = 0.1 m/s). The hold's force is
+// R = m (v_wall − v0)/dt − F = −F:
+//   F = +3 N/m (the body pushes out on the wall): R = −3, a push: it stays, v1 = 0.1 m/s, the
+//       wall's work R v dt = −3 · 0.1 · 1e-3 = −3e-4 J/m, the mask as it was;
+//   F = −3 N/m (its bonds pull it in): R = +3, a pull: it leaves, v1 = 0.1 + 1e-3/2 · (−3) =
+//       0.0985 m/s as a free component, no work by the wall, its x and wall bits cleared.
+TEST(RetreatingWall, AHeldNodeLeavesTheWallWhenItWouldPull) {
+  const double dt = 1e-3, m = 2.0, v_wall = 0.1;
+  for (const double f : {3.0, -3.0}) {
+    NodeState ns;
+    ns.nnode = 1;
+    ns.x = view("x", {0.01});
+    ns.y = view("y", {0.02});
+    ns.vx = view("vx", {v_wall});
+    ns.vy = view("vy", {0.0});
+    ns.mass = view("mass", {m});
+    ns.damp_diss = view("damp_diss", {0.0});
+    ns.held_vx = view("held_vx", {v_wall});
+    ns.held_vy = view("held_vy", {0.0});
+    ns.work_ext = view("work_ext", {0.0});
+    one_slot(ns);
+    ns.held_nodes = node_list();
+    View1<std::uint8_t> mask("held_mask", 1);
+    Kokkos::deep_copy(mask, std::uint8_t(held_bits::x | held_bits::x_wall));
+    ns.held_mask = mask;
+    const View1<double> fxs = view("fxs", {f}), fys = view("fys", {0.0});
+    HeldNodeUpdate<double, false> up{ns, fxs, fys, dt, 0.0, 1.0};
+    Kokkos::parallel_for("one_held_node", Kokkos::RangePolicy<ExecSpace>(0, 1), up);
+    Kokkos::fence();
+    const std::uint8_t after = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mask)(0);
+    if (f > 0) {
+      EXPECT_EQ(get(ns.vx), v_wall);
+      EXPECT_NEAR(get(ns.work_ext), -3e-4, 1e-15);
+      EXPECT_EQ(after, held_bits::x | held_bits::x_wall);
+    } else {
+      EXPECT_NEAR(get(ns.vx), 0.0985, 1e-15);
+      EXPECT_EQ(get(ns.work_ext), 0.0);
+      EXPECT_EQ(after, 0u);
+    }
+    EXPECT_NEAR(get(ns.x), 0.01 + dt * get(ns.vx), 1e-15);
+  }
 }
 
 }  // namespace gbdvib::ktest
