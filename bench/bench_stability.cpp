@@ -33,7 +33,7 @@
 #include "host/run/run.hpp"
 #include "host/model/stable_dt.hpp"
 #include "kernels/engine.hpp"
-#include "tests/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace gbdvib;
 namespace bu = gbdvib::bench;
@@ -134,7 +134,7 @@ struct Drift {
   double strain_rms;   // √(2 E(0) / (E·area)): the pre-strain's rms equivalent strain
 };
 
-// Free vibration from a smooth non-uniform pre-strain of about `amp` (as tests/test_dynamics.cpp),
+// Free vibration from a smooth non-uniform pre-strain of about `amp` (as tests/model/test_dynamics.cpp),
 // damping 0, no constraints; the energy U + K sampled every `every` steps.
 Drift long_run(const Material& mat, Precision p, long long steps, long long every, double amp = 1e-4) {
   const double W = 0.010, H = 0.005;

@@ -4,11 +4,15 @@ include(GoogleTest)
 # One main for all test programs: Kokkos is initialised once per process. CTest runs two test
 # processes at once on the 2-core machines, so each gets one OpenMP thread: two 2-thread
 # processes on 2 cores would stall each other at every kernel's barrier.
-add_library(gbdvib_test_main STATIC kokkos_test_main.cpp)
+add_library(gbdvib_test_main STATIC support/kokkos_test_main.cpp)
 target_link_libraries(gbdvib_test_main PUBLIC gbdvib_core GTest::gtest)
 
-function(gbdvib_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+# gbdvib_test(<folder>/<name>): the program <name> (build/tests/<name>) from <folder>/<name>.cpp.
+# The folders are host/'s layers (docs/architecture.md, "Layers"): a test is in the folder of the
+# layer whose code it mainly tests; the helpers the programs share are in support/.
+function(gbdvib_test path)
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE gbdvib_test_main)
   # One thread per test process, not bound: with OMP_PROC_BIND=spread a one-thread process is
   # bound to the first place, and ctest -j2's processes all shared core 0 (measured:
@@ -17,33 +21,50 @@ function(gbdvib_test name)
     PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false;OMP_NUM_THREADS=1")
 endfunction()
 
-gbdvib_test(test_case_file)
-gbdvib_test(test_shipped_files)
-gbdvib_test(test_case_grains)
-gbdvib_test(test_case_warnings)
-gbdvib_test(test_mesh)
-gbdvib_test(test_forces)
-gbdvib_test(test_elasticity)
-gbdvib_test(test_energy_guard)
-gbdvib_test(test_rupture)
-gbdvib_test(test_dynamics)
-gbdvib_test(test_lab_tests)
-gbdvib_test(test_contact)
-gbdvib_test(test_grains)
-gbdvib_test(test_grain_model)
-gbdvib_test(test_granite)
-gbdvib_test(test_grains_output)
-gbdvib_test(test_grains_picture)
-gbdvib_test(test_state_file)
-gbdvib_test(test_fragments)
-gbdvib_test(test_cell_energy)
-gbdvib_test(test_fragment_energy)
-gbdvib_test(test_hoek_brown)
-gbdvib_test(test_modulus)
-gbdvib_test(test_run_figures)
-gbdvib_test(test_study)
+# The GoogleTest programs, layer by layer from the bottom up.
+gbdvib_test(mesh/test_mesh)
+gbdvib_test(grains/test_grains)
+gbdvib_test(case/test_case_file)
+gbdvib_test(case/test_case_grains)
+gbdvib_test(case/test_case_warnings)
+gbdvib_test(case/test_shipped_files)
+# The model and its physics through the engine (forces, elasticity, rupture, time integration,
+# crack faces, cell energies); the laws and the cell kernel alone are in kernels/.
+gbdvib_test(model/test_grain_model)
+gbdvib_test(model/test_forces)
+gbdvib_test(model/test_elasticity)
+gbdvib_test(model/test_rupture)
+gbdvib_test(model/test_dynamics)
+gbdvib_test(model/test_contact)
+gbdvib_test(model/test_cell_energy)
+gbdvib_test(analysis/test_fragments)
+gbdvib_test(analysis/test_fragment_energy)
+gbdvib_test(analysis/test_hoek_brown)
+gbdvib_test(analysis/test_modulus)
+gbdvib_test(io/test_state_file)
+gbdvib_test(io/test_grains_output)
+# Snapshots and pictures, what a user opens after a run: the HDF5 file and its XDMF, the failure
+# picture, and `gbdvib pictures`, the last two checks on a fixture file written by
+# make_snapshot_fixture (no run needed; below).
+gbdvib_test(io/test_snapshots)
+gbdvib_test(pictures/test_failure_picture)
+gbdvib_test(pictures/test_picture_modes)
+gbdvib_test(pictures/test_grains_picture)
+gbdvib_test(run/test_energy_guard)
+gbdvib_test(run/test_lab_tests)
+gbdvib_test(run/test_granite)
+gbdvib_test(run/test_run_figures)
+gbdvib_test(run/test_protocols)
+gbdvib_test(run/test_restart)
+gbdvib_test(run/test_run_end)
+gbdvib_test(run/test_run_folder)
+# The skips only save work: every skip on equals every skip off, bitwise. The defaults are chosen
+# for speed: their UCS error stays within what docs/performance.md claims.
+gbdvib_test(run/test_skips_bitwise)
+gbdvib_test(run/test_defaults_accuracy)
+gbdvib_test(study/test_study)
 # gbdvib calibrate: its runs are child processes of the gbdvib binary.
-gbdvib_test(test_calibrate)
+gbdvib_test(calibrate/test_calibrate)
 target_compile_definitions(test_calibrate PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
 add_dependencies(test_calibrate gbdvib)
 
@@ -52,8 +73,9 @@ add_dependencies(test_calibrate gbdvib)
 add_test(NAME summary.keys COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_keys.py
   $<TARGET_FILE:gbdvib> ${CMAKE_SOURCE_DIR})
 
-# The host's layers: every #include of host/ points to its own layer or one below it
-# (tests/check_layers.py, on the table host/CMakeLists.txt writes).
+# The host's layers: every #include of host/ points to its own layer or one below it, and every
+# test program is in the folder of a layer (tests/check_layers.py, on the table
+# host/CMakeLists.txt writes).
 add_test(NAME build.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
   ${CMAKE_BINARY_DIR}/host_layers.txt ${CMAKE_SOURCE_DIR})
 
@@ -63,20 +85,12 @@ add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.
 # The source commit a build records (cmake/source_commit.cmake), on made-up git trees.
 add_test(NAME build.source_commit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/source_commit_test.sh
   ${CMAKE_SOURCE_DIR}/cmake/source_commit.cmake)
-gbdvib_test(test_protocols)
-gbdvib_test(test_restart)
-gbdvib_test(test_run_end)
-gbdvib_test(test_run_folder)
 # Interruption and restart end to end (tests/cli_signals.sh).
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:gbdvib>
   ${CMAKE_SOURCE_DIR})
-# Snapshots and pictures, what a user opens after a run: the HDF5 file and its XDMF, the failure
-# picture, and `gbdvib pictures`, the last two checks on a fixture file written by
-# make_snapshot_fixture (no run needed).
-gbdvib_test(test_snapshots)
-gbdvib_test(test_failure_picture)
-gbdvib_test(test_picture_modes)
-add_executable(make_snapshot_fixture make_snapshot_fixture.cpp)
+# The snapshot fixture (tests/support/snapshot_fixture.hpp) as a file, for the XDMF check,
+# `gbdvib pictures` (tests/test_pictures.sh) and ParaView.
+add_executable(make_snapshot_fixture support/make_snapshot_fixture.cpp)
 target_link_libraries(make_snapshot_fixture PRIVATE gbdvib_core)
 set(gbdvib_snapshot_fixture ${CMAKE_CURRENT_BINARY_DIR}/snapshot_fixture)
 add_test(NAME snapshots.fixture COMMAND make_snapshot_fixture ${gbdvib_snapshot_fixture})
@@ -88,10 +102,6 @@ add_test(NAME cli.pictures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_picture
   $<TARGET_FILE:make_snapshot_fixture>)
 # The plot scripts (scripts/plot_curves.py, plot_study.py) on made-up tables.
 add_test(NAME scripts.plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py ${CMAKE_SOURCE_DIR})
-# The skips only save work: every skip on equals every skip off, bitwise. The defaults are chosen
-# for speed: their UCS error stays within what docs/performance.md claims.
-gbdvib_test(test_skips_bitwise)
-gbdvib_test(test_defaults_accuracy)
 # ParaView (pvpython on its own Xvfb) on the snapshot fixture: its readers and filters, and
 # scripts/paraview_open.py's pictures; skipped (exit 77) where ParaView or Xvfb is missing.
 add_test(NAME scripts.paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_paraview.sh ${gbdvib_snapshot_fixture}

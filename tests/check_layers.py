@@ -2,7 +2,9 @@
 """The host's layers (host/CMakeLists.txt): every #include "..." of a file under host/<layer>/
 names a header of its own layer, of a layer below it (host_layers.txt, written by CMake: each
 layer and the layers it links), common/, kernels/ or host/version.hpp; kernels/ and common/
-include nothing of host/. Prints each include in the wrong direction and exits 1.
+include nothing of host/. And tests/ follows the tree: each folder of it is a layer of host/
+(its tests), kernels/ (the kernel tests), fuzz/ or support/ (the shared helpers), with no C++ file
+at its top. Prints each include in the wrong direction, each misplaced test file, and exits 1.
 
 Usage: check_layers.py BUILD/host_layers.txt SOURCE_DIR
 """
@@ -75,11 +77,23 @@ def main():
                         if inc.startswith("host/"):
                             errors.append(f'{os.path.relpath(os.path.join(root, name), src)}: #include "{inc}": '
                                           f"{top}/ stands on no host layer")
+    tests = os.path.join(src, "tests")
+    for entry in sorted(os.listdir(tests)):
+        path = os.path.join(tests, entry)
+        if os.path.isdir(path):
+            if entry.startswith((".", "__")):  # __pycache__ and the like
+                continue
+            if entry not in direct and entry not in ("kernels", "fuzz", "support"):
+                errors.append(f"tests/{entry}/: a folder that is no layer of host/CMakeLists.txt "
+                              "(nor kernels/, fuzz/, support/)")
+        elif entry.endswith((".cpp", ".hpp")):
+            errors.append(f"tests/{entry}: a C++ file at the top of tests/ (a test goes in its layer's folder, "
+                          "a shared helper in tests/support/)")
     for e in errors:
         print(e)
     if errors:
         return 1
-    print(f"check_layers: {len(direct)} layers, every include points down")
+    print(f"check_layers: {len(direct)} layers, every include points down, the tests in the layers' folders")
     return 0
 
 
