@@ -534,7 +534,7 @@ def differs(at, lattice_studies):
         "calibrated granite reads E as the continuum's: 3.6 × the printed minerals' E gives 35.3 GPa.",
         "- **Early inter-granular cracks** (the paper's A/N_cra read literally): a boundary grazing a cell corner "
         "gives a tiny A_c and a bond that fails at 0.5–2 % of σ_t; the tributary A_c (now the default) has no "
-        "such tail (99th percentile of σ_n per unit applied stress 3.3 against 34, `tests/test_elasticity.cpp`).",
+        "such tail (99th percentile of σ_n per unit applied stress 3.3 against 34, `tests/model/test_elasticity.cpp`).",
         "- **The burst at the quick mesh.** On the Delaunay mesh the SFUT fails at the release itself (its peak is "
         "the release stress, 80 % of the quick UCS) and damage spreads through 70–90 % of the specimen before "
         "anything flies: few pieces detach and almost none moves out of the free face faster than 1 m/s. On the "

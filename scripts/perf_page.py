@@ -197,8 +197,8 @@ def sfut_notes(q, rows, meta):
 
 
 def test_claims():
-    """The bounds tests/test_defaults_accuracy.cpp holds the defaults to (%), by quantity."""
-    path = os.path.join(ROOT, "tests", "test_defaults_accuracy.cpp")
+    """The bounds tests/run/test_defaults_accuracy.cpp holds the defaults to (%), by quantity."""
+    path = os.path.join(ROOT, "tests", "run", "test_defaults_accuracy.cpp")
     out = {}
     if os.path.exists(path):
         for line in open(path):
@@ -294,7 +294,7 @@ def ensemble_section(results):
         lines.append(
             "A factor of two in strength from the lattice's orientation is larger than any other knob on this page. "
             "The default is now gmsh's Delaunay algorithm (`mesh.algorithm = \"delaunay\"`; `\"frontal\"` keeps "
-            "the lattice): orientation order below 0.05 at every size (tests/test_mesh.cpp), angles above 30°, about "
+            "the lattice): orientation order below 0.05 at every size (tests/mesh/test_mesh.cpp), angles above 30°, about "
             "14 % more cells and an 18–23 % smaller stable step at the same size. `summary.json` gives the "
             "`mesh_orientation_order` of each run. Every table below is on the Delaunay mesh; the lattice's tables "
             "are kept in `bench/results/frontal_lattice/`.")
@@ -372,7 +372,7 @@ def ensemble_section(results):
                         f"same seed at {slow:g} m/s: " + ", ".join(f"{x:+.1f}" for x in pe) + f" % over the seeds, at "
                         f"most {worst:.1f} %")
                 if fast == 0.1:
-                    line += (f"; `tests/test_defaults_accuracy.cpp` holds seed 1 on this pair to {claims[q]:g} % and "
+                    line += (f"; `tests/run/test_defaults_accuracy.cpp` holds seed 1 on this pair to {claims[q]:g} % and "
                              "refuses a case file that loads faster than 2.5 /s"
                              + (" (**below the measured worst: the claim is too tight**)" if claims[q] < worst else ""))
                 facts.append(line)
@@ -421,7 +421,7 @@ def defaults_section(results, rows):
             + ", almost all of it the mesh. They stay: a UCS run of the paper's 100 × 50 mm specimen takes minutes on "
             "one core, which is what trying a case, a test or a trend over seeds needs; every case file says that "
             "its strengths are the quick mesh's. The loading rate is not what limits them: at 1 mm, 2.5 /s reads "
-            "the same seed 4× slower within the bound that tests/test_defaults_accuracy.cpp holds (below).")
+            "the same seed 4× slower within the bound that tests/run/test_defaults_accuracy.cpp holds (below).")
     r25 = row("0.25", 0.2)
     lines.append(
         "- **Within 5 % on UCS**: no coarser mesh than the paper's; at 0.25 mm the loading must be at most about "
@@ -759,7 +759,7 @@ def skips_section(results):
         "- **Not built:** compacted broken-bond lists (DESIGN.md's 'broken bonds compacted out of the active "
         "lists'). Broken bonds stay in their cells and are skipped by their bit in the cell's rupture mask; the "
         "engine has no compaction, so there is nothing to measure.",
-        "- `tests/test_skips_bitwise.cpp` checks in CTest that every skip on gives the same bits as every skip "
+        "- `tests/run/test_skips_bitwise.cpp` checks in CTest that every skip on gives the same bits as every skip "
         "off (state digest and every time-series field) on a granite UCS, a granite SFUT and a homogeneous case "
         "with every λ = 0.", ""]
     return lines
@@ -789,7 +789,7 @@ def gpu_section():
         "(`--threads 1` only sets OMP_NUM_THREADS for the host side; the kernels run on the GPU.)", ""]
 
 
-STALE = ("**Stale accuracy figures.** The accuracy tables (ensemble, one knob at a time, the defaults' error) were measured with the readings before 2026-12-16: the boundary contact area, E_gb over whole interface bonds, no platen ramp. The defaults are now the tributary contact area, the boundary layer and a 0.2 ms ramp in every lab case (docs/model.md); tests/test_defaults_accuracy.cpp pins the old readings until `build/bench/bench_ensemble` and `build/bench/bench_accuracy` are rerun. The stability, kernel and skip figures do not depend on these readings.")
+STALE = ("**Stale accuracy figures.** The accuracy tables (ensemble, one knob at a time, the defaults' error) were measured with the readings before 2026-12-16: the boundary contact area, E_gb over whole interface bonds, no platen ramp. The defaults are now the tributary contact area, the boundary layer and a 0.2 ms ramp in every lab case (docs/model.md); tests/run/test_defaults_accuracy.cpp pins the old readings until `build/bench/bench_ensemble` and `build/bench/bench_accuracy` are rerun. The stability, kernel and skip figures do not depend on these readings.")
 
 
 def main():
