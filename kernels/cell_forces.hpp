@@ -109,7 +109,7 @@ struct CellForces {
       }
       if (rupture) {
         newly_bonds |= rupture_mask::bond_bit(b);
-        rupture_energy += bond_released_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(k), cp));
+        rupture_energy += bond_rupture_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(k), cp));
         continue;
       }
       f_over_r[b] = fn * inv_r[b];
@@ -132,7 +132,7 @@ struct CellForces {
           if (!(failed & rupture_mask::bond_bit(b))) continue;
           const int k = c * NB + b;
           rupture_energy +=
-              bond_released_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(k), cb.Ac(k), cp));
+              bond_rupture_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(k), cb.Ac(k), cp));
           f_over_r[b] = Real(0);
         }
         newly_bonds |= failed;

@@ -35,7 +35,7 @@ KOKKOS_INLINE_FUNCTION bool bond_ruptures(Real s, Real l0, Real eps_r) {
 // it (k_face, the face's normal stiffness; all of it when k_face = A): only the rest is
 // released, or the energy balance would count the kept part twice.
 template <class Real>
-KOKKOS_INLINE_FUNCTION Real bond_released_energy(Real s, Real energy, Real k_face) {
+KOKKOS_INLINE_FUNCTION Real bond_rupture_energy(Real s, Real energy, Real k_face) {
   return s < Real(0) ? energy - Real(0.5) * k_face * s * s : energy;
 }
 

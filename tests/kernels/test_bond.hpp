@@ -23,7 +23,7 @@ struct BondAt {
     out[1] = double(bond_force(A, s));
     out[2] = double(e);
     out[3] = bond_ruptures(s, l0, eps_r) ? 1.0 : 0.0;
-    out[4] = double(bond_released_energy(s, e, k_face));
+    out[4] = double(bond_rupture_energy(s, e, k_face));
   }
 };
 
