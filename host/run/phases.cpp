@@ -38,7 +38,7 @@ bool Phases::release_now(bool last) {
   double top, bottom;
   engine_.platen_forces(top, bottom);
   if (bc_.stress_sign * 0.5 * (top - bottom) / bc_.loaded_width < release_target_) return false;
-  engine_.set_held_masks(released_masks(bc_));
+  engine_.set_held_masks(held_masks_after_release(bc_));
   engine_.set_damping(cs_.sfut.damping_after_release);
   return true;
 }

@@ -107,7 +107,7 @@ Constraints make_platens(const Mesh& mesh, const CaseSpec& cs) {
   return bc;
 }
 
-std::vector<std::uint8_t> released_masks(const Constraints& bc) {
+std::vector<std::uint8_t> held_masks_after_release(const Constraints& bc) {
   std::vector<std::uint8_t> m = bc.mask;
   const std::set<int> right(bc.right.begin(), bc.right.end());
   for (std::size_t k = 0; k < bc.held.size(); ++k)

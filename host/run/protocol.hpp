@@ -26,7 +26,7 @@ struct Constraints : BoundaryArrays {
 Constraints make_platens(const Mesh& mesh, const CaseSpec& cs);
 
 // The held-node masks after the SFUT's release of the right face (same order as bc.held).
-std::vector<std::uint8_t> released_masks(const Constraints& bc);
+std::vector<std::uint8_t> held_masks_after_release(const Constraints& bc);
 
 // Loading ramp: the factor on the platen velocity at time t after the platens start.
 double ramp_scale(const CaseSpec& cs, double t);

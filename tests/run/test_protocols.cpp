@@ -57,7 +57,7 @@ TEST(Protocols, SfutHoldsBothFacesAndReleasesTheRightOne) {
   cs.platens = Platens::rough;
   const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
   const Constraints bc = make_platens(mesh, cs);
-  const std::vector<std::uint8_t> after = released_masks(bc);
+  const std::vector<std::uint8_t> after = held_masks_after_release(bc);
   const std::set<int> left(bc.left.begin(), bc.left.end()), right(bc.right.begin(), bc.right.end()),
       platen_nodes = [&] {
         std::set<int> s(bc.top.begin(), bc.top.end());
