@@ -101,7 +101,7 @@ class RunStore {
 
 
 inline double figure(const RunResult& r, const char* name) {
-  for (const Figure& f : r.figures)
+  for (const HeadlineFigure& f : r.figures)
     if (f.name == name) return f.value;
   return NAN;
 }

@@ -79,7 +79,7 @@ std::string json_field(const std::string& s, const std::string& key) {
 }
 
 // summary.json's "figures" object, as write_summary writes it: {"name": number, …} on one line.
-bool json_figures(const std::string& s, std::vector<Figure>& out) {
+bool json_figures(const std::string& s, std::vector<HeadlineFigure>& out) {
   std::size_t i = s.find("\"figures\": {");
   if (i == std::string::npos) return false;
   i += 12;
@@ -89,7 +89,7 @@ bool json_figures(const std::string& s, std::vector<Figure>& out) {
     if (s[i] == '}') return true;
     if (s[i] != '"') return false;
     ++i;
-    Figure f;
+    HeadlineFigure f;
     f.name = json_string(s, i);
     while (i < s.size() && (s[i] == ' ' || s[i] == ':')) ++i;
     if (s.compare(i, 4, "null") == 0) {  // a figure that is not finite (json_number)
@@ -121,8 +121,8 @@ std::string last_line(const std::string& path) {
   return last;
 }
 
-const Figure* figure_of(const StudyRow& r, const std::string& name) {
-  for (const Figure& f : r.figures)
+const HeadlineFigure* figure_of(const StudyRow& r, const std::string& name) {
+  for (const HeadlineFigure& f : r.figures)
     if (f.name == name) return &f;
   return nullptr;
 }
@@ -265,7 +265,7 @@ class Runner {
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code == 0 || code == 3) {
       const std::string s = read_file(dir + "/summary.json");
-      std::vector<Figure> figures;
+      std::vector<HeadlineFigure> figures;
       if (json_figures(s, figures)) {
         row.status = code == 3 ? "blow-up" : "completed";
         row.message = code == 3 ? json_field(s, "diagnosis") : json_field(s, "stop_reason");
@@ -416,11 +416,11 @@ class Calibration {
         ran = true;
         if (rows[i].status != "completed") continue;
         const std::string name = g.hoek_brown() ? "peak_stress_MPa" : g.figure;
-        const Figure* f = figure_of(rows[i], name);
+        const HeadlineFigure* f = figure_of(rows[i], name);
         if (!f) {
           if (!scored) continue;
           std::vector<std::string> have;
-          for (const Figure& h : rows[i].figures) have.push_back(h.name);
+          for (const HeadlineFigure& h : rows[i].figures) have.push_back(h.name);
           throw CaseError({plan_.file + ": target " + g.name + ": figure \"" + name + "\" is not among the figures of test " +
                            plan_.tests[g.test].name + "'s run " + runner_.dir_of(r) + " (its summary.json and row.toml " +
                            "hold: " + join(have, ", ") + ")"});

@@ -43,7 +43,7 @@ struct Release {
 
 // One headline number of a run, for summaries and study tables: name (with its unit in it,
 // e.g. "peak_stress_MPa"), value in that unit.
-struct Figure {
+struct HeadlineFigure {
   std::string name;
   double value;
 };
@@ -72,7 +72,7 @@ struct RunResult {
   // released and did not blow up (the account needs the cells' energies at the release).
   std::optional<FlyingEnergy> flying;
   std::string restarted_from;   // the checkpoint this run continued, if any
-  std::vector<Figure> figures;  // the headline numbers, in a fixed order per test kind
+  std::vector<HeadlineFigure> figures;  // the headline numbers, in a fixed order per test kind
 };
 
 struct RunOptions {

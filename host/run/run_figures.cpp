@@ -2,9 +2,9 @@
 
 namespace gbdvib {
 
-std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const FragmentStats& b) {
+std::vector<HeadlineFigure> run_figures(const CaseSpec& cs, const RunResult& r, const FragmentStats& b) {
   const SeriesRow last = r.series.empty() ? SeriesRow{} : r.series.back();
-  std::vector<Figure> f;
+  std::vector<HeadlineFigure> f;
   if (cs.test == TestKind::confined_compression) f.push_back({"confining_pressure_MPa", cs.confining_pressure * 1e-6});
   f.push_back({"peak_stress_MPa", r.peak_stress * 1e-6});
   f.push_back({"strain_at_peak", r.strain_at_peak});

@@ -8,6 +8,6 @@
 
 namespace gbdvib {
 
-std::vector<Figure> run_figures(const CaseSpec& cs, const RunResult& r, const FragmentStats& burst);
+std::vector<HeadlineFigure> run_figures(const CaseSpec& cs, const RunResult& r, const FragmentStats& burst);
 
 }  // namespace gbdvib

@@ -14,8 +14,8 @@ namespace gbdvib {
 
 namespace fs = std::filesystem;
 
-const Figure* find_figure(const StudyRow& r, const std::string& name) {
-  for (const Figure& f : r.figures)
+const HeadlineFigure* find_figure(const StudyRow& r, const std::string& name) {
+  for (const HeadlineFigure& f : r.figures)
     if (f.name == name) return &f;
   return nullptr;
 }
@@ -40,7 +40,7 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
   row.figures.clear();
   if (const toml::table* f = t["figures"].as_table()) {
     // toml++ keeps keys sorted; the file's line order is the run's figure order.
-    std::vector<std::pair<std::size_t, Figure>> fs;
+    std::vector<std::pair<std::size_t, HeadlineFigure>> fs;
     for (const auto& [k, v] : *f)
       if (const auto x = v.value<double>()) fs.push_back({v.source().begin.line, {std::string(k.str()), *x}});
     std::stable_sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -71,7 +71,7 @@ void write_row_file(const std::string& dir, const StudyRow& row, const RowRecord
   t += "\n[parameters]\n";
   for (const auto& [key, value] : rec.parameters) t += toml_string(key) + " = " + value + "\n";
   t += "\n[figures]  # name (with its unit) = value\n";
-  for (const Figure& g : row.figures) t += toml_key(g.name) + " = " + toml_float(g.value) + "\n";
+  for (const HeadlineFigure& g : row.figures) t += toml_key(g.name) + " = " + toml_float(g.value) + "\n";
   // On disk before it is taken as the run's: a study or calibration resumed after a crash reads
   // a finished run's row, or none (and runs it again), never a lost one it skips.
   write_text_file(dir + "/row.toml", t, /*durable=*/true);

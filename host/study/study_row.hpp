@@ -14,7 +14,7 @@ struct StudyRow {
   std::string label;
   std::string status;  // "completed", "blow-up" (both have a row.toml), "failed" (none)
   std::string message; // stop reason, blow-up diagnosis or failure
-  std::vector<Figure> figures;
+  std::vector<HeadlineFigure> figures;
   double wall_s = 0;   // run_wall_s of its row.toml: the run's wall time when it ran
   // The build that ran it (host/version.hpp), kept in row.toml: a study resumed by a newer build
   // still says which rows the older one gave. "" in a row from before these keys.
@@ -22,7 +22,7 @@ struct StudyRow {
 };
 
 // The figure of that name in the row, or nullptr.
-const Figure* find_figure(const StudyRow& r, const std::string& name);
+const HeadlineFigure* find_figure(const StudyRow& r, const std::string& name);
 
 // Reads DIR/runs/<label>/row.toml: true, with `row` filled, when it exists and holds `digest`.
 bool read_finished_row(const std::string& run_dir, const std::string& digest, StudyRow& row);

@@ -38,7 +38,7 @@ void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& ru
 using Clock = std::chrono::steady_clock;
 
 std::string peak_text(const StudyRow& r) {
-  const Figure* p = find_figure(r, "peak_stress_MPa");
+  const HeadlineFigure* p = find_figure(r, "peak_stress_MPa");
   if (!p) return "";
   char b[48];
   std::snprintf(b, sizeof b, " (peak %.4g MPa)", p->value);

@@ -39,7 +39,7 @@ void write_table(const std::string& path, const std::string& text) {
 std::vector<std::string> figure_names(const std::vector<StudyRow>& rows) {
   std::vector<std::string> names;
   for (const StudyRow& r : rows)
-    for (const Figure& f : r.figures)
+    for (const HeadlineFigure& f : r.figures)
       if (std::find(names.begin(), names.end(), f.name) == names.end()) names.push_back(f.name);
   return names;
 }
@@ -58,7 +58,7 @@ void write_study_csv(const std::string& path, const StudyPlan& plan, const std::
     for (std::size_t k = 0; k < plan.parameters.size(); ++k) line += "," + csv_field(plan.parameters[k].cells[run.value[k]]);
     line += "," + run.seed + "," + r->status + "," + csv_field(r->gbdvib_version) + "," + csv_field(r->source_commit);
     for (const std::string& n : names) {
-      const Figure* g = find_figure(*r, n);
+      const HeadlineFigure* g = find_figure(*r, n);
       line += "," + (g ? shortest(g->value) : std::string());
     }
     t += line + "\n";
@@ -77,7 +77,7 @@ std::vector<CombinationSummary> summarise(const StudyPlan& plan, const std::vect
     if (!r || r->status != "completed") continue;  // a blow-up's figures stop at the blow-up
     ++s.n;
     for (std::size_t k = 0; k < names.size(); ++k)
-      if (const Figure* g = find_figure(*r, names[k])) values[run.combination][k].push_back(g->value);
+      if (const HeadlineFigure* g = find_figure(*r, names[k])) values[run.combination][k].push_back(g->value);
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t c = 0; c < out.size(); ++c) {

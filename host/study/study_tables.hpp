@@ -9,7 +9,7 @@
 
 namespace gbdvib {
 
-// Figure names over the rows, in the order first seen.
+// The headline figures' names over the rows, in the order first seen.
 std::vector<std::string> figure_names(const std::vector<StudyRow>& rows);
 
 // Per combination of parameter values: completed runs and, per figure (figure_names order),

@@ -27,15 +27,15 @@ SeriesRow row(double stress_MPa, long long intra_tensile, long long inter_shear)
   return r;
 }
 
-std::map<std::string, double> by_name(const std::vector<Figure>& f) {
+std::map<std::string, double> by_name(const std::vector<HeadlineFigure>& f) {
   std::map<std::string, double> m;
-  for (const Figure& g : f) m[g.name] = g.value;
+  for (const HeadlineFigure& g : f) m[g.name] = g.value;
   return m;
 }
 
-std::vector<std::string> names(const std::vector<Figure>& f) {
+std::vector<std::string> names(const std::vector<HeadlineFigure>& f) {
   std::vector<std::string> n;
-  for (const Figure& g : f) n.push_back(g.name);
+  for (const HeadlineFigure& g : f) n.push_back(g.name);
   return n;
 }
 
@@ -63,7 +63,7 @@ TEST(RunFigures, UniaxialFromTheSeriesAndTheBurst) {
   b.failure_area = 12.5e-6;
   b.failure_area_fraction = 0.03;
   b.fragments = 3;
-  const std::vector<Figure> f = run_figures(cs, uniaxial_run(), b);
+  const std::vector<HeadlineFigure> f = run_figures(cs, uniaxial_run(), b);
   // The order is part of the output: summary.json's figures and the study tables' columns.
   EXPECT_EQ(names(f), (std::vector<std::string>{
                           "peak_stress_MPa", "strain_at_peak", "youngs_modulus_GPa", "broken_bonds", "broken_angles",
@@ -116,7 +116,7 @@ TEST(RunFigures, ConfinedLeadsWithItsPressure) {
   CaseSpec cs;
   cs.test = TestKind::confined_compression;
   cs.confining_pressure = 25e6;
-  const std::vector<Figure> f = run_figures(cs, uniaxial_run(), FragmentStats{});
+  const std::vector<HeadlineFigure> f = run_figures(cs, uniaxial_run(), FragmentStats{});
   ASSERT_FALSE(f.empty());
   EXPECT_EQ(f[0].name, "confining_pressure_MPa");
   EXPECT_DOUBLE_EQ(f[0].value, 25.0);

@@ -422,7 +422,7 @@ TEST(StudyRun, InterruptedRunContinuesFromItsCheckpoint) {
   for (std::size_t r = 0; r < 2; ++r) {
     ASSERT_EQ(resumed.rows[r].figures.size(), whole.rows[r].figures.size());
     for (std::size_t k = 0; k < whole.rows[r].figures.size(); ++k) {
-      const Figure &a = resumed.rows[r].figures[k], &b = whole.rows[r].figures[k];
+      const HeadlineFigure &a = resumed.rows[r].figures[k], &b = whole.rows[r].figures[k];
       EXPECT_EQ(a.name, b.name);
       if (a.name != "wall_time_s") {
         EXPECT_EQ(a.value, b.value) << a.name << " of run " << r;
