@@ -23,7 +23,7 @@ Phases::Phases(const CaseSpec& cs, const Constraints& bc, const HostModel& model
   if (!retreating_wall_) return;
   // The face's x holds become a wall that pushes only and moves out at sfut.release_speed_m_s:
   // the nodes the sudden release would free keep their x hold with the wall bit.
-  wall_ = released_masks(bc_);
+  wall_ = held_masks_after_release(bc_);
   for (std::size_t k = 0; k < bc_.held.size(); ++k)
     if ((bc_.mask[k] & held_bits::x) && !(wall_[k] & held_bits::x))
       wall_[k] = std::uint8_t(wall_[k] | held_bits::x | held_bits::x_wall);
@@ -63,7 +63,7 @@ bool Phases::release_now(bool last) {
     engine_.set_held_masks(wall_);
     set_wall_speed();
   } else {
-    engine_.set_held_masks(released_masks(bc_));
+    engine_.set_held_masks(held_masks_after_release(bc_));
   }
   engine_.set_damping(cs_.sfut.damping_after_release);
   return true;
