@@ -210,6 +210,24 @@ CELL_TRENDS = [("calibrated_cell_" + t[0], "calibrated_cell_" + t[0]) + t[2:] fo
 CELL_STUDIES = os.path.join(ROOT, "bench", "results", "paper_studies")
 
 
+def reading(lines, folder):
+    """Our reading of a study, written by hand beside its tables (reading.md), kept with them."""
+    path = os.path.join(folder, "reading.md")
+    if os.path.exists(path):
+        with open(path) as f:
+            lines.append(f.read().strip() + "\n")
+
+
+def friction_calibration(lines):
+    """The granite calibrated with friction: the calibration's targets, and our reading."""
+    folder = os.path.join(ROOT, "bench", "results", "calibration_cell_mc")
+    lines.append("## The granite calibrated with friction (ours)\n")
+    if not os.path.exists(os.path.join(folder, "calibration.csv")):
+        lines.append("Not run yet: `build/gbdvib calibrate cases/paper/calibration/calibrate_granite_cell_mc.toml --jobs 2`.\n")
+        return
+    reading(lines, folder)
+
+
 def cell_trends(lines, root=CELL_STUDIES):
     lines.append("## The rock burst on the cell-calibrated granite (section 4)\n")
     lines.append("The SFUT of cases/paper/calibrated_cell/sfut.toml (grain_boundary.contact_stress = \"cell\"; "
@@ -226,6 +244,9 @@ def cell_trends(lines, root=CELL_STUDIES):
             continue
         lines.append(f"Ours: {command(study)} (release at " + pm(rows[0], "release_stress_MPa") + " MPa).\n")
         trend_table(lines, rows, key, label, fig, expect)
+        reading(lines, os.path.join(root, name))
+    lines.append("### The release: sudden, or a retreating wall (ours)\n")
+    reading(lines, os.path.join(ROOT, "bench", "results", "sfut_release_wall"))
 
 
 def trends(root, lines):
@@ -570,6 +591,7 @@ def main():
     calibration(lines)
     lab_tests(root, lines)
     confined(root, lines)
+    friction_calibration(lines)
     trends(root, lines)
     cell_trends(lines)
     at = mesh_dependence(lines) or {}
