@@ -802,7 +802,7 @@ def main():
     perf_plots.main()
     lines = ["# Performance: run time against error, stability, kernels, skips", "",
              "Written by `scripts/perf_page.py` from the benches' outputs in `bench/results/` (do not edit by hand: "
-             "rerun the benches and the script). Tracker issue 6: fast and accurate, measured.", "",
+             "rerun the benches and the script).", "",
              STALE, ""]
     body = machine_section(a.results) + ensemble_section(a.results) + accuracy_section(a.results)
     body += stability_section(a.results)

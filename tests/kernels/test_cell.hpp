@@ -336,8 +336,12 @@ TEST(CellKernel, AngleFrictionLiftsTheAnglesThresholdByItsBondsCompression) {
       }
     }
     EXPECT_EQ(host_of(t.cb.rupture_mask)[0], expected) << "beta " << beta;
-    if (beta == 0.0) EXPECT_GT(ruptured, 0);
-    if (beta == 1.0) EXPECT_EQ(ruptured, 0);
+    if (beta == 0.0) {
+      EXPECT_GT(ruptured, 0);
+    }
+    if (beta == 1.0) {
+      EXPECT_EQ(ruptured, 0);
+    }
   }
 }
 
