@@ -20,13 +20,7 @@ Phases::Phases(const CaseSpec& cs, const Constraints& bc, const HostModel& model
       confined_(cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0),
       release_target_(cs.sfut.release_fraction * cs.sfut.reference_ucs),
       confining_end_(cs.confining_ramp_time + cs.confining_hold_time) {
-  if (!retreating_wall_) return;
-  // The face's x holds become a wall that pushes only and moves out at sfut.release_speed_m_s:
-  // the nodes the sudden release would free keep their x hold with the wall bit.
-  wall_ = held_masks_after_release(bc_);
-  for (std::size_t k = 0; k < bc_.held.size(); ++k)
-    if ((bc_.mask[k] & held_bits::x) && !(wall_[k] & held_bits::x))
-      wall_[k] = std::uint8_t(wall_[k] | held_bits::x | held_bits::x_wall);
+  if (retreating_wall_) wall_ = held_masks_with_retreating_wall(bc_);
 }
 
 void Phases::set_wall_speed() {

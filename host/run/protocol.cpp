@@ -5,6 +5,8 @@
 // right faces; the SFUT holds both lateral faces in x until the right one is released.
 #include "host/run/protocol.hpp"
 
+#include "common/held_bits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -112,6 +114,13 @@ std::vector<std::uint8_t> held_masks_after_release(const Constraints& bc) {
   const std::set<int> right(bc.right.begin(), bc.right.end());
   for (std::size_t k = 0; k < bc.held.size(); ++k)
     if (right.count(bc.held[k])) m[k] = bc.platen_mask[k];
+  return m;
+}
+
+std::vector<std::uint8_t> held_masks_with_retreating_wall(const Constraints& bc) {
+  std::vector<std::uint8_t> m = held_masks_after_release(bc);
+  for (std::size_t k = 0; k < bc.held.size(); ++k)
+    if ((bc.mask[k] & held_bits::x) && !(m[k] & held_bits::x)) m[k] = std::uint8_t(m[k] | held_bits::x | held_bits::x_wall);
   return m;
 }
 

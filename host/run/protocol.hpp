@@ -27,6 +27,9 @@ Constraints make_platens(const Mesh& mesh, const CaseSpec& cs);
 
 // The held-node masks after the SFUT's release of the right face (same order as bc.held).
 std::vector<std::uint8_t> held_masks_after_release(const Constraints& bc);
+// The same with the released face as a retreating wall (sfut.release_speed_m_s): the nodes the
+// sudden release frees keep their x hold, with the wall bit (common/held_bits.hpp).
+std::vector<std::uint8_t> held_masks_with_retreating_wall(const Constraints& bc);
 
 // Loading ramp: the factor on the platen velocity at time t after the platens start.
 double ramp_scale(const CaseSpec& cs, double t);
