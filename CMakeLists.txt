@@ -41,6 +41,7 @@ endif()
 add_library(gbdvib_kernels
   kernels/solver.cpp
   kernels/kernel_scope.cpp
+  kernels/step_tiles.cpp
 )
 target_include_directories(gbdvib_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gbdvib_kernels PRIVATE Kokkos::kokkos)

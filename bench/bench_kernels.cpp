@@ -1,14 +1,15 @@
 // Throughput of each kernel against its bound: cell-steps/s of the full step and of the cell
-// kernel (Engine::compute_forces), the node update (advance) and the sampled reductions
-// (advance_sampled − advance), at 1 and 2 threads (one child process per thread count), on
-// the SFUT specimen 150 × 60 mm at three mesh sizes spanning 10× in cells (~38k, ~126k,
-// ~380k Delaunay triangles), so that the cost per cell can be seen to stay flat. Beside them: the bytes
+// kernel (Engine::compute_forces), the node update (advance), the tiled step (Engine::step, both
+// in one pass: kernels/fused_step.hpp) and the sampled reductions (advance_sampled − advance), at
+// 1 and 2 threads (one child process per thread count), on the SFUT specimen 150 × 60 mm at three
+// mesh sizes spanning 100× in cells (~38k, ~380k, ~3.8M Delaunay triangles), so that the cost per
+// cell can be seen to stay flat or not. Beside them: the bytes
 // and flops per cell counted from kernels/cell_forces.hpp and kernels/node_update.hpp
 // (triangles, double, angles on, intact cells, no interfaces or crack faces: the scene of the
 // run), the measured memory bandwidth (bench/triad.hpp) and FMA throughput, and where each
 // kernel stands. Writes kernels.csv.
 //
-//   bench_kernels [--sizes 0.79,0.435,0.25] [--threads 1,2] [--cell-steps 3e7] [--out bench/results]
+//   bench_kernels [--sizes 0.79,0.25,0.079] [--threads 1,2] [--cell-steps 3e7] [--out bench/results]
 #include <Kokkos_Core.hpp>
 #include <cmath>
 #include <cstdio>
@@ -116,6 +117,14 @@ int child(const std::vector<double>& sizes, double cell_steps) {
       t_cell += std::chrono::duration<double>(b - a).count();
       t_node += bu::since(b);
     }
+    // The tiled step (Engine::step, kernels/fused_step.hpp): what a run takes between samples.
+    double t_tiled = 0;
+    {
+      const auto a = bu::Clock::now();
+      for (int s = 0; s < steps; ++s) e->step(1.0);
+      Kokkos::fence();
+      t_tiled = bu::since(a);
+    }
     for (int s = 0; s < samples; ++s) {
       e->compute_forces();
       Kokkos::fence();
@@ -124,9 +133,9 @@ int child(const std::vector<double>& sizes, double cell_steps) {
       Kokkos::fence();
       t_sampled += bu::since(b);
     }
-    std::printf("RESULT %d %.4f %zu %zu %zu %d %d %.6e %.6e %.6e %.3f %.3f %.3f\n", threads, h, model.num_cells(),
+    std::printf("RESULT %d %.4f %zu %zu %zu %d %d %.6e %.6e %.6e %.3f %.3f %.3f %.6e\n", threads, h, model.num_cells(),
                 model.num_nodes(), model.num_slots(), steps, samples, t_cell / steps, t_node / steps,
-                t_sampled / samples, bw, f1, f8);
+                t_sampled / samples, bw, f1, f8, t_tiled / steps);
     std::fflush(stdout);
   }
   return 0;
@@ -137,12 +146,13 @@ struct Result {
   double h, cells, nodes, slots;
   int steps, samples;
   double t_cell, t_node, t_sampled, bw, f1, f8;  // s per step; GB/s; GFLOP/s
+  double t_tiled;                                // s per step
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sizes = "0.79,0.435,0.25", threads = "1,2", out = std::string(GBDVIB_SOURCE_DIR) + "/bench/results";
+  std::string sizes = "0.79,0.25,0.079", threads = "1,2", out = std::string(GBDVIB_SOURCE_DIR) + "/bench/results";
   double cell_steps = 3e7;
   bool is_child = false;
   for (int i = 1; i < argc; ++i) {
@@ -184,10 +194,10 @@ int main(int argc, char** argv) {
   const bool ok = bu::run_children(argv[0], bu::int_list(threads),
                                    "--sizes " + sizes + " --cell-steps " + cs_arg, [&](int, const std::string& line) {
                                      Result r;
-                                     if (std::sscanf(line.c_str(), "RESULT %d %lf %lf %lf %lf %d %d %lf %lf %lf %lf %lf %lf",
+                                     if (std::sscanf(line.c_str(), "RESULT %d %lf %lf %lf %lf %d %d %lf %lf %lf %lf %lf %lf %lf",
                                                      &r.threads, &r.h, &r.cells, &r.nodes, &r.slots, &r.steps,
                                                      &r.samples, &r.t_cell, &r.t_node, &r.t_sampled, &r.bw, &r.f1,
-                                                     &r.f8) == 13)
+                                                     &r.f8, &r.t_tiled) == 14)
                                        rs.push_back(r);
                                    });
   if (!ok || rs.empty()) return 1;
@@ -213,7 +223,9 @@ int main(int argc, char** argv) {
         {"cell kernel", r.t_cell, cell_b, Counts::cell_flops},
         {"node update", r.t_node, node_b, node_f},
         {"sampled extra", r.t_sampled - r.t_node, Counts::sampled_bytes(npc), Counts::sampled_flops(npc)},
-        {"step, sample every 200", r.t_cell + r.t_node + (r.t_sampled - r.t_node) / 200.0,
+        {"tiled step", r.t_tiled, cell_b + node_b, Counts::cell_flops + node_f},
+        // as a run steps: 199 tiled steps, then a sampled one (the cell kernel, then advance_sampled)
+        {"step, sample every 200", r.t_tiled + (r.t_cell + r.t_sampled - r.t_tiled) / 200.0,
          cell_b + node_b + Counts::sampled_bytes(npc) / 200, Counts::cell_flops + node_f + Counts::sampled_flops(npc) / 200}};
     for (const K& k : ks) {
       const double cps = r.cells / k.t, gbs = k.bytes * cps * 1e-9, gfl = k.flops * cps * 1e-9;

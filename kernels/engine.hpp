@@ -70,6 +70,10 @@ struct EngineOptions {
   bool skip_angles = true;       // no angle kernel when every λ is zero
   bool skip_interfaces = true;   // no contact criterion in grain cells
   bool skip_crack_faces = true;  // no crack-face arithmetic in a cell without a ruptured bond
+  // The schedule of step(): on a host backend, cells and nodes in tiles that stay in cache
+  // (kernels/fused_step.hpp), the same bits as compute_forces() then advance(); off: those two.
+  bool fuse_step = true;
+  int tile_cells = 2048;  // cells per tile of the fused step
 };
 
 class Engine {
@@ -80,6 +84,12 @@ class Engine {
   // advance() with the reductions of step n (after compute_forces()); the external work and
   // damping dissipation include step n.
   virtual Sample advance_sampled(double scale) = 0;
+  // compute_forces() then advance(scale), as one pass where the backend can (same bits): the
+  // step between samples, with nothing for the host to do between the two halves.
+  virtual void step(double scale) {
+    compute_forces();
+    advance(scale);
+  }
   // The node forces gathered from the slots of the last compute_forces() (N per m).
   virtual void node_forces(std::vector<double>& fx, std::vector<double>& fy) const = 0;
   // Replaces positions, velocities and rupture masks (sizes must match the model).

@@ -2,13 +2,16 @@
 // host model once, runs the cell and node kernels each step, and the reductions at samples.
 #include <array>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <stdexcept>
+#include <type_traits>
 
 #include "cell_forces.hpp"
 #include "cell_pack.hpp"
 #include "det_reduce.hpp"
 #include "engine.hpp"
+#include "fused_step.hpp"
 #include "node_update.hpp"
 
 namespace gbdvib {
@@ -141,7 +144,33 @@ class KokkosEngine final : public Engine {
 
     fx_slot_ = View1<Real>("fx_slot", m.num_slots());
     fy_slot_ = View1<Real>("fy_slot", m.num_slots());
+    if constexpr (kPackCells) {
+      if (opt_.fuse_step) plan_fused_step(m, hb, is_held);
+    }
     keep_good_state(0, 0.0);
+  }
+
+  // The tiled step's plan and each block's cell-range kernel (the Views they hold are the
+  // engine's for its whole life: restores copy into them).
+  void plan_fused_step(const ModelArrays& m, const std::array<const CellBlockArrays*, 4>& hb,
+                       const std::vector<char>& is_held) {
+    std::array<TileBlock, 4> tb;
+    for (std::size_t k = 0; k < 4; ++k) tb[k] = {int(hb[k]->ncell), hb[k]->N, int(hb[k]->slot_offset)};
+    std::vector<char> is_free(is_held.size());
+    for (std::size_t n = 0; n < is_held.size(); ++n) is_free[n] = !is_held[n];
+    TilePlanOptions po;
+    po.tile_cells = opt_.tile_cells;
+    po.min_parts = 4 * ExecSpace().concurrency();  // enough parts for the dynamic schedule to even out
+    po.align = kPackWidth;
+    fused_.plan = plan_step_tiles(tb, m.slot_ptr, m.slot_idx, is_free, po);
+    fused_.tile_nodes = upload<int>("tile_nodes", fused_.plan.tile_nodes);
+    fused_.late_nodes = upload<int>("late_nodes", fused_.plan.late_nodes);
+    for (int k = 0; k < 4; ++k)
+      with_kernel(k, [&](auto n, auto a, auto i, auto f) {
+        fused_.cells[std::size_t(k)] = cell_range_kernel<decltype(n)::value, decltype(a)::value, decltype(i)::value,
+                                                         decltype(f)::value>(blocks_[std::size_t(k)]);
+      });
+    fused_ready_ = true;
   }
 
   bool runs_angle_kernel() const override { return angles_; }
@@ -172,30 +201,65 @@ class KokkosEngine final : public Engine {
   void dispatch(int k) {
     const CellBlock<Real>& cb = blocks_[k];
     if (cb.ncell == 0) return;
-    const bool iface = interface_block_[k] || !opt_.skip_interfaces;
-    if (cb.N == 3) dispatch_n<3, EnergyOnly>(cb, iface);
-    else dispatch_n<4, EnergyOnly>(cb, iface);
+    with_kernel(k, [&](auto n, auto a, auto i, auto f) {
+      run_cells<decltype(n)::value, decltype(a)::value, EnergyOnly, decltype(i)::value, decltype(f)::value>(cb);
+    });
   }
 
-  template <int N, bool EnergyOnly>
-  void dispatch_n(const CellBlock<Real>& cb, bool iface) {
-    if (angles_) dispatch_a<N, true, EnergyOnly>(cb, iface);
-    else dispatch_a<N, false, EnergyOnly>(cb, iface);
-  }
-
-  template <int N, bool A, bool EnergyOnly>
-  void dispatch_a(const CellBlock<Real>& cb, bool iface) {
-    if (iface) dispatch_i<N, A, EnergyOnly, true>(cb);
-    else dispatch_i<N, A, EnergyOnly, false>(cb);
-  }
-
-  template <int N, bool A, bool EnergyOnly, bool I>
-  void dispatch_i(const CellBlock<Real>& cb) {
-    if (!opt_.skip_crack_faces) run_cells<N, A, EnergyOnly, I, true>(cb);
-    else run_cells<N, A, EnergyOnly, I, false>(cb);
+  // Block k's cell kernel as four integral constants (N, WithAngles, WithInterfaces,
+  // FacesEverywhere) passed to `visit`: what the scene and the skips compile in.
+  template <class Visit>
+  void with_kernel(int k, Visit&& visit) const {
+    const bool iface = interface_block_[std::size_t(k)] || !opt_.skip_interfaces, faces = !opt_.skip_crack_faces;
+    const auto on_faces = [&](auto n, auto a, auto i) {
+      if (faces) visit(n, a, i, std::true_type{});
+      else visit(n, a, i, std::false_type{});
+    };
+    const auto on_iface = [&](auto n, auto a) {
+      if (iface) on_faces(n, a, std::true_type{});
+      else on_faces(n, a, std::false_type{});
+    };
+    const auto on_angles = [&](auto n) {
+      if (angles_) on_iface(n, std::true_type{});
+      else on_iface(n, std::false_type{});
+    };
+    if (blocks_[std::size_t(k)].N == 3) on_angles(std::integral_constant<int, 3>{});
+    else on_angles(std::integral_constant<int, 4>{});
   }
 
   void advance(double scale) override { run_nodes<false>(scale); }
+
+  void step(double scale) override {
+    if constexpr (kPackCells) {
+      if (fused_ready_) {
+        if (opt_.damping > 0.0) fused_step<true>(scale);
+        else fused_step<false>(scale);
+        return;
+      }
+    }
+    compute_forces();
+    advance(scale);
+  }
+
+  template <bool Damped>
+  void fused_step(double scale) {
+    if (loaded_) fused_step_l<Damped, true>(scale);
+    else fused_step_l<Damped, false>(scale);
+  }
+
+  // The free nodes as the unfused step's FreeNodeUpdate has them, over the plan's lists.
+  template <bool Damped, bool Loaded>
+  void fused_step_l(double scale) {
+    using Free = FreeNodeUpdate<Real, Damped, false, Loaded>;
+    const double alpha = Damped ? opt_.damping : 0.0;
+    const double frame_rate = Damped ? scale * opt_.damping_frame_rate : 0.0, frame_y = Damped ? opt_.damping_frame_y : 0.0;
+    NodeState in = ns_, late = ns_;
+    in.free_nodes = fused_.tile_nodes;
+    late.free_nodes = fused_.late_nodes;
+    fused_.run(Free{in, fx_slot_, fy_slot_, opt_.dt, alpha, load_scale_, frame_rate, frame_y},
+               Free{late, fx_slot_, fy_slot_, opt_.dt, alpha, load_scale_, frame_rate, frame_y});
+    run_held<false, Loaded>(scale);
+  }
 
   template <bool Sampled>
   void run_nodes(double scale) {
@@ -205,7 +269,7 @@ class KokkosEngine final : public Engine {
 
   template <bool Sampled, bool Loaded>
   void run_nodes_l(double scale) {
-    const int nfree = int(ns_.free_nodes.extent(0)), nheld = int(ns_.held_nodes.extent(0));
+    const int nfree = int(ns_.free_nodes.extent(0));
     const double frame_rate = scale * opt_.damping_frame_rate, frame_y = opt_.damping_frame_y;
     if (opt_.damping > 0.0) {
       Kokkos::parallel_for("free_node_update", Kokkos::RangePolicy<ExecSpace>(0, nfree),
@@ -217,6 +281,13 @@ class KokkosEngine final : public Engine {
                            FreeNodeUpdate<Real, false, Sampled, Loaded>{ns_, fx_slot_, fy_slot_, opt_.dt, 0.0,
                                                                         load_scale_});
     }
+    run_held<Sampled, Loaded>(scale);
+  }
+
+  template <bool Sampled, bool Loaded>
+  void run_held(double scale) {
+    const int nheld = int(ns_.held_nodes.extent(0));
+    const double frame_rate = scale * opt_.damping_frame_rate, frame_y = opt_.damping_frame_y;
     if (nheld > 0)
       Kokkos::parallel_for("held_node_update", Kokkos::RangePolicy<ExecSpace>(0, nheld),
                            HeldNodeUpdate<Real, Sampled, Loaded>{ns_, fx_slot_, fy_slot_, opt_.dt, opt_.damping,
@@ -459,6 +530,24 @@ class KokkosEngine final : public Engine {
     Kokkos::parallel_for(EnergyOnly ? "cell_energy" : "cell_forces", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), f);
   }
 
+  // The fused step's kernel for a block's cells [b, e): packs of kPackWidth where run_cells
+  // packs (b and e at multiples of it, or e the block's end: the plan aligns them), else one
+  // cell at a time. Host backends only.
+  template <int N, bool WithAngles, bool WithInterfaces, bool FacesEverywhere>
+  std::function<void(int, int)> cell_range_kernel(const CellBlock<Real>& cb) {
+    CellForces<Real, N, WithAngles, false, WithInterfaces, FacesEverywhere> f{
+        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt};
+    if (!interface_block_[std::size_t(&cb - blocks_.data())]) {
+      const CellPackForces<Real, N, WithAngles, WithInterfaces, FacesEverywhere> pack{f};
+      return [pack](int b, int e) {
+        for (int p = b / kPackWidth; p < (e + kPackWidth - 1) / kPackWidth; ++p) pack(p);
+      };
+    }
+    return [f](int b, int e) {
+      for (int c = b; c < e; ++c) f(c);
+    };
+  }
+
   // Σ of a per-cell account. (The account is passed as its View: nvcc's host stub misprints the
   // type of a function that encloses an extended lambda and takes a pointer to a data member.)
   double sum_cells(int ncell, const View1<double>& v) {
@@ -544,6 +633,8 @@ class KokkosEngine final : public Engine {
   View1<int> top_, bottom_;
   View1<double> peak_ = View1<double>("axial_stress_peak", 2);  // σ_peak (Pa), strain at it
   View1<Real> fx_slot_, fy_slot_;
+  FusedStep fused_;           // the tiled step's plan (host backends, fuse_step)
+  bool fused_ready_ = false;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;
   std::array<View1<std::uint32_t>, 4> good_rupture_mask_;
   std::array<View1<Real>, 4> good_fs_;

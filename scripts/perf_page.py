@@ -11,6 +11,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -70,10 +71,14 @@ def lscpu():
 def machine_section(results):
     info = lscpu()
     lines = ["## Machine, dates, load, commands", ""]
-    lines.append(f"Every figure on this page was measured on one machine: **{info.get('Model name', 'unknown')}**, "
+    lines.append(f"Every figure on this page was measured on the development VM: **{info.get('Model name', 'unknown')}**, "
                  f"{info.get('CPU(s)', '?')} logical CPUs ({info.get('Core(s) per socket', '?')} cores per socket, "
                  f"{info.get('Thread(s) per core', '?')} thread(s) per core, {info.get('Socket(s)', '?')} socket(s)), "
-                 "a virtual machine shared with other work. Load averages (1, 5, 15 min) were read at the start and "
+                 "a virtual machine shared with other work. The VM is not always on the same host: its triad "
+                 "bandwidth read 17–25 GB/s (1–2 threads) up to 2026-12-17 and 38–40 GB/s (1 thread), 77 GB/s "
+                 "(2 threads) on 2026-12-24, and its speed moves with it, so compare figures only within one "
+                 "bench's run (each bench prints its triad; bench_step and bench_kernels compare the tiled and "
+                 "the two-kernel step in the same process). Load averages (1, 5, 15 min) were read at the start and "
                  "the end of each bench; above about 0.7 on these 2 cores, wall times are inflated by other "
                  "processes, so the tables say the load next to them. Cell-steps (cells × steps) are the "
                  "load-independent measure of the work done.")
@@ -629,16 +634,32 @@ def stability_section(results):
     return lines
 
 
+def summary_lammps(text):
+    """bench_step's tiled double rows against the LAMMPS baseline run beside them (bench/lammps/run.sh)."""
+    ours = dict(re.findall(r"^(\d)\s+double-tiled\s+(\S+)", text, re.M))
+    lammps = dict(re.findall(r"^(\d)\s+\S+\s+(\S+)\s+\S+\s*$", text.split("LAMMPS", 1)[-1], re.M)) if "LAMMPS" in text else {}
+    pairs = [(t, float(ours[t]), float(lammps[t])) for t in sorted(ours) if t in lammps]
+    if pairs:
+        SUMMARY.append("**Against LAMMPS** (bench_step's tiled step, double, 380,660 cells, against LAMMPS's harmonic "
+                       "bond + angle lattice of as many triangles, bench/lammps/run.sh, same machine, same session): " +
+                       ", ".join(f"{t} thread(s) / rank(s): {o:.3g} against {l:.3g} cell-steps/s ({o / l:.2f}×)"
+                                 for t, o, l in pairs) + ".")
+
+
 def kernels_section(results):
     rows, lines = section_start(results, "kernels", "Kernels against their bound", "bench_kernels")
     if not rows:
         return lines
     lines.append(
         "`bench_kernels`: the SFUT specimen 150 × 60 mm of feldspar (triangles, double, rough platens, damping "
-        "0.7), at three mesh sizes spanning 10× in cells, one child process per thread count. Kernels: the cell "
-        "kernel (`Engine::compute_forces`), the node update (`advance`), and the extra cost of a sampled step "
+        "0.7), at three mesh sizes, one child process per thread count. Kernels: the cell "
+        "kernel (`Engine::compute_forces`), the node update (`advance`), 'full step' the two one after the other, "
+        "'tiled step' the two in one pass over tiles of 2,048 cells (`Engine::step`, kernels/fused_step.hpp: "
+        "each tile's cells, then the nodes no later cell reads, while the tile is in cache; the same bits), and "
+        "the extra cost of a sampled step "
         "(`advance_sampled` − `advance`: the cell kernel in energy mode and every reduction); 'step, sample every "
-        "200' is the full step with that extra spread over the default sampling interval. Bytes per cell are the "
+        "200' is what a run takes: 199 tiled steps and one sampled step (cell kernel and `advance_sampled`) in "
+        "200. Bytes per cell are the "
         "compulsory traffic counted from kernels/cell_forces.hpp and kernels/node_update.hpp (each array "
         "element once per step; node data once per node, so scaled by nodes/cells; write-allocate not counted); "
         "flops are counted from the same code, a square root and a division as one each. The cell kernel, per "
@@ -679,18 +700,22 @@ def kernels_section(results):
                      f"load at start {r['load_start']}, at end {r['load_end']}.")
     # flatness of cost per cell over the sizes
     for thr in sorted({r["threads"] for r in rows}):
-        for k in ["full step", "cell kernel", "node update"]:
+        for k in ["full step", "tiled step", "cell kernel", "node update"]:
             v = [float(r["ns_per_cell"]) for r in rows if r["threads"] == thr and r["kernel"] == k]
             c = [float(r["cells"]) for r in rows if r["threads"] == thr and r["kernel"] == k]
             if len(v) > 1:
                 lines.append(f"- {k}, {thr} thread(s): {min(v):.1f} to {max(v):.1f} ns per cell over "
                              f"{min(c):.0f} to {max(c):.0f} cells (max/min {max(v) / min(v):.2f}).")
     big = max(float(r["cells"]) for r in rows)
-    full = {r["threads"]: float(r["cell_steps_per_s"]) for r in rows
-            if r["kernel"] == "step, sample every 200" and float(r["cells"]) == big}
-    if full:
-        SUMMARY.append("**Throughput** at " + f"{big:.0f} cells: " + ", ".join(
-            f"{v:.3g} cell-steps/s on {t} thread(s)" for t, v in sorted(full.items())) + ".")
+    # bench_step's mesh (0.25 mm, where the issue's targets are set) and the largest
+    for size in sorted({float(r["cells"]) for r in rows if abs(float(r["mesh_mm"]) - 0.25) < 1e-3} | {big}):
+        full = {r["threads"]: float(r["cell_steps_per_s"]) for r in rows
+                if r["kernel"] == "step, sample every 200" and float(r["cells"]) == size}
+        if full:
+            SUMMARY.append("**Throughput** (as a run steps: tiled, sampled every 200) at " + f"{size:.0f} cells: " +
+                           ", ".join(f"{v:.3g} cell-steps/s on {t} thread(s)" for t, v in sorted(full.items())) + ".")
+    if os.path.exists(step):
+        summary_lammps(open(step).read())
     for thr in sorted({r["threads"] for r in rows}):
         for k in ["cell kernel", "node update"]:
             rr = [r for r in rows if r["threads"] == thr and r["kernel"] == k and float(r["cells"]) == big]

@@ -32,6 +32,8 @@ class Phases {
   // with sfut.release_speed_m_s > 0 its x holds become a wall that moves out at that speed and
   // only pushes: each node leaves it when the wall would have to pull it.
   bool release_now(bool last);
+  // Whether release_now() may release at this step (an SFUT near its release stress, before it).
+  bool release_possible() const { return sfut_ && !ls_.release.done && ls_.near_release; }
   // The row of a sampled step, at its start (t, the platen displacement); its phase is the loop's.
   SeriesRow row_of(const Sample& s) const;
   // The step is taken at `scale`: the platen displacement, the time, the step count move on.

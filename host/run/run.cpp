@@ -135,6 +135,8 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   eo.skip_angles = opt.skip_angles;
   eo.skip_interfaces = opt.skip_interfaces;
   eo.skip_crack_faces = opt.skip_crack_faces;
+  eo.fuse_step = opt.fuse_step;
+  eo.tile_cells = opt.tile_cells;
   eo.contact = contact_law(cs.grain_boundary);
   auto engine = make_engine(model, bc, eo);
   res.angle_kernel = engine->runs_angle_kernel();
@@ -168,60 +170,68 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
     const long long step = ls.step;
     const bool last = ends.last_step(ls);
     const double scale = phases.begin_step();
-    engine->compute_forces();
-    phases.track_peak();
-    std::optional<EngineCheckpoint> final_step;  // the state to put back after the last sample
-    if (last) final_step = engine->checkpoint(ls.step, ls.t);
-    const bool release_now = phases.release_now(last);
-    if (!release_now && !last && step % cs.sample_every != 0) {
-      engine->advance(scale);
+    if (!last && step % cs.sample_every != 0 && !phases.release_possible()) {
+      // A step with nothing for the host between its halves: one pass (the same bits). The
+      // peak reads the slots, which the node update leaves as the cell pass wrote them.
+      engine->step(scale);
+      phases.track_peak();
       phases.step_taken(scale);
     } else {
-      const Sample s = engine->advance_sampled(scale);
-      SeriesRow row = phases.row_of(s);
-      if (final_step)
-        engine->restore(*final_step);
-      else
+      engine->compute_forces();
+      phases.track_peak();
+      std::optional<EngineCheckpoint> final_step;  // the state to put back after the last sample
+      if (last) final_step = engine->checkpoint(ls.step, ls.t);
+      const bool release_now = phases.release_now(last);
+      if (!release_now && !last && step % cs.sample_every != 0) {
+        engine->advance(scale);
         phases.step_taken(scale);
-      // The guard reads ½ m v(n+½)², which grows without bound in an instability (the
-      // balance's ½ m v(n−½)·v(n+½) can stay bounded even then).
-      const EnergyVerdict verdict = check_energy({row.W, row.U, row.K, s.kinetic_energy_half, row.D, row.R}, floor, negative_angles);
-      if (!s.finite || verdict.fault != EnergyFault::none) {
-        res.blew_up = true;
-        res.diagnosis = blowup_message(*engine, model, cs, step, row.time, s.finite, verdict);
-        res.stop_reason = !s.finite || verdict.fault == EnergyFault::created ? "blow-up" : "energy guard";
-        break;
+      } else {
+        const Sample s = engine->advance_sampled(scale);
+        SeriesRow row = phases.row_of(s);
+        if (final_step)
+          engine->restore(*final_step);
+        else
+          phases.step_taken(scale);
+        // The guard reads ½ m v(n+½)², which grows without bound in an instability (the
+        // balance's ½ m v(n−½)·v(n+½) can stay bounded even then).
+        const EnergyVerdict verdict = check_energy({row.W, row.U, row.K, s.kinetic_energy_half, row.D, row.R}, floor, negative_angles);
+        if (!s.finite || verdict.fault != EnergyFault::none) {
+          res.blew_up = true;
+          res.diagnosis = blowup_message(*engine, model, cs, step, row.time, s.finite, verdict);
+          res.stop_reason = !s.finite || verdict.fault == EnergyFault::created ? "blow-up" : "energy guard";
+          break;
+        }
+        engine->keep_good_state(ls.step, ls.t);
+        phases.after_sample(row, release_now, step);
+        if (sfut && ls.release.done) {
+          // Fragments of the state at the end of this step, and each cell's largest strain energy.
+          const StateSnapshot now = engine->current_state(ls.step, ls.t);
+          const FragmentStats fr = analyse_fragments(model, now, fo);
+          raise_to(ls.peak_cell_strain,
+                   cell_strain_energy(model, now, cs.grain_boundary, engine->crack_faces_active()));
+          row.ejected_fragments = fr.ejected;
+          row.ejected_mass = fr.ejected_mass;
+          row.ejected_kinetic_energy = fr.ejected_kinetic_energy;
+          row.flying_kinetic_energy = fr.flying_kinetic_energy;
+        }
+        out.row(row);
+        ls.bb = s.broken_bonds;
+        ls.ba = s.broken_angles;
+        engine->peak(ls.peak, ls.strain_at_peak);  // over every step so far, this one included
+        if (release_now) out.event("release");
+        const bool past_peak = ls.bb + ls.ba > 0 && row.strain > ls.strain_at_peak;
+        out.after_sample(row, past_peak);
+        progress.update(ls.phase, ls.step, ls.t, row.strain, row.stress, row.broken_cells,
+                        ends.progress(ls, row, phases.release_target()), ls.step - first_step,
+                        seconds_since(t_loop), false);
+        if (last) {
+          res.stop_reason = ends.reason();
+          break;
+        }
+        const EndCriteria::Failure failure = ends.after_sample(ls, row, past_peak);
+        if (failure != EndCriteria::Failure::none) out.decide_post_peak();
+        if (failure == EndCriteria::Failure::flight) out.event("failure");
       }
-      engine->keep_good_state(ls.step, ls.t);
-      phases.after_sample(row, release_now, step);
-      if (sfut && ls.release.done) {
-        // Fragments of the state at the end of this step, and each cell's largest strain energy.
-        const StateSnapshot now = engine->current_state(ls.step, ls.t);
-        const FragmentStats fr = analyse_fragments(model, now, fo);
-        raise_to(ls.peak_cell_strain,
-                 cell_strain_energy(model, now, cs.grain_boundary, engine->crack_faces_active()));
-        row.ejected_fragments = fr.ejected;
-        row.ejected_mass = fr.ejected_mass;
-        row.ejected_kinetic_energy = fr.ejected_kinetic_energy;
-        row.flying_kinetic_energy = fr.flying_kinetic_energy;
-      }
-      out.row(row);
-      ls.bb = s.broken_bonds;
-      ls.ba = s.broken_angles;
-      engine->peak(ls.peak, ls.strain_at_peak);  // over every step so far, this one included
-      if (release_now) out.event("release");
-      const bool past_peak = ls.bb + ls.ba > 0 && row.strain > ls.strain_at_peak;
-      out.after_sample(row, past_peak);
-      progress.update(ls.phase, ls.step, ls.t, row.strain, row.stress, row.broken_cells,
-                      ends.progress(ls, row, phases.release_target()), ls.step - first_step,
-                      seconds_since(t_loop), false);
-      if (last) {
-        res.stop_reason = ends.reason();
-        break;
-      }
-      const EndCriteria::Failure failure = ends.after_sample(ls, row, past_peak);
-      if (failure != EndCriteria::Failure::none) out.decide_post_peak();
-      if (failure == EndCriteria::Failure::flight) out.event("failure");
     }
     // Between steps: snapshots and checkpoints at their intervals, a signal.
     out.between_steps();

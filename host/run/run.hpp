@@ -81,6 +81,10 @@ struct RunOptions {
   bool skip_angles = true;      // skip the angle kernel where every λ = 0
   bool skip_interfaces = true;  // no contact criterion in grain cells
   bool skip_crack_faces = true; // no crack-face arithmetic in a cell without a ruptured bond
+  // The step between samples as one tiled pass (kernels/fused_step.hpp; same bits), and its
+  // tile size in cells: tests compare it with the unfused step on small tiles.
+  bool fuse_step = true;
+  int tile_cells = 2048;
   std::string restart;          // a checkpoint.h5 of this case to continue from
   bool handle_signals = false;  // SIGINT/SIGTERM end the run with a checkpoint (the CLI sets it)
   long long interrupt_at_step = 0;  // > 0: behave as if SIGINT came after this step (tests)

@@ -45,7 +45,7 @@ void finish_run(const CaseSpec& cs, const Mesh& mesh, const HostModel& model, co
   const FragmentStats burst = analyse_fragments(model, final_state, pieces, fo);
   if (sfut && ls.release.done && !res.blew_up && !ls.release_cell_strain.empty()) {
     const EngineCheckpoint end = engine.checkpoint(ls.step, ls.t);
-    const CellAccounts at{ls.release_cell_strain, ls.release_cell_rupture, ls.release_cell_friction};
+    const CellAccounts at{ls.release_cell_strain, ls.release_cell_rupture, ls.release_cell_friction, {}};
     CellAccounts now{cell_strain_energy(model, final_state, cs.grain_boundary, end.crack_faces),
                      end.rupture_energy, end.friction, ls.peak_cell_strain};
     raise_to(now.peak_strain, now.strain);  // the end state too (it need not be a sample)

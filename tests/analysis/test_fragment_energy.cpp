@@ -52,7 +52,7 @@ struct CutBlock {
 
 CellAccounts uniform(const HostModel& m, double strain, double rupture, double friction) {
   return {std::vector<double>(m.num_cells(), strain), std::vector<double>(m.num_cells(), rupture),
-          std::vector<double>(m.num_cells(), friction)};
+          std::vector<double>(m.num_cells(), friction), {}};
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ RunOptions all_off() {
   o.skip_angles = false;
   o.skip_interfaces = false;
   o.skip_crack_faces = false;
+  o.fuse_step = false;
   return o;
 }
 
@@ -32,7 +33,9 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 
 // Runs the case with every skip on and with every skip off; returns the two results.
 std::pair<RunResult, RunResult> run_both(const CaseSpec& cs) {
-  return {run_case(cs, RunOptions{}), run_case(cs, all_off())};
+  RunOptions on;
+  on.tile_cells = 64;  // the fused step on small tiles: many parts, many nodes between them (late)
+  return {run_case(cs, on), run_case(cs, all_off())};
 }
 
 void expect_identical(const RunResult& on, const RunResult& off) {
