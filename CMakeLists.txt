@@ -42,6 +42,7 @@ add_library(gbdvib_kernels
   kernels/solver.cpp
   kernels/kernel_scope.cpp
   kernels/step_tiles.cpp
+  kernels/nonlocal_plan.cpp
 )
 target_include_directories(gbdvib_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gbdvib_kernels PRIVATE Kokkos::kokkos)

@@ -89,6 +89,9 @@ struct ContactLaw {
   double k_s = 1e3 / 1e-3;            // joint shear stiffness (Pa per m of sliding)
   bool joint_normal = false;          // crack-face normal stiffness k_n·A_c (true) or the bond's own A
   bool cell_stress = false;           // interface σ_n, τ from the cell's stress (c_n, c_s = n/√V)
+  // > 0 with cell_stress: the stress an interface bond reads is the volume average over the
+  // interface cells whose centroids lie within this distance of its cell's (m; 0: its own cell's)
+  double nonlocal_length = 0;
 };
 
 }  // namespace gbdvib

@@ -8,6 +8,8 @@
 // Crack faces act on ruptured bonds only, so a cell whose rupture mask holds no ruptured bond
 // skips their terms, decided per cell on the device (no flag for the host to read each step);
 // FacesEverywhere runs them in every cell instead (the skip off, for the bitwise comparison).
+// VirialOnly writes an interface cell's virial for the nonlocal reading instead
+// (kernels/nonlocal_stress.hpp): the forces as they act before this step's ruptures, nothing else.
 #pragma once
 #include "common/cell_layout.hpp"
 #include "compat.hpp"
@@ -16,6 +18,7 @@
 #include "laws/bond.hpp"
 #include "laws/crack_face.hpp"
 #include "laws/grain_boundary.hpp"
+#include "nonlocal_stress.hpp"
 
 namespace gbdvib {
 
@@ -42,7 +45,7 @@ KOKKOS_FORCEINLINE_FUNCTION BondGeometry bond_geometry(const double* px, const d
 }
 
 template <class Real, int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces = false,
-          bool FacesEverywhere = false>
+          bool FacesEverywhere = false, bool VirialOnly = false>
 struct CellForces {
   using Topo = CellTopology<N>;
   static constexpr int NB = Topo::NB, NA = Topo::NA;
@@ -54,6 +57,8 @@ struct CellForces {
   ContactParams<Real> cp = {};
   View1<double> vx, vy;    // crack faces: node velocities v(n−½) for the sliding increments
   double dt = 0;
+  NonlocalStress<Real> nl = {};  // the nonlocal reading (cp.nonlocal): the interface cells' virials
+  int nl_offset = 0;             // this block's first interface cell in nl's global index
 
   KOKKOS_INLINE_FUNCTION void operator()(const int c) const {
     int nd[N];
@@ -109,6 +114,10 @@ struct CellForces {
         continue;
       }
       const Real fn = bond_force(A, stretch);
+      if (VirialOnly) {  // as it acts before this step's ruptures
+        f_over_r[b] = fn * inv_r[b];
+        continue;
+      }
       bool rupture;
       if (WithInterfaces && cp.cell_stress && (iface & rupture_mask::bond_bit(b))) {
         // the cell reading decides after the angles, from the cell's whole stress
@@ -137,6 +146,16 @@ struct CellForces {
     // bond into G_b = Σ ±m, applied once per bond in pass 3.
     const double rupture_energy_of_bonds = rupture_energy;
     if (WithAngles) angles(c, old_mask, old_mask | newly_bonds, dphi, stretch_of, G, newly_angles, rupture_energy, energy);
+
+    if (VirialOnly) {
+      const int g = nl_offset + c;
+      Real Sxx, Sxy, Syy;
+      virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
+      nl.sxx(g) = Sxx;
+      nl.sxy(g) = Sxy;
+      nl.syy(g) = Syy;
+      return;
+    }
 
     // The cell reading's interface bonds: failed by the traction of the cell's stress (bonds,
     // angles and faces as they act now); a failure ends the angles it is a lifeline of, so the
@@ -217,8 +236,7 @@ struct CellForces {
         continue;
       }
       const int am = cb.angle_mat(k);
-      if ((bond_mask & lifeline) ||
-          angle_ruptures(d, rupture_strain(c, am, stretch, b1, b2))) {
+      if (!VirialOnly && ((bond_mask & lifeline) || angle_ruptures(d, rupture_strain(c, am, stretch, b1, b2)))) {
         // dies with a bond ruptured this step, or ruptures itself: its energy is released
         if (!(bond_mask & lifeline)) newly_angles |= abit;
         rupture_energy += half_l_d2;
@@ -239,13 +257,10 @@ struct CellForces {
   }
 
   // The virial S = Σ_b v_b ⊗ q_b of the cell's pair forces (q_b as pass 3 applies it, on the
-  // bond's first node), and the deferred interface bonds its traction fails (their shear bits
-  // into newly_shear).
-  KOKKOS_INLINE_FUNCTION std::uint32_t cell_stress_failures(int c, std::uint32_t deferred, const Real* vxb,
-                                                            const Real* vyb, const Real* inv_r, const Real* f_over_r,
-                                                            const Real* ft, const Real* G, bool faces,
-                                                            std::uint32_t& newly_shear) const {
-    Real Sxx = Real(0), Sxy = Real(0), Syy = Real(0);
+  // bond's first node).
+  KOKKOS_INLINE_FUNCTION void virial(const Real* vxb, const Real* vyb, const Real* inv_r, const Real* f_over_r,
+                                     const Real* ft, const Real* G, bool faces, Real& Sxx, Real& Sxy, Real& Syy) const {
+    Sxx = Sxy = Syy = Real(0);
     for (int b = 0; b < NB; ++b) {
       Real g = WithAngles ? G[b] * inv_r[b] * inv_r[b] : Real(0);
       if (faces) g += ft[b] * inv_r[b];
@@ -254,6 +269,17 @@ struct CellForces {
       Syy += vyb[b] * qy;
       Sxy += Real(0.5) * (vxb[b] * qy + vyb[b] * qx);
     }
+  }
+
+  // The deferred interface bonds that the traction of the cell's stress fails (their shear bits
+  // into newly_shear): its own virial, or in the nonlocal reading the average over ℓ.
+  KOKKOS_INLINE_FUNCTION std::uint32_t cell_stress_failures(int c, std::uint32_t deferred, const Real* vxb,
+                                                            const Real* vyb, const Real* inv_r, const Real* f_over_r,
+                                                            const Real* ft, const Real* G, bool faces,
+                                                            std::uint32_t& newly_shear) const {
+    Real Sxx, Sxy, Syy;
+    if (cp.nonlocal) nl.averaged(nl_offset + c, Sxx, Sxy, Syy);
+    else virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
     std::uint32_t failed = 0;
     for (int b = 0; b < NB; ++b) {
       if (!(deferred & rupture_mask::bond_bit(b))) continue;
@@ -279,7 +305,12 @@ struct CellForces {
     const Real fn = crack_normal_force(s, Real(0), A, Ac, cp);
     Real fs = cb.fs(k);
     if (fn == Real(0)) {
-      if (!EnergyOnly && fs != Real(0)) cb.fs(k) = Real(0);
+      if (!EnergyOnly && !VirialOnly && fs != Real(0)) cb.fs(k) = Real(0);
+      return;
+    }
+    if (VirialOnly) {  // the shear force of the last step: nothing written
+      f_over_r = fn * inv_r;
+      ft = fs;
       return;
     }
     if (EnergyOnly) {

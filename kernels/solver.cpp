@@ -12,6 +12,7 @@
 #include "det_reduce.hpp"
 #include "engine.hpp"
 #include "fused_step.hpp"
+#include "nonlocal_plan.hpp"
 #include "node_update.hpp"
 
 namespace gbdvib {
@@ -95,6 +96,18 @@ class KokkosEngine final : public Engine {
     cp_.k_s = Real(gb.k_s);
     cp_.joint_normal = gb.joint_normal;
     cp_.cell_stress = gb.cell_stress;
+    if (gb.cell_stress && gb.nonlocal_length > 0.0 && m.tri_if.ncell + m.quad_if.ncell > 0) {
+      const NonlocalPlan np = plan_nonlocal(m, gb.nonlocal_length);
+      nl_.ptr = upload<int>("nonlocal_ptr", np.ptr);
+      nl_.idx = upload<int>("nonlocal_idx", np.idx);
+      nl_.scale = upload<Real>("nonlocal_scale", np.scale);
+      const std::size_t n = np.scale.size();
+      nl_.sxx = View1<Real>("nonlocal_sxx", n);
+      nl_.sxy = View1<Real>("nonlocal_sxy", n);
+      nl_.syy = View1<Real>("nonlocal_syy", n);
+      nl_offset_ = {0, 0, 0, int(m.tri_if.ncell)};
+      cp_.nonlocal = true;
+    }
     std::vector<double> er, et, af;
     for (const RuptureStrains& r : m.rupture) {
       er.push_back(r.eps_r);
@@ -176,7 +189,23 @@ class KokkosEngine final : public Engine {
   bool runs_angle_kernel() const override { return angles_; }
 
   void compute_forces() override {
+    nonlocal_virials();
     for (int k = 0; k < 4; ++k) dispatch<false>(k);
+  }
+
+  // The nonlocal reading: every interface cell's virial at x(n), before the force pass reads
+  // their averages (kernels/nonlocal_stress.hpp).
+  void nonlocal_virials() {
+    if (!cp_.nonlocal) return;
+    for (int k : {2, 3}) {
+      const CellBlock<Real>& cb = blocks_[std::size_t(k)];
+      if (cb.ncell == 0) continue;
+      with_kernel(k, [&](auto n, auto a, auto i, auto f) {
+        CellForces<Real, decltype(n)::value, decltype(a)::value, false, decltype(i)::value, decltype(f)::value, true> v{
+            cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[std::size_t(k)]};
+        Kokkos::parallel_for("cell_virials", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), v);
+      });
+    }
   }
 
   // Crack faces act in the cells with a ruptured bond (kernels/cell_forces.hpp): whether there
@@ -232,6 +261,7 @@ class KokkosEngine final : public Engine {
   void step(double scale) override {
     if constexpr (kPackCells) {
       if (fused_ready_) {
+        nonlocal_virials();
         if (opt_.damping > 0.0) fused_step<true>(scale);
         else fused_step<false>(scale);
         return;
@@ -518,11 +548,11 @@ class KokkosEngine final : public Engine {
   template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool FacesEverywhere>
   void run_cells(const CellBlock<Real>& cb) {
     CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere> f{
-        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt};
+        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[block_index(cb)]};
     if constexpr (kPackCells && !EnergyOnly) {
       using Pack = CellPackForces<Real, N, WithAngles, WithInterfaces, FacesEverywhere>;
       // an interface block's cells all have interface bonds: none would hold in a lane
-      if (!interface_block_[std::size_t(&cb - blocks_.data())]) {
+      if (!interface_block_[block_index(cb)]) {
         Kokkos::parallel_for("cell_forces", Kokkos::RangePolicy<ExecSpace>(0, Pack::packs(cb.ncell)), Pack{f});
         return;
       }
@@ -536,8 +566,8 @@ class KokkosEngine final : public Engine {
   template <int N, bool WithAngles, bool WithInterfaces, bool FacesEverywhere>
   std::function<void(int, int)> cell_range_kernel(const CellBlock<Real>& cb) {
     CellForces<Real, N, WithAngles, false, WithInterfaces, FacesEverywhere> f{
-        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt};
-    if (!interface_block_[std::size_t(&cb - blocks_.data())]) {
+        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[block_index(cb)]};
+    if (!interface_block_[block_index(cb)]) {
       const CellPackForces<Real, N, WithAngles, WithInterfaces, FacesEverywhere> pack{f};
       return [pack](int b, int e) {
         for (int p = b / kPackWidth; p < (e + kPackWidth - 1) / kPackWidth; ++p) pack(p);
@@ -547,6 +577,8 @@ class KokkosEngine final : public Engine {
       for (int c = b; c < e; ++c) f(c);
     };
   }
+
+  std::size_t block_index(const CellBlock<Real>& cb) const { return std::size_t(&cb - blocks_.data()); }
 
   // Σ of a per-cell account. (The account is passed as its View: nvcc's host stub misprints the
   // type of a function that encloses an extended lambda and takes a pointer to a data member.)
@@ -633,6 +665,8 @@ class KokkosEngine final : public Engine {
   View1<int> top_, bottom_;
   View1<double> peak_ = View1<double>("axial_stress_peak", 2);  // σ_peak (Pa), strain at it
   View1<Real> fx_slot_, fy_slot_;
+  NonlocalStress<Real> nl_;               // the nonlocal reading's neighbourhoods and virials
+  std::array<int, 4> nl_offset_ = {0, 0, 0, 0};  // per block: its first cell in nl_'s index
   FusedStep fused_;           // the tiled step's plan (host backends, fuse_step)
   bool fused_ready_ = false;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;

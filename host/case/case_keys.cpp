@@ -33,7 +33,8 @@ const std::vector<Section> kSchema = {
     {"grains", {"mean_size_mm", "seed", "heterogeneity", "aspect", "direction"}},
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
-      "ks_kPa_per_mm", "normal_contact", "contact_area", "contact_stress", "stiffness", "width_mm"}},
+      "ks_kPa_per_mm", "normal_contact", "contact_area", "contact_stress", "stiffness", "width_mm",
+      "nonlocal_length_mm"}},
     {"model", {"elasticity"}},
     {"loading",
      {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "damping_reference",
@@ -197,6 +198,9 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   b.contact_stress = ContactStress(r.choice("contact_stress", {"force", "traction", "cell"}, 0));
   b.stiffness = r.choice("stiffness", {"layer", "cell"}, 0) == 0 ? BoundaryStiffness::layer : BoundaryStiffness::cell;
   b.width = mm(r.number("width_mm", 0.25, above(0), "mm"));  // the layer reading's w
+  b.nonlocal_length = mm(r.number("nonlocal_length_mm", 0.0, at_least(0), "mm"));
+  if (b.nonlocal_length > 0 && b.contact_stress != ContactStress::cell)
+    r.fail("must be 0 unless grain_boundary.contact_stress = \"cell\" (it averages the cell reading's stress)");
 }
 
 // The reference UCS of an SFUT: given, or the peak stress of a UCS run's summary.json (read

@@ -55,12 +55,15 @@ struct GrainBoundary {
   ContactStress contact_stress = ContactStress::force;
   BoundaryStiffness stiffness = BoundaryStiffness::layer;
   double width = 0.25e-3;         // w (m) of the layer reading: the paper's mesh size
+  // The cell reading's stress averaged over the interface cells within this distance (m; ours,
+  // docs/model.md "Grains and grain boundaries"); 0: each cell's own stress.
+  double nonlocal_length = 0;
 };
 
 // What the kernels need of it: the contact criterion and the crack-face law.
 inline ContactLaw contact_law(const GrainBoundary& gb) {
   return {gb.tensile_strength, gb.cohesion, gb.friction_deg, gb.k_n, gb.k_s,
-          gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell};
+          gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell, gb.nonlocal_length};
 }
 static_assert(GrainBoundary{}.tensile_strength == ContactLaw{}.tensile_strength &&
                   GrainBoundary{}.cohesion == ContactLaw{}.cohesion &&

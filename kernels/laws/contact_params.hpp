@@ -13,6 +13,7 @@ struct ContactParams {
   Real k_s = 0;               // joint shear stiffness (Pa per m of sliding)
   bool joint_normal = false;  // crack-face normal: k_n·A_c (true) or the bond's own A (false)
   bool cell_stress = false;   // interface σ_n, τ from the cell's stress (true) or the bond's force
+  bool nonlocal = false;      // the cell reading's stress averaged over the cells within ℓ (kernels/nonlocal_stress.hpp)
 };
 
 }  // namespace gbdvib

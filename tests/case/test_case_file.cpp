@@ -169,6 +169,13 @@ TEST(CaseFileBad, Platens) {
   expect_one("[loading]\ndamping_reference = \"ground\"\n",
              {kFile + ": loading.damping_reference = \"ground\": must be one of \"rest\", \"platens\""});
 }
+TEST(CaseFileBad, NonlocalLength) {
+  expect_one("[grain_boundary]\nnonlocal_length_mm = 2.0\n",
+             {kFile + ": grain_boundary.nonlocal_length_mm = 2.0: must be 0 unless grain_boundary.contact_stress = "
+                      "\"cell\" (it averages the cell reading's stress)"});
+  expect_one("[grain_boundary]\ncontact_stress = \"cell\"\nnonlocal_length_mm = -1.0\n",
+             {kFile + ": grain_boundary.nonlocal_length_mm = -1.0: must be >= 0 (mm)"});
+}
 TEST(CaseFileBad, Precision) {
   expect_one("[solver]\nprecision = \"half\"\n",
              {kFile + ": solver.precision = \"half\": must be one of \"double\", \"float\""});
@@ -272,7 +279,8 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 59u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 60u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(t["grain_boundary"]["nonlocal_length_mm"].value<double>(), 0.0);  // each cell's own stress unless asked
   EXPECT_EQ(t["material"]["angle_friction"].value<double>(), 0.0);  // the paper's fixed ε_θ unless asked
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping

@@ -1,0 +1,120 @@
+// The nonlocal reading of the grain boundary's stress (kernels/nonlocal_stress.hpp): its
+// neighbourhoods against a brute-force search, and, with ℓ below the centroid spacing (each cell
+// its own only neighbour), the cell reading's bits through the engine: the same interface bonds
+// fail under the same stretch, so the virial pass, the CSR and the block offsets agree with the
+// cell's own stress.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/engine.hpp"
+#include "kernels/nonlocal_plan.hpp"
+#include "tests/support/grain_test_case.hpp"
+#include "tests/support/test_util.hpp"
+
+using namespace gbdvib;
+using namespace gbdvib::testing;
+
+namespace {
+
+struct Centroids {
+  std::vector<double> x, y, v;
+};
+Centroids interface_centroids(const HostModel& m) {
+  Centroids c;
+  for (const CellBlockArrays* b : {static_cast<const CellBlockArrays*>(&m.tri_if), static_cast<const CellBlockArrays*>(&m.quad_if)})
+    for (std::size_t k = 0; k < b->ncell; ++k) {
+      double x = 0, y = 0;
+      for (int a = 0; a < b->N; ++a) {
+        x += m.x[std::size_t(b->nodes[k * std::size_t(b->N) + std::size_t(a)])];
+        y += m.y[std::size_t(b->nodes[k * std::size_t(b->N) + std::size_t(a)])];
+      }
+      c.x.push_back(x / b->N);
+      c.y.push_back(y / b->N);
+      c.v.push_back(b->volume[k]);
+    }
+  return c;
+}
+
+}  // namespace
+
+TEST(NonlocalStress, NeighbourhoodsAreEveryInterfaceCellWithinTheLength) {
+  const Built b = build_grains(small_case());
+  const HostModel& m = b.gm.model;
+  const Centroids c = interface_centroids(m);
+  ASSERT_GT(c.x.size(), 100u) << "the small case must have interface cells";
+  const double ell = 1.3e-3;
+  const NonlocalPlan p = plan_nonlocal(m, ell);
+  ASSERT_EQ(p.ptr.size(), c.x.size() + 1);
+  for (std::size_t g = 0; g < c.x.size(); ++g) {
+    std::vector<int> brute;
+    double vsum = 0;
+    for (std::size_t h = 0; h < c.x.size(); ++h)
+      if (std::hypot(c.x[h] - c.x[g], c.y[h] - c.y[g]) <= ell) {
+        brute.push_back(int(h));
+        vsum += c.v[h];
+      }
+    const std::vector<int> got(p.idx.begin() + p.ptr[g], p.idx.begin() + p.ptr[g + 1]);
+    ASSERT_EQ(got, brute) << "interface cell " << g;
+    EXPECT_NEAR(p.scale[g], c.v[g] / vsum, 1e-15) << "interface cell " << g;
+  }
+  EXPECT_THROW(plan_nonlocal(m, 0.0), std::invalid_argument);
+}
+
+TEST(NonlocalStress, ALengthBelowTheCellSpacingIsTheCellReading) {
+  CaseSpec cs = small_case();
+  cs.grain_boundary.contact_stress = ContactStress::cell;
+  cs.grain_boundary.tensile_strength = 2e6;  // low: a 0.1 % stretch fails many interface bonds
+  cs.grain_boundary.cohesion = 1e9;          // and none in shear
+  const Built b = build_grains(cs);
+  const HostModel& m = b.gm.model;
+  std::vector<double> x = m.x, y = m.y;
+  for (std::size_t n = 0; n < x.size(); ++n) {  // stretch along y, contraction along x
+    y[n] *= 1.0 + 1e-3;
+    x[n] *= 1.0 - 2e-4;
+  }
+  std::vector<std::uint32_t> masks[2];
+  for (int k = 0; k < 2; ++k) {
+    EngineOptions o;
+    o.dt = 1e-9;
+    o.contact = contact_law(cs.grain_boundary);
+    if (k == 1) o.contact.nonlocal_length = 1e-7;  // below any centroid spacing: each cell alone
+    auto e = make_engine(m, Constraints{}, o);
+    e->set_state(at_rest(m, x, y));
+    e->compute_forces();
+    masks[k] = e->current_state(0, 0).rupture_mask;
+  }
+  const long long failed = std::count_if(masks[0].begin(), masks[0].end(), [](std::uint32_t v) { return v != 0; });
+  EXPECT_GT(failed, 50) << "the stretch must fail interface bonds, or the comparison tests nothing";
+  EXPECT_EQ(masks[0], masks[1]);
+}
+
+TEST(NonlocalStress, AveragingChangesWhichBondsFail) {
+  // The same stretch with ℓ = 2 mm: the corners' concentrations averaged out, fewer cells fail
+  // (a reading that silently fell back to the cell's own stress would give the same masks).
+  CaseSpec cs = small_case();
+  cs.grain_boundary.contact_stress = ContactStress::cell;
+  cs.grain_boundary.tensile_strength = 2e6;
+  cs.grain_boundary.cohesion = 1e9;
+  const Built b = build_grains(cs);
+  const HostModel& m = b.gm.model;
+  std::vector<double> x = m.x, y = m.y;
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    y[n] *= 1.0 + 1e-3;
+    x[n] *= 1.0 - 2e-4;
+  }
+  long long failed[2];
+  for (int k = 0; k < 2; ++k) {
+    EngineOptions o;
+    o.dt = 1e-9;
+    o.contact = contact_law(cs.grain_boundary);
+    if (k == 1) o.contact.nonlocal_length = 2e-3;
+    auto e = make_engine(m, Constraints{}, o);
+    e->set_state(at_rest(m, x, y));
+    e->compute_forces();
+    const auto masks = e->current_state(0, 0).rupture_mask;
+    failed[k] = std::count_if(masks.begin(), masks.end(), [](std::uint32_t v) { return v != 0; });
+  }
+  EXPECT_NE(failed[0], failed[1]);
+}
