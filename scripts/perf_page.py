@@ -115,6 +115,8 @@ def machine_section(results):
               "OMP_NUM_THREADS=1 build-perf/bench/bench_stability                   # stability.csv",
               "build-perf/bench/bench_kernels                                       # kernels.csv (1 and 2 threads)",
               "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 5   # skips.csv",
+              "(build-perf/bench/bench_step --size-mm 0.25; bench/lammps/run.sh 0.25 400) > bench/results/bench_step.txt"
+              "   # two kernels against the tiled step, then LAMMPS (apt-get install lammps)",
               "/usr/bin/python3 scripts/perf_page.py                                       # docs/images/perf_*.png and this page",
               "```", ""]
     return lines
