@@ -19,10 +19,12 @@ namespace gbdvib {
 
 struct FusedStep {
   StepTiles plan;
-  View1<int> tile_nodes, late_nodes;  // the plan's node lists, as a FreeNodeUpdate's free_nodes
+  // The engine's node state with free_nodes = the plan's tile_nodes / late_nodes: what the
+  // FreeNodeUpdates of the two node lists run on (made once with the plan).
+  NodeState inline_ns, late_ns;
   std::array<std::function<void(int, int)>, 4> cells;  // block k's cells [b, e) through its force kernel
 
-  // FreeNode: a FreeNodeUpdate whose free_nodes are tile_nodes (inline) and late_nodes (late).
+  // FreeNode: a FreeNodeUpdate on inline_ns (inline) and on late_ns (late).
   template <class FreeNode>
   void run(const FreeNode& inline_nodes, const FreeNode& late) const {
     const StepTiles& p = plan;

@@ -176,8 +176,9 @@ class KokkosEngine final : public Engine {
     po.min_parts = 4 * ExecSpace().concurrency();  // enough parts for the dynamic schedule to even out
     po.align = kPackWidth;
     fused_.plan = plan_step_tiles(tb, m.slot_ptr, m.slot_idx, is_free, po);
-    fused_.tile_nodes = upload<int>("tile_nodes", fused_.plan.tile_nodes);
-    fused_.late_nodes = upload<int>("late_nodes", fused_.plan.late_nodes);
+    fused_.inline_ns = fused_.late_ns = ns_;  // the engine's node Views, over the plan's node lists
+    fused_.inline_ns.free_nodes = upload<int>("tile_nodes", fused_.plan.tile_nodes);
+    fused_.late_ns.free_nodes = upload<int>("late_nodes", fused_.plan.late_nodes);
     for (int k = 0; k < 4; ++k)
       with_kernel(k, [&](auto n, auto a, auto i, auto f) {
         fused_.cells[std::size_t(k)] = cell_range_kernel<decltype(n)::value, decltype(a)::value, decltype(i)::value,
@@ -201,8 +202,8 @@ class KokkosEngine final : public Engine {
       const CellBlock<Real>& cb = blocks_[std::size_t(k)];
       if (cb.ncell == 0) continue;
       with_kernel(k, [&](auto n, auto a, auto i, auto f) {
-        CellForces<Real, decltype(n)::value, decltype(a)::value, false, decltype(i)::value, decltype(f)::value, true> v{
-            cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[std::size_t(k)]};
+        const auto v =
+            cell_kernel<decltype(n)::value, decltype(a)::value, false, decltype(i)::value, decltype(f)::value, true>(cb);
         Kokkos::parallel_for("cell_virials", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), v);
       });
     }
@@ -283,11 +284,8 @@ class KokkosEngine final : public Engine {
     using Free = FreeNodeUpdate<Real, Damped, false, Loaded>;
     const double alpha = Damped ? opt_.damping : 0.0;
     const double frame_rate = Damped ? scale * opt_.damping_frame_rate : 0.0, frame_y = Damped ? opt_.damping_frame_y : 0.0;
-    NodeState in = ns_, late = ns_;
-    in.free_nodes = fused_.tile_nodes;
-    late.free_nodes = fused_.late_nodes;
-    fused_.run(Free{in, fx_slot_, fy_slot_, opt_.dt, alpha, load_scale_, frame_rate, frame_y},
-               Free{late, fx_slot_, fy_slot_, opt_.dt, alpha, load_scale_, frame_rate, frame_y});
+    fused_.run(Free{fused_.inline_ns, fx_slot_, fy_slot_, opt_.dt, alpha, load_scale_, frame_rate, frame_y},
+               Free{fused_.late_ns, fx_slot_, fy_slot_, opt_.dt, alpha, load_scale_, frame_rate, frame_y});
     run_held<false, Loaded>(scale);
   }
 
@@ -547,8 +545,7 @@ class KokkosEngine final : public Engine {
  // Helpers stay public: CUDA's extended lambdas may not live in private member functions.
   template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool FacesEverywhere>
   void run_cells(const CellBlock<Real>& cb) {
-    CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere> f{
-        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[block_index(cb)]};
+    const auto f = cell_kernel<N, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere>(cb);
     if constexpr (kPackCells && !EnergyOnly) {
       using Pack = CellPackForces<Real, N, WithAngles, WithInterfaces, FacesEverywhere>;
       // an interface block's cells all have interface bonds: none would hold in a lane
@@ -565,8 +562,7 @@ class KokkosEngine final : public Engine {
   // cell at a time. Host backends only.
   template <int N, bool WithAngles, bool WithInterfaces, bool FacesEverywhere>
   std::function<void(int, int)> cell_range_kernel(const CellBlock<Real>& cb) {
-    CellForces<Real, N, WithAngles, false, WithInterfaces, FacesEverywhere> f{
-        cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[block_index(cb)]};
+    const auto f = cell_kernel<N, WithAngles, false, WithInterfaces, FacesEverywhere>(cb);
     if (!interface_block_[block_index(cb)]) {
       const CellPackForces<Real, N, WithAngles, WithInterfaces, FacesEverywhere> pack{f};
       return [pack](int b, int e) {
@@ -579,6 +575,13 @@ class KokkosEngine final : public Engine {
   }
 
   std::size_t block_index(const CellBlock<Real>& cb) const { return std::size_t(&cb - blocks_.data()); }
+
+  // Block cb's cell functor on the engine's state (every pass builds it here).
+  template <int N, bool WithAngles, bool EnergyOnly, bool WithInterfaces, bool FacesEverywhere, bool VirialOnly = false>
+  CellForces<Real, N, WithAngles, EnergyOnly, WithInterfaces, FacesEverywhere, VirialOnly> cell_kernel(
+      const CellBlock<Real>& cb) const {
+    return {cb, mat_, ns_.x, ns_.y, fx_slot_, fy_slot_, cp_, ns_.vx, ns_.vy, opt_.dt, nl_, nl_offset_[block_index(cb)]};
+  }
 
   // Σ of a per-cell account. (The account is passed as its View: nvcc's host stub misprints the
   // type of a function that encloses an extended lambda and takes a pointer to a data member.)

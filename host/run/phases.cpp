@@ -49,7 +49,7 @@ void Phases::track_peak() {
 }
 
 bool Phases::release_now(bool last) {
-  if (last || !sfut_ || ls_.release.done || !ls_.near_release) return false;
+  if (last || !release_possible()) return false;
   double top, bottom;
   engine_.platen_forces(top, bottom);
   if (bc_.stress_sign * 0.5 * (top - bottom) / bc_.loaded_width < release_target_) return false;
