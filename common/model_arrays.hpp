@@ -92,6 +92,9 @@ struct ContactLaw {
   // > 0 with cell_stress: the stress an interface bond reads is the volume average over the
   // interface cells whose centroids lie within this distance of its cell's (m; 0: its own cell's)
   double nonlocal_length = 0;
+  // with nonlocal_length > 0: only the tensile criterion reads the average, the shear criterion
+  // the cell's own stress (grain_boundary.nonlocal_criteria = "tensile")
+  bool nonlocal_tensile_only = false;
 };
 
 }  // namespace gbdvib

@@ -277,14 +277,17 @@ struct CellForces {
                                                             const Real* vyb, const Real* inv_r, const Real* f_over_r,
                                                             const Real* ft, const Real* G, bool faces,
                                                             std::uint32_t& newly_shear) const {
-    Real Sxx, Sxy, Syy;
-    if (cp.nonlocal) nl.averaged(nl_offset + c, Sxx, Sxy, Syy);
+    Real Sxx, Sxy, Syy, Axx = 0, Axy = 0, Ayy = 0;
+    const bool split = cp.nonlocal && cp.nonlocal_tensile_only;  // tension averaged, shear local
+    if (cp.nonlocal && !split) nl.averaged(nl_offset + c, Sxx, Sxy, Syy);
     else virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
+    if (split) nl.averaged(nl_offset + c, Axx, Axy, Ayy);
     std::uint32_t failed = 0;
     for (int b = 0; b < NB; ++b) {
       if (!(deferred & rupture_mask::bond_bit(b))) continue;
       const int k = c * NB + b;
-      const int failure = cell_traction_failure(Sxx, Sxy, Syy, cb.c_n(k), cb.c_s(k), cp);
+      const int failure = split ? cell_traction_failure_tensile_nonlocal(Axx, Axy, Ayy, Sxx, Sxy, Syy, cb.c_n(k), cb.c_s(k), cp)
+                                : cell_traction_failure(Sxx, Sxy, Syy, cb.c_n(k), cb.c_s(k), cp);
       if (failure == contact_intact) continue;
       failed |= rupture_mask::bond_bit(b);
       if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);

@@ -107,6 +107,7 @@ class KokkosEngine final : public Engine {
       nl_.syy = View1<Real>("nonlocal_syy", n);
       nl_offset_ = {0, 0, 0, int(m.tri_if.ncell)};
       cp_.nonlocal = true;
+      cp_.nonlocal_tensile_only = gb.nonlocal_tensile_only;
     }
     std::vector<double> er, et, af;
     for (const RuptureStrains& r : m.rupture) {

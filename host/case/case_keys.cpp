@@ -34,7 +34,7 @@ const std::vector<Section> kSchema = {
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
       "ks_kPa_per_mm", "normal_contact", "contact_area", "contact_stress", "stiffness", "width_mm",
-      "nonlocal_length_mm"}},
+      "nonlocal_length_mm", "nonlocal_criteria"}},
     {"model", {"elasticity"}},
     {"loading",
      {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "damping_reference",
@@ -201,6 +201,10 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   b.nonlocal_length = mm(r.number("nonlocal_length_mm", 0.0, at_least(0), "mm"));
   if (b.nonlocal_length > 0 && b.contact_stress != ContactStress::cell)
     r.fail("must be 0 unless grain_boundary.contact_stress = \"cell\" (it averages the cell reading's stress)");
+  // docs/model.md, "Nonlocal stress": which criteria read the average
+  b.nonlocal_tensile_only = r.choice("nonlocal_criteria", {"both", "tensile"}, 0) == 1;
+  if (b.nonlocal_tensile_only && b.nonlocal_length == 0)
+    r.fail("\"tensile\" needs grain_boundary.nonlocal_length_mm > 0 (it says which criteria read the nonlocal average)");
 }
 
 // The reference UCS of an SFUT: given, or the peak stress of a UCS run's summary.json (read

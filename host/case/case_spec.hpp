@@ -58,12 +58,16 @@ struct GrainBoundary {
   // The cell reading's stress averaged over the interface cells within this distance (m; ours,
   // docs/model.md "Grains and grain boundaries"); 0: each cell's own stress.
   double nonlocal_length = 0;
+  // Which criteria read that average: both (false), or the tensile one only, the shear one
+  // keeping the cell's own stress (true; grain_boundary.nonlocal_criteria = "tensile").
+  bool nonlocal_tensile_only = false;
 };
 
 // What the kernels need of it: the contact criterion and the crack-face law.
 inline ContactLaw contact_law(const GrainBoundary& gb) {
   return {gb.tensile_strength, gb.cohesion, gb.friction_deg, gb.k_n, gb.k_s,
-          gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell, gb.nonlocal_length};
+          gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell, gb.nonlocal_length,
+          gb.nonlocal_tensile_only};
 }
 static_assert(GrainBoundary{}.tensile_strength == ContactLaw{}.tensile_strength &&
                   GrainBoundary{}.cohesion == ContactLaw{}.cohesion &&

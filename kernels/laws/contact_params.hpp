@@ -14,6 +14,7 @@ struct ContactParams {
   bool joint_normal = false;  // crack-face normal: k_n·A_c (true) or the bond's own A (false)
   bool cell_stress = false;   // interface σ_n, τ from the cell's stress (true) or the bond's force
   bool nonlocal = false;      // the cell reading's stress averaged over the cells within ℓ (kernels/nonlocal_stress.hpp)
+  bool nonlocal_tensile_only = false;  // with nonlocal: only the tensile criterion reads the average, shear the cell's own
 };
 
 }  // namespace gbdvib

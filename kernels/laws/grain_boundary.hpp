@@ -41,4 +41,23 @@ KOKKOS_INLINE_FUNCTION int cell_traction_failure(Real Sxx, Real Sxy, Real Syy, R
   return contact_failure(sigma_n, tau, p);
 }
 
+// The nonlocal reading with grain_boundary.nonlocal_criteria = "tensile" (ours): the tensile
+// criterion reads the averaged stress (Ax, Axy, Ay: the volume average over the interface cells
+// within ℓ), the shear criterion the cell's own (Sxx, Sxy, Syy). Why: the cell reading's tension
+// strength falls with the mesh as its interface cells resolve the grain corners' concentrations
+// of σ_n, while its compressive strength, set by shear on the boundaries, holds (docs/model.md,
+// "Nonlocal stress"); averaging τ and σ_n over ℓ as well left the boundary nearly unbreakable in
+// compression. Tension is checked first, as in contact_failure.
+template <class Real>
+KOKKOS_INLINE_FUNCTION int cell_traction_failure_tensile_nonlocal(Real Axx, Real Axy, Real Ayy, Real Sxx, Real Sxy,
+                                                                  Real Syy, Real a, Real b,
+                                                                  const ContactParams<Real>& p) {
+  const Real sigma_n_avg = a * a * Axx + Real(2) * a * b * Axy + b * b * Ayy;
+  if (sigma_n_avg > p.tensile_strength) return contact_tensile;
+  const Real sigma_n = a * a * Sxx + Real(2) * a * b * Sxy + b * b * Syy;
+  const Real tau = a * b * (Syy - Sxx) + (a * a - b * b) * Sxy;
+  if (km::abs(tau) > p.cohesion - sigma_n * p.tan_phi) return contact_shear;
+  return contact_intact;
+}
+
 }  // namespace gbdvib

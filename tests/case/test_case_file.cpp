@@ -175,6 +175,11 @@ TEST(CaseFileBad, NonlocalLength) {
                       "\"cell\" (it averages the cell reading's stress)"});
   expect_one("[grain_boundary]\ncontact_stress = \"cell\"\nnonlocal_length_mm = -1.0\n",
              {kFile + ": grain_boundary.nonlocal_length_mm = -1.0: must be >= 0 (mm)"});
+  expect_one("[grain_boundary]\ncontact_stress = \"cell\"\nnonlocal_criteria = \"tensile\"\n",
+             {kFile + ": grain_boundary.nonlocal_criteria = \"tensile\": \"tensile\" needs "
+                      "grain_boundary.nonlocal_length_mm > 0 (it says which criteria read the nonlocal average)"});
+  expect_one("[grain_boundary]\ncontact_stress = \"cell\"\nnonlocal_length_mm = 1.0\nnonlocal_criteria = \"shear\"\n",
+             {kFile + ": grain_boundary.nonlocal_criteria = \"shear\": must be one of \"both\", \"tensile\""});
 }
 TEST(CaseFileBad, Precision) {
   expect_one("[solver]\nprecision = \"half\"\n",
@@ -279,8 +284,9 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 60u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 61u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_EQ(t["grain_boundary"]["nonlocal_length_mm"].value<double>(), 0.0);  // each cell's own stress unless asked
+  EXPECT_EQ(t["grain_boundary"]["nonlocal_criteria"].value<std::string>(), "both");
   EXPECT_EQ(t["material"]["angle_friction"].value<double>(), 0.0);  // the paper's fixed ε_θ unless asked
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping

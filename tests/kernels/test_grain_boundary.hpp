@@ -69,4 +69,31 @@ TEST(GrainBoundaryLaw, InterfaceBondResolvesItsForceOnTheBoundary) {
   EXPECT_EQ(on_device(InterfaceBondAt{p.tensile_strength / c_n * 1.01, c_n, 0.0}, 1)[0], contact_tensile);
 }
 
+struct SplitAt {
+  double A[3], S[3], a, b;  // averaged and own stress (xx, xy, yy), the bond's n/√V
+  ContactParams<double> p = paper_boundary();
+  KOKKOS_INLINE_FUNCTION void operator()(double* out) const {
+    out[0] = cell_traction_failure_tensile_nonlocal(A[0], A[1], A[2], S[0], S[1], S[2], a, b, p);
+  }
+};
+
+TEST(GrainBoundaryLaw, TensileNonlocalReadsTheAverageForTensionAndTheCellForShear) {
+  // the boundary's normal along y (a = 0, b = 1): σ_n = Syy, τ = Sxy
+  const auto p = paper_boundary();
+  const double t = p.tensile_strength;
+  auto at = [&](double Ayy, double Syy, double Sxy) {
+    return int(on_device(SplitAt{{0.0, 0.0, Ayy}, {0.0, Sxy, Syy}, 0.0, 1.0}, 1)[0]);
+  };
+  // the cell's own σ_n far above σ̄_n, the average below: intact (the corner's concentration averaged out)
+  EXPECT_EQ(at(t * (1 - 1e-9), 3 * t, 0.0), contact_intact);
+  // the average above σ̄_n fails it in tension whatever the cell's own stress
+  EXPECT_EQ(at(t * (1 + 1e-9), -t, 0.0), contact_tensile);
+  // shear from the cell's own stress: its τ against c − σ_n tan φ with its own σ_n (compression)
+  const double sigma = -50e6, strength = p.cohesion - sigma * p.tan_phi;
+  EXPECT_EQ(at(0.0, sigma, strength * (1 + 1e-9)), contact_shear);
+  EXPECT_EQ(at(0.0, sigma, strength * (1 - 1e-9)), contact_intact);
+  // an averaged σ_n does not enter the shear strength: the same own stress, a very different average
+  EXPECT_EQ(at(-500e6, sigma, strength * (1 + 1e-9)), contact_shear);
+}
+
 }  // namespace gbdvib::ktest

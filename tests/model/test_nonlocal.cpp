@@ -118,3 +118,57 @@ TEST(NonlocalStress, AveragingChangesWhichBondsFail) {
   }
   EXPECT_NE(failed[0], failed[1]);
 }
+
+namespace {
+
+// The interface cells' rupture masks after one force pass under a homogeneous strain of the small
+// case's nodes (ε_xx, ε_yy), with the cell reading at ℓ (0: the cell's own) and its criteria.
+std::vector<std::uint32_t> masks_under(double exx, double eyy, double sigma_n, double c, double ell, bool tensile_only) {
+  CaseSpec cs = small_case();
+  cs.grain_boundary.contact_stress = ContactStress::cell;
+  cs.grain_boundary.tensile_strength = sigma_n;
+  cs.grain_boundary.cohesion = c;
+  const Built b = build_grains(cs);
+  const HostModel& m = b.gm.model;
+  std::vector<double> x = m.x, y = m.y;
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    x[n] *= 1.0 + exx;
+    y[n] *= 1.0 + eyy;
+  }
+  EngineOptions o;
+  o.dt = 1e-9;
+  o.contact = contact_law(cs.grain_boundary);
+  o.contact.nonlocal_length = ell;
+  o.contact.nonlocal_tensile_only = tensile_only;
+  auto e = make_engine(m, Constraints{}, o);
+  e->set_state(at_rest(m, x, y));
+  e->compute_forces();
+  return e->current_state(0, 0).rupture_mask;
+}
+long long count_failed(const std::vector<std::uint32_t>& v) {
+  return std::count_if(v.begin(), v.end(), [](std::uint32_t m) { return m != 0; });
+}
+
+}  // namespace
+
+TEST(NonlocalStress, TensileCriteriaAverageTensionLikeBoth) {
+  // No shear failure possible (c 1 GPa): "tensile" and "both" read the same average for the
+  // tensile criterion, so the same bonds fail; and not those of the cell's own stress.
+  const auto both = masks_under(-2e-4, 1e-3, 2e6, 1e9, 2e-3, false);
+  const auto tensile = masks_under(-2e-4, 1e-3, 2e6, 1e9, 2e-3, true);
+  const auto own = masks_under(-2e-4, 1e-3, 2e6, 1e9, 0.0, false);
+  EXPECT_GT(count_failed(both), 20) << "the stretch must fail interface bonds, or the comparison tests nothing";
+  EXPECT_EQ(tensile, both);
+  EXPECT_NE(tensile, own);
+}
+
+TEST(NonlocalStress, TensileCriteriaKeepTheCellsOwnStressForShear) {
+  // Axial compression with σ̄_n out of reach (1 GPa): only shear fails bonds, and "tensile" reads
+  // it from the cell's own stress, as the local cell reading does; "both" averages it too.
+  const auto tensile = masks_under(2e-4, -1.5e-3, 1e9, 10e6, 2e-3, true);
+  const auto own = masks_under(2e-4, -1.5e-3, 1e9, 10e6, 0.0, false);
+  const auto both = masks_under(2e-4, -1.5e-3, 1e9, 10e6, 2e-3, false);
+  EXPECT_GT(count_failed(own), 20) << "the compression must fail interface bonds in shear, or the comparison tests nothing";
+  EXPECT_EQ(tensile, own);
+  EXPECT_NE(tensile, both);
+}
