@@ -58,6 +58,27 @@ GBDVIB_HOST_DEVICE inline void angle_nodes(int N, int a, int& c, int& i, int& k)
   else c = CellTopology<4>::ac(a), i = CellTopology<4>::ai(a), k = CellTopology<4>::ak(a);
 }
 
+// The order in which the kernels keep a block's per-cell arrays of n entries (its cells' nodes,
+// bonds, angles and force slots): the execution space's natural layout (kernels/device_state.hpp).
+// cell_major: a cell's entries side by side, entry e of cell c at c·n + e (LayoutRight, a host
+// backend's: a core's run of consecutive cells is one stretch of each array); entry_major: entry
+// e of every cell side by side, at e·ncell + c (LayoutLeft, CUDA's: adjacent threads take
+// adjacent cells, so a warp reads and writes adjacent words). The host's own arrays
+// (common/model_arrays.hpp) are cell-major in either case.
+enum class CellOrder : std::uint8_t { cell_major, entry_major };
+
+// The force slot of local node a of cell c, in a block of ncell cells of N nodes whose slots
+// begin at slot_offset: the one map from (block, cell, node) to slot, for the host's node → slot
+// CSR (host/model/model_build.cpp) and the kernels that write the slots alike.
+GBDVIB_HOST_DEVICE constexpr int cell_slot(CellOrder order, int slot_offset, int ncell, int N, int c, int a) {
+  return slot_offset + (order == CellOrder::entry_major ? a * ncell + c : c * N + a);
+}
+
+// The cell whose node writes slot s of that block (s in [slot_offset, slot_offset + ncell·N)).
+GBDVIB_HOST_DEVICE constexpr int slot_cell(CellOrder order, int slot_offset, int ncell, int N, int s) {
+  return order == CellOrder::entry_major ? (s - slot_offset) % ncell : (s - slot_offset) / N;
+}
+
 // The rupture mask of a cell of NB bonds: bit b, bond b ruptured (by ε_r, or an interface
 // bond by the contact criterion); bit NB + a, angle a ruptured by ε_θ (an angle whose bond
 // ruptured is inactive without its own bit); bit shear_bit0 + b, interface bond b failed in

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/cell_layout.hpp"
+
 namespace gbdvib {
 
 // Cell arithmetic in double or float (the node state is double always).
@@ -34,7 +36,7 @@ struct CellBlockArrays {
   // stress (kernels/laws/grain_boundary.hpp).
   std::vector<std::uint32_t> iface;
   std::vector<double> c_n, c_s;
-  std::size_t slot_offset = 0;         // force slot of (cell c, local node a) = offset + c·N + a
+  std::size_t slot_offset = 0;         // first force slot (cell c, local node a: cell_slot(), common/cell_layout.hpp)
   int bonds_per_cell() const { return N * (N - 1) / 2; }
   int angles_per_cell() const { return N * (N - 1) * (N - 2) / 2; }
 };
@@ -54,8 +56,11 @@ struct ModelArrays {
   CellBlockArrays tri_if, quad_if;   // interface cells: nodes in two or more grains
   // The blocks in their fixed order (slots, rupture masks and states follow it).
   std::array<const CellBlockArrays*, 4> blocks() const { return {&tri, &quad, &tri_if, &quad_if}; }
-  std::vector<int> slot_ptr;   // nnode+1: CSR of force slots per node, ascending slot order
+  // nnode+1: CSR of force slots per node, in (block, cell, node) order: the order in which the
+  // node's forces are summed, the same whatever the slots' order (the same bits in either)
+  std::vector<int> slot_ptr;
   std::vector<int> slot_idx;
+  CellOrder cell_order = CellOrder::cell_major;  // the slots' order: the kernels' (kernel_cell_order())
   std::size_t num_nodes() const { return x.size(); }
   std::size_t num_cells() const { return tri.ncell + quad.ncell + tri_if.ncell + quad_if.ncell; }
   std::size_t num_slots() const { return (tri.ncell + tri_if.ncell) * 3 + (quad.ncell + quad_if.ncell) * 4; }

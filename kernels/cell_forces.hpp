@@ -64,7 +64,7 @@ struct CellForces {
     int nd[N];
     double px[N], py[N];
     for (int a = 0; a < N; ++a) {
-      nd[a] = cb.nodes(c * N + a);
+      nd[a] = cb.nodes(c, a);
       px[a] = x(nd[a]);
       py[a] = y(nd[a]);
     }
@@ -99,13 +99,12 @@ struct CellForces {
       f_over_r[b] = Real(0);
       ft[b] = Real(0);
       G[b] = Real(0);
-      const int k = c * NB + b;
-      if (WithAngles) dphi[b] = bond_rotation(dx, dy, inv_rd, double(cb.e0x(k)), double(cb.e0y(k)));
-      const Real L0 = cb.l0(k), A = cb.A(k);
+      if (WithAngles) dphi[b] = bond_rotation(dx, dy, inv_rd, double(cb.e0x(c, b)), double(cb.e0y(c, b)));
+      const Real L0 = cb.l0(c, b), A = cb.A(c, b);
       const Real stretch = bond_stretch(r2, inv_rd, L0);
       stretch_of[b] = stretch;
       if (old_mask & rupture_mask::bond_bit(b)) {
-        crack_face(k, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
+        crack_face(c, b, stretch, A, nd, f_over_r[b], ft[b], energy, friction, vxb[b], vyb[b], inv_r[b]);
         continue;
       }
       const Real half_A_s2 = bond_energy(A, stretch);
@@ -127,15 +126,15 @@ struct CellForces {
         continue;
       }
       if (WithInterfaces && (iface & rupture_mask::bond_bit(b))) {
-        const int failure = interface_bond_failure(fn, cb.c_n(k), cb.c_s(k), cp);
+        const int failure = interface_bond_failure(fn, cb.c_n(c, b), cb.c_s(c, b), cp);
         rupture = failure != contact_intact;
         if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);
       } else {
-        rupture = bond_ruptures(stretch, L0, mat.eps_r(cb.bond_mat(k)));
+        rupture = bond_ruptures(stretch, L0, mat.eps_r(cb.bond_mat(c, b)));
       }
       if (rupture) {
         newly_bonds |= rupture_mask::bond_bit(b);
-        rupture_energy += bond_rupture_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(k), cp));
+        rupture_energy += bond_rupture_energy(stretch, half_A_s2, crack_face_stiffness(A, cb.Ac(c, b), cp));
         continue;
       }
       f_over_r[b] = fn * inv_r[b];
@@ -166,9 +165,8 @@ struct CellForces {
         rupture_energy = rupture_energy_of_bonds;
         for (int b = 0; b < NB; ++b) {
           if (!(failed & rupture_mask::bond_bit(b))) continue;
-          const int k = c * NB + b;
           rupture_energy +=
-              bond_rupture_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(k), cb.Ac(k), cp));
+              bond_rupture_energy(stretch_of[b], energy_of[b], crack_face_stiffness(cb.A(c, b), cb.Ac(c, b), cp));
           f_over_r[b] = Real(0);
         }
         newly_bonds |= failed;
@@ -201,10 +199,10 @@ struct CellForces {
       fx[j] -= qx;
       fy[j] -= qy;
     }
-    const int s0 = cb.slot_offset + c * N;
     for (int a = 0; a < N; ++a) {
-      fx_slot(s0 + a) = fx[a];
-      fy_slot(s0 + a) = fy[a];
+      const int s = cell_slot(kCellOrder, cb.slot_offset, cb.ncell, N, c, a);
+      fx_slot(s) = fx[a];
+      fy_slot(s) = fy[a];
     }
   }
 
@@ -224,8 +222,7 @@ struct CellForces {
       const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
       const std::uint32_t bbits = rupture_mask::bond_bit(b1) | rupture_mask::bond_bit(b2);
       if (old_mask & bbits) continue;  // inactive since one of its bonds ruptured
-      const int k = c * NA + a;
-      const Real lam = cb.lambda(k);
+      const Real lam = cb.lambda(c, a);
       if (lam == Real(0)) continue;  // no angle term (μ = 0.25): nothing to act or rupture
       const std::uint32_t lifeline = angle_lifeline(lam, bbits, all_bonds);
       if (old_mask & lifeline) continue;
@@ -235,7 +232,7 @@ struct CellForces {
         energy += half_l_d2;
         continue;
       }
-      const int am = cb.angle_mat(k);
+      const int am = cb.angle_mat(c, a);
       if (!VirialOnly && ((bond_mask & lifeline) || angle_ruptures(d, rupture_strain(c, am, stretch, b1, b2)))) {
         // dies with a bond ruptured this step, or ruptures itself: its energy is released
         if (!(bond_mask & lifeline)) newly_angles |= abit;
@@ -253,7 +250,7 @@ struct CellForces {
   KOKKOS_INLINE_FUNCTION Real rupture_strain(int c, int am, const Real* stretch, int b1, int b2) const {
     const Real beta = mat.angle_friction(am);
     if (beta == Real(0)) return mat.eps_theta(am);
-    return angle_rupture_strain(mat.eps_theta(am), beta, stretch[b1] / cb.l0(c * NB + b1), stretch[b2] / cb.l0(c * NB + b2));
+    return angle_rupture_strain(mat.eps_theta(am), beta, stretch[b1] / cb.l0(c, b1), stretch[b2] / cb.l0(c, b2));
   }
 
   // The virial S = Σ_b v_b ⊗ q_b of the cell's pair forces (q_b as pass 3 applies it, on the
@@ -283,8 +280,7 @@ struct CellForces {
     std::uint32_t failed = 0;
     for (int b = 0; b < NB; ++b) {
       if (!(deferred & rupture_mask::bond_bit(b))) continue;
-      const int k = c * NB + b;
-      const int failure = cell_traction_failure(Sxx, Sxy, Syy, cb.c_n(k), cb.c_s(k), cp);
+      const int failure = cell_traction_failure(Sxx, Sxy, Syy, cb.c_n(c, b), cb.c_s(c, b), cp);
       if (failure == contact_intact) continue;
       failed |= rupture_mask::bond_bit(b);
       if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);
@@ -292,20 +288,20 @@ struct CellForces {
     return failed;
   }
 
-  // The crack face of ruptured bond b (global index k), of gap s = r − l0 (formed in double, as
+  // The crack face of cell c's ruptured bond b, of gap s = r − l0 (formed in double, as
   // the stretch): reads the face's contact area and shear force, applies the crack-face law and
   // writes the shear force back. Sets the central force over r and the tangential force (on
   // node i, along t); in EnergyOnly mode adds the stored energy instead. Separated faces carry
   // nothing and lose their shear history.
-  KOKKOS_INLINE_FUNCTION void crack_face(int k, int b, Real s, Real A, const int* nd, Real& f_over_r, Real& ft,
+  KOKKOS_INLINE_FUNCTION void crack_face(int c, int b, Real s, Real A, const int* nd, Real& f_over_r, Real& ft,
                                          double& energy, double& friction, Real vx_b, Real vy_b,
                                          Real inv_r) const {
-    const Real Ac = cb.Ac(k);
+    const Real Ac = cb.Ac(c, b);
     // (s, 0) for (r, l0): the law's r ≥ l0 and r − l0 are s ≥ 0 and s exactly
     const Real fn = crack_normal_force(s, Real(0), A, Ac, cp);
-    Real fs = cb.fs(k);
+    Real fs = cb.fs(c, b);
     if (fn == Real(0)) {
-      if (!EnergyOnly && !VirialOnly && fs != Real(0)) cb.fs(k) = Real(0);
+      if (!EnergyOnly && !VirialOnly && fs != Real(0)) cb.fs(c, b) = Real(0);
       return;
     }
     if (VirialOnly) {  // the shear force of the last step: nothing written
@@ -320,7 +316,7 @@ struct CellForces {
     const int i = nd[Topo::bi(b)], j = nd[Topo::bj(b)];
     const Real du = crack_sliding(vx_b, vy_b, inv_r, vx(j) - vx(i), vy(j) - vy(i), dt);
     friction += crack_shear_update(fs, du, fn, Ac, cp);
-    cb.fs(k) = fs;
+    cb.fs(c, b) = fs;
     f_over_r = fn * inv_r;
     ft = fs;
   }

@@ -52,9 +52,9 @@ struct CellPackForces {
     Real eps_r[NB][W], eps_theta[NA][W];
     for (int l = 0; l < W; ++l) {
       const int c = c0 + (l < nlane ? l : 0);
-      for (int b = 0; b < NB; ++b) eps_r[b][l] = cell.mat.eps_r(cell.cb.bond_mat(c * NB + b));
+      for (int b = 0; b < NB; ++b) eps_r[b][l] = cell.mat.eps_r(cell.cb.bond_mat(c, b));
       if (WithAngles)
-        for (int a = 0; a < NA; ++a) eps_theta[a][l] = cell.mat.eps_theta(cell.cb.angle_mat(c * NA + a));
+        for (int a = 0; a < NA; ++a) eps_theta[a][l] = cell.mat.eps_theta(cell.cb.angle_mat(c, a));
     }
     Real fx[N][W], fy[N][W];
     int simple[W];
@@ -66,10 +66,10 @@ struct CellPackForces {
         cell(c);
         continue;
       }
-      const int s0 = cell.cb.slot_offset + c * N;
       for (int a = 0; a < N; ++a) {
-        cell.fx_slot(s0 + a) = fx[a][l];
-        cell.fy_slot(s0 + a) = fy[a][l];
+        const int s = cell_slot(kCellOrder, cell.cb.slot_offset, cell.cb.ncell, N, c, a);
+        cell.fx_slot(s) = fx[a][l];
+        cell.fy_slot(s) = fy[a][l];
       }
     }
   }
@@ -85,7 +85,7 @@ struct CellPackForces {
     double px[N], py[N];
     GBDVIB_UNROLL
     for (int a = 0; a < N; ++a) {
-      const int nd = cb.nodes(c * N + a);
+      const int nd = cb.nodes(c, a);
       px[a] = cell.x(nd);
       py[a] = cell.y(nd);
     }
@@ -99,25 +99,23 @@ struct CellPackForces {
       // then take the one-cell kernel's path to the slots, sign and payload included
       ok &= int(r2 > 0.0) & int(r2 <= kMaxDouble);
       G[b] = Real(0);
-      const int k = c * NB + b;
       if (WithAngles) {
         double S, C;
-        bond_rotation_sin_cos(dx, dy, inv_rd, double(cb.e0x(k)), double(cb.e0y(k)), S, C);
+        bond_rotation_sin_cos(dx, dy, inv_rd, double(cb.e0x(c, b)), double(cb.e0y(c, b)), S, C);
         ok &= rotation_series_valid(S, C);
         dphi[b] = rotation_series(S);
       }
-      const Real L0 = cb.l0(k);
+      const Real L0 = cb.l0(c, b);
       const Real stretch = bond_stretch(r2, inv_rd, L0);
       ok &= !bond_ruptures(stretch, L0, eps_r[b][l]);
-      f_over_r[b] = bond_force(cb.A(k), stretch) * inv_r[b];
+      f_over_r[b] = bond_force(cb.A(c, b), stretch) * inv_r[b];
     }
     if (WithAngles) {
       GBDVIB_UNROLL
       for (int a = 0; a < NA; ++a) {
         const int c0 = Topo::ac(a);
         const int b1 = Topo::bond_of(c0, Topo::ai(a)), b2 = Topo::bond_of(c0, Topo::ak(a));
-        const int k = c * NA + a;
-        const Real lam = cb.lambda(k);
+        const Real lam = cb.lambda(c, a);
         // angle_change without its wrap into (−π, π]: in a lane that holds, both rotations are
         // the series' (|Δφ| ≤ asin(1/16) < 0.063), so the wrap never applies
         const Real d = Real(dphi[b2] - dphi[b1]);

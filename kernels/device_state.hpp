@@ -4,6 +4,9 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <cstdint>
+#include <type_traits>
+
+#include "common/cell_layout.hpp"
 
 namespace gbdvib {
 
@@ -12,18 +15,35 @@ using MemSpace = ExecSpace::memory_space;
 template <class T>
 using View1 = Kokkos::View<T*, MemSpace>;
 
+// A block's per-cell arrays of several entries (its cells' nodes, bonds, angles) are (cell,
+// entry) Views in the execution space's natural layout, and its force slots follow the same
+// order (common/cell_layout.hpp, cell_slot). On a host backend LayoutRight: a cell's entries
+// side by side (c·NB + b, the host arrays' order), so a core's run of consecutive cells is one
+// contiguous stretch of each array. On CUDA LayoutLeft: entry b of neighbouring cells side by
+// side (b·ncell + c), so the neighbouring cells of neighbouring threads make a warp's loads and
+// slot stores adjacent words (coalesced; cell-major they would be NB words apart). The kernels
+// index them by (c, b) only and the node → slot CSR keeps its (block, cell, node) order, so the
+// layout changes no operation and no sum: the same bits in either.
+using CellLayout = ExecSpace::array_layout;
+static_assert(std::is_same<CellLayout, Kokkos::LayoutLeft>::value || std::is_same<CellLayout, Kokkos::LayoutRight>::value,
+              "the cell arrays' order is LayoutLeft or LayoutRight (common/cell_layout.hpp, CellOrder)");
+constexpr CellOrder kCellOrder =
+    std::is_same<CellLayout, Kokkos::LayoutLeft>::value ? CellOrder::entry_major : CellOrder::cell_major;
+template <class T>
+using CellView = Kokkos::View<T**, CellLayout, MemSpace>;
+
 // Bond cells of one shape N, with their per-bond and per-angle parameters and state.
 template <class Real>
 struct CellBlock {
   int N = 0;
   int ncell = 0;
-  int slot_offset = 0;
-  View1<int> nodes;               // ncell·N
-  View1<Real> l0, A;              // ncell·NB
-  View1<Real> e0x, e0y;           // ncell·NB: the bond's reference direction (unit)
-  View1<std::uint8_t> bond_mat;   // ncell·NB
-  View1<Real> lambda;             // ncell·NA
-  View1<std::uint8_t> angle_mat;  // ncell·NA
+  int slot_offset = 0;            // cell c's node a writes slot cell_slot(kCellOrder, slot_offset, ncell, N, c, a)
+  CellView<int> nodes;               // (ncell, N)
+  CellView<Real> l0, A;              // (ncell, NB)
+  CellView<Real> e0x, e0y;           // (ncell, NB): the bond's reference direction (unit)
+  CellView<std::uint8_t> bond_mat;   // (ncell, NB)
+  CellView<Real> lambda;             // (ncell, NA)
+  CellView<std::uint8_t> angle_mat;  // (ncell, NA)
   // Rupture state per cell: bit b (< NB) = bond b ruptured by ε_r; bit NB+a = angle a
   // ruptured by ε_θ. An angle whose bond ruptured is inactive without its own bit set.
   View1<std::uint32_t> rupture_mask;
@@ -33,10 +53,10 @@ struct CellBlock {
   // per bond (n, s the boundary's normal and tangent, A_c its contact area), or (n_x, n_y)/√V in
   // the cell reading (common/model_arrays.hpp).
   View1<std::uint32_t> iface;
-  View1<Real> c_n, c_s;
+  CellView<Real> c_n, c_s;           // (ncell, NB)
   // Crack faces: contact area per bond (m per m), shear-spring force per bond (N per m),
   // friction dissipation per cell (J per m).
-  View1<Real> Ac, fs;
+  CellView<Real> Ac, fs;             // (ncell, NB)
   View1<double> friction;
 };
 

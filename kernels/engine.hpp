@@ -147,4 +147,9 @@ class KernelScope {
 // The execution space's concurrency (threads of a host backend).
 int kernel_concurrency();
 
+// The order of the kernels' per-cell arrays and force slots (common/cell_layout.hpp): their
+// execution space's natural layout. The host builds the node → slot CSR in it
+// (ModelArrays::cell_order); make_engine refuses a model built in another.
+CellOrder kernel_cell_order();
+
 }  // namespace gbdvib

@@ -18,26 +18,61 @@
 namespace gbdvib {
 namespace {
 
+// Entry k of a host array as element k of a 1-D View (or its host mirror), or as element (c, b)
+// of a block's (cell, entry) View, k = c·n + b: the host's arrays are cell-major
+// (common/model_arrays.hpp). The one map between the two, whatever the View's layout
+// (kernels/device_state.hpp): f(k, element) for each.
+template <class H, class F>
+void each_entry(const H& h, F&& f) {
+  if constexpr (H::rank == 1) {
+    for (std::size_t k = 0; k < h.extent(0); ++k) f(k, h(k));
+  } else {
+    const std::size_t n = h.extent(1);
+    for (std::size_t c = 0; c < h.extent(0); ++c)
+      for (std::size_t b = 0; b < n; ++b) f(c * n + b, h(c, b));
+  }
+}
+
+// v's entries from src[offset …], in each_entry's order.
+template <class V, class S>
+void copy_in(const V& v, const std::vector<S>& src, std::size_t offset) {
+  using T = typename V::non_const_value_type;
+  auto h = Kokkos::create_mirror_view(v);
+  each_entry(h, [&](std::size_t k, T& e) { e = T(src[offset + k]); });
+  Kokkos::deep_copy(v, h);
+}
+
 template <class T, class S>
 View1<T> upload(const char* label, const std::vector<S>& src) {
   View1<T> v(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), src.size());
-  auto h = Kokkos::create_mirror_view(v);
-  for (std::size_t i = 0; i < src.size(); ++i) h(i) = T(src[i]);
-  Kokkos::deep_copy(v, h);
+  copy_in(v, src, 0);
   return v;
 }
 
-template <class T>
-std::vector<T> download(const View1<T>& v) {
+// A block's host array of n entries per cell as its (cell, entry) View.
+template <class T, class S>
+CellView<T> upload_cells(const char* label, const std::vector<S>& src, std::size_t ncell, int n) {
+  if (src.size() != ncell * std::size_t(n))
+    throw std::invalid_argument(std::string(label) + ": " + std::to_string(src.size()) + " entries for " +
+                                std::to_string(ncell) + " cells of " + std::to_string(n));
+  CellView<T> v(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), ncell, std::size_t(n));
+  copy_in(v, src, 0);
+  return v;
+}
+
+// v's entries in each_entry's order (a (cell, entry) View's cell-major, as the host's arrays).
+template <class V>
+std::vector<typename V::non_const_value_type> download(const V& v) {
+  using T = typename V::non_const_value_type;
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  std::vector<T> out(v.extent(0));
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = h(i);
+  std::vector<T> out(v.size());
+  each_entry(h, [&](std::size_t k, const T& e) { out[k] = e; });
   return out;
 }
 
-template <class T>
-View1<T> clone(const View1<T>& v, const char* label) {
-  View1<T> c(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), v.extent(0));
+template <class V>
+V clone(const V& v, const char* label) {
+  V c(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)), v.layout());
   Kokkos::deep_copy(c, v);
   return c;
 }
@@ -48,10 +83,10 @@ CellBlock<Real> upload_block(const CellBlockArrays& h, const ModelArrays& m) {
   b.N = h.N;
   b.ncell = int(h.ncell);
   b.slot_offset = int(h.slot_offset);
-  b.nodes = upload<int>("cell_nodes", h.nodes);
-  b.l0 = upload<Real>("bond_l0", h.l0);
-  b.A = upload<Real>("bond_A", h.A);
-  const int nb = h.bonds_per_cell();
+  const int nb = h.bonds_per_cell(), na = h.angles_per_cell();
+  b.nodes = upload_cells<int>("cell_nodes", h.nodes, h.ncell, h.N);
+  b.l0 = upload_cells<Real>("bond_l0", h.l0, h.ncell, nb);
+  b.A = upload_cells<Real>("bond_A", h.A, h.ncell, nb);
   std::vector<double> ex(h.l0.size()), ey(h.l0.size());
   for (std::size_t k = 0; k < h.l0.size(); ++k) {
     const int c = int(k / nb), bl = int(k % nb);
@@ -59,19 +94,19 @@ CellBlock<Real> upload_block(const CellBlockArrays& h, const ModelArrays& m) {
     ex[k] = (m.x[j] - m.x[i]) / h.l0[k];
     ey[k] = (m.y[j] - m.y[i]) / h.l0[k];
   }
-  b.e0x = upload<Real>("bond_e0x", ex);
-  b.e0y = upload<Real>("bond_e0y", ey);
-  b.bond_mat = upload<std::uint8_t>("bond_mat", h.bond_mat);
-  b.lambda = upload<Real>("angle_lambda", h.lambda);
-  b.angle_mat = upload<std::uint8_t>("angle_mat", h.angle_mat);
-  b.Ac = upload<Real>("bond_Ac", h.Ac);
-  b.fs = View1<Real>("bond_fs", h.l0.size());
+  b.e0x = upload_cells<Real>("bond_e0x", ex, h.ncell, nb);
+  b.e0y = upload_cells<Real>("bond_e0y", ey, h.ncell, nb);
+  b.bond_mat = upload_cells<std::uint8_t>("bond_mat", h.bond_mat, h.ncell, nb);
+  b.lambda = upload_cells<Real>("angle_lambda", h.lambda, h.ncell, na);
+  b.angle_mat = upload_cells<std::uint8_t>("angle_mat", h.angle_mat, h.ncell, na);
+  b.Ac = upload_cells<Real>("bond_Ac", h.Ac, h.ncell, nb);
+  b.fs = CellView<Real>("bond_fs", h.ncell, nb);
   b.friction = View1<double>("cell_friction", h.ncell);
   // Grain blocks get all-zero interface data, so that the interface kernel can run on them
   // too (skip_interfaces = false) with the same result.
   b.iface = h.iface.empty() ? View1<std::uint32_t>("cell_iface", h.ncell) : upload<std::uint32_t>("cell_iface", h.iface);
-  b.c_n = h.c_n.empty() ? View1<Real>("bond_c_n", h.l0.size()) : upload<Real>("bond_c_n", h.c_n);
-  b.c_s = h.c_s.empty() ? View1<Real>("bond_c_s", h.l0.size()) : upload<Real>("bond_c_s", h.c_s);
+  b.c_n = h.c_n.empty() ? CellView<Real>("bond_c_n", h.ncell, nb) : upload_cells<Real>("bond_c_n", h.c_n, h.ncell, nb);
+  b.c_s = h.c_s.empty() ? CellView<Real>("bond_c_s", h.ncell, nb) : upload_cells<Real>("bond_c_s", h.c_s, h.ncell, nb);
   b.rupture_mask = View1<std::uint32_t>("cell_rupture_mask", h.ncell);
   b.rupture_energy = View1<double>("cell_rupture_energy", h.ncell);
   b.energy = View1<double>("cell_energy", h.ncell);
@@ -85,6 +120,9 @@ class KokkosEngine final : public Engine {
       : opt_(opt), angles_(!opt.skip_angles || m.any_angle_stiffness()) {
     if (m.num_nodes() > std::size_t(1) << 30 || m.num_slots() > std::size_t(1) << 30)
       throw std::runtime_error("model too large for 32-bit indices");
+    if (m.cell_order != kCellOrder)
+      throw std::invalid_argument("make_engine: the model's force slots are in another cell order than the kernels' "
+                                  "(ModelArrays::cell_order, kernel_cell_order())");
     const auto hb = m.blocks();
     for (int k = 0; k < 4; ++k) blocks_[k] = upload_block<Real>(*hb[k], m);
     interface_block_ = {false, false, true, true};
@@ -175,6 +213,7 @@ class KokkosEngine final : public Engine {
     po.tile_cells = opt_.tile_cells;
     po.min_parts = 4 * ExecSpace().concurrency();  // enough parts for the dynamic schedule to even out
     po.align = kPackWidth;
+    po.cell_order = kCellOrder;
     fused_.plan = plan_step_tiles(tb, m.slot_ptr, m.slot_idx, is_free, po);
     fused_.inline_ns = fused_.late_ns = ns_;  // the engine's node Views, over the plan's node lists
     fused_.inline_ns.free_nodes = upload<int>("tile_nodes", fused_.plan.tile_nodes);
@@ -434,7 +473,7 @@ class KokkosEngine final : public Engine {
     std::size_t ncell = 0, nbond = 0;
     for (const auto& cb : blocks_) {
       ncell += cb.ncell;
-      nbond += cb.fs.extent(0);
+      nbond += cb.fs.size();
     }
     if (st.x.size() != nn || st.y.size() != nn || st.vx.size() != nn || st.vy.size() != nn ||
         st.rupture_mask.size() != ncell || (!st.shear_force.empty() && st.shear_force.size() != nbond))
@@ -449,15 +488,8 @@ class KokkosEngine final : public Engine {
       if (!st.shear_force.empty()) copy_in(cb.fs, st.shear_force, ob);
       else Kokkos::deep_copy(cb.fs, Real(0));
       oc += cb.ncell;
-      ob += cb.fs.extent(0);
+      ob += cb.fs.size();
     }
-  }
-
-  template <class T, class S>
-  static void copy_in(const View1<T>& v, const std::vector<S>& src, std::size_t offset) {
-    auto h = Kokkos::create_mirror_view(v);
-    for (std::size_t i = 0; i < v.extent(0); ++i) h(i) = T(src[offset + i]);
-    Kokkos::deep_copy(v, h);
   }
 
   Sample advance_sampled(double scale) override {
@@ -506,7 +538,7 @@ class KokkosEngine final : public Engine {
 
   StateSnapshot good_state() const override {
     std::array<View1<std::uint32_t>, 4> br;
-    std::array<View1<Real>, 4> fs;
+    std::array<CellView<Real>, 4> fs;
     for (int k = 0; k < 4; ++k) {
       br[k] = good_rupture_mask_[k];
       fs[k] = good_fs_[k];
@@ -516,7 +548,7 @@ class KokkosEngine final : public Engine {
 
   StateSnapshot current_state(long long step, double time) const override {
     std::array<View1<std::uint32_t>, 4> br;
-    std::array<View1<Real>, 4> fs;
+    std::array<CellView<Real>, 4> fs;
     for (int k = 0; k < 4; ++k) {
       br[k] = blocks_[k].rupture_mask;
       fs[k] = blocks_[k].fs;
@@ -637,7 +669,7 @@ class KokkosEngine final : public Engine {
   static StateSnapshot snapshot(long long step, double time, const View1<double>& x, const View1<double>& y,
                                 const View1<double>& vx, const View1<double>& vy,
                                 const std::array<View1<std::uint32_t>, 4>& masks,
-                                const std::array<View1<Real>, 4>& fs) {
+                                const std::array<CellView<Real>, 4>& fs) {
     StateSnapshot s;
     s.step = step;
     s.time = time;
@@ -674,7 +706,7 @@ class KokkosEngine final : public Engine {
   bool fused_ready_ = false;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;
   std::array<View1<std::uint32_t>, 4> good_rupture_mask_;
-  std::array<View1<Real>, 4> good_fs_;
+  std::array<CellView<Real>, 4> good_fs_;
   long long good_step_ = 0;
   double good_time_ = 0;
   DetSum sum_;
@@ -687,5 +719,7 @@ std::unique_ptr<Engine> make_engine(const ModelArrays& model, const BoundaryArra
   if (opt.precision == Precision::f32) return std::make_unique<KokkosEngine<float>>(model, bc, opt);
   return std::make_unique<KokkosEngine<double>>(model, bc, opt);
 }
+
+CellOrder kernel_cell_order() { return kCellOrder; }
 
 }  // namespace gbdvib

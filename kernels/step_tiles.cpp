@@ -56,7 +56,7 @@ StepTiles plan_step_tiles(const std::array<TileBlock, 4>& blocks, const std::vec
       for (int k = 0; k < 4 && t < 0; ++k) {
         const TileBlock& b = blocks[std::size_t(k)];
         if (slot >= b.slot_offset && slot < b.slot_offset + b.ncell * b.N)
-          t = tile_of(p.cell_begin[std::size_t(k)], (slot - b.slot_offset) / b.N);
+          t = tile_of(p.cell_begin[std::size_t(k)], slot_cell(opt.cell_order, b.slot_offset, b.ncell, b.N, slot));
       }
       if (t < 0) throw std::invalid_argument("plan_step_tiles: slot " + std::to_string(slot) + " of node " +
                                              std::to_string(n) + " is in no block");

@@ -16,10 +16,13 @@
 #include <array>
 #include <vector>
 
+#include "common/cell_layout.hpp"
+
 namespace gbdvib {
 
 // What the plan needs of a cell block: its cell count, nodes per cell and first force slot
-// (the block's cell c writes slots slot_offset + c·N + a).
+// (the block's cell c writes slots cell_slot(order, slot_offset, ncell, N, c, a), order the
+// options' cell_order).
 struct TileBlock {
   int ncell = 0, N = 0, slot_offset = 0;
 };
@@ -38,6 +41,7 @@ struct TilePlanOptions {
   int part_tiles = 8;     // tiles per part, at most
   int min_parts = 1;      // at least this many parts where there are tiles enough (a work item each)
   int align = 1;          // block tile boundaries at multiples of this (the packed path's width)
+  CellOrder cell_order = CellOrder::cell_major;  // the slots' order (ModelArrays::cell_order)
 };
 
 // The plan for `blocks` (in ModelArrays::blocks() order), the node → slot CSR and the free

@@ -10,6 +10,7 @@
 
 #include "common/cell_layout.hpp"
 #include "host/model/model.hpp"
+#include "kernels/engine.hpp"
 
 namespace gbdvib {
 
@@ -176,13 +177,17 @@ void build_slots(HostModel& m) {
     b->slot_offset = offset;
     offset += b->ncell * b->N;
   }
-  // CSR node → slots, ascending slot order: the fixed order in which forces are summed.
+  // CSR node → slots in (block, cell, node) order: the fixed order in which forces are summed.
+  // The slots in the kernels' order (cell-major on a host backend, where this order is the
+  // ascending one; entry-major on CUDA): the sums and their bits are the same in either.
+  m.cell_order = kernel_cell_order();
   const std::size_t nn = m.num_nodes();
   m.slot_ptr.assign(nn + 1, 0);
   auto each_slot = [&](auto&& f) {
     for (const CellBlockHost* b : m.blocks())
       for (std::size_t c = 0; c < b->ncell; ++c)
-        for (int a = 0; a < b->N; ++a) f(b->nodes[c * b->N + a], int(b->slot_offset + c * b->N + a));
+        for (int a = 0; a < b->N; ++a)
+          f(b->nodes[c * b->N + a], cell_slot(m.cell_order, int(b->slot_offset), int(b->ncell), b->N, int(c), a));
   };
   each_slot([&](int n, int) { ++m.slot_ptr[n + 1]; });
   for (std::size_t n = 0; n < nn; ++n) m.slot_ptr[n + 1] += m.slot_ptr[n];

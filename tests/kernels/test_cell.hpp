@@ -24,10 +24,32 @@ View1<T> view_of(const std::vector<T>& v) {
   return d;
 }
 
+// A block's array of n entries per cell, given cell-major (as the host's arrays), as its (cell,
+// entry) View in the kernels' layout.
+template <class T>
+CellView<T> cells_of(const std::vector<T>& v, int n) {
+  CellView<T> d("cell_test_cells", v.size() / std::size_t(n), std::size_t(n));
+  auto h = Kokkos::create_mirror_view(d);
+  for (std::size_t c = 0; c < d.extent(0); ++c)
+    for (std::size_t b = 0; b < d.extent(1); ++b) h(c, b) = v[c * std::size_t(n) + b];
+  Kokkos::deep_copy(d, h);
+  return d;
+}
+
 template <class T>
 std::vector<T> host_of(const View1<T>& d) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d);
   return std::vector<T>(h.data(), h.data() + d.extent(0));
+}
+
+// A (cell, entry) View's entries cell-major.
+template <class T>
+std::vector<T> host_of(const CellView<T>& d) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d);
+  std::vector<T> out;
+  for (std::size_t c = 0; c < d.extent(0); ++c)
+    for (std::size_t b = 0; b < d.extent(1); ++b) out.push_back(h(c, b));
+  return out;
 }
 
 // A triangle of reference nodes (0, 0), (1, 0), (0.3, 0.9) mm, bonds (0,1) (0,2) (1,2), one
@@ -52,7 +74,7 @@ struct OneTriangle {
   void place(const std::vector<double>& px, const std::vector<double>& py) {
     cb.N = 3;
     cb.ncell = 1;
-    cb.nodes = view_of<int>({0, 1, 2});
+    cb.nodes = cells_of<int>({0, 1, 2}, 3);
     std::vector<double> l(3), ex(3), ey(3);
     for (int b = 0; b < 3; ++b) {
       const int i = CellTopology<3>::bi(b), j = CellTopology<3>::bj(b);
@@ -60,21 +82,21 @@ struct OneTriangle {
       ex[b] = (rx[j] - rx[i]) / l[b];
       ey[b] = (ry[j] - ry[i]) / l[b];
     }
-    cb.l0 = view_of(l);
-    cb.A = view_of<double>({A, A, A});
-    cb.e0x = view_of(ex);
-    cb.e0y = view_of(ey);
-    cb.bond_mat = view_of<std::uint8_t>({0, 0, 0});
-    cb.lambda = view_of<double>({lambda, lambda, lambda});
-    cb.angle_mat = view_of<std::uint8_t>({0, 0, 0});
+    cb.l0 = cells_of(l, 3);
+    cb.A = cells_of<double>({A, A, A}, 3);
+    cb.e0x = cells_of(ex, 3);
+    cb.e0y = cells_of(ey, 3);
+    cb.bond_mat = cells_of<std::uint8_t>({0, 0, 0}, 3);
+    cb.lambda = cells_of<double>({lambda, lambda, lambda}, 3);
+    cb.angle_mat = cells_of<std::uint8_t>({0, 0, 0}, 3);
     cb.rupture_mask = view_of<std::uint32_t>({rupture_mask});
     cb.rupture_energy = view_of<double>({0.0});
     cb.energy = view_of<double>({0.0});
     cb.iface = view_of<std::uint32_t>({iface});
-    cb.c_n = view_of(c_n);
-    cb.c_s = view_of(c_s);
-    cb.Ac = view_of<double>({1e-4, 1e-4, 1e-4});
-    cb.fs = view_of<double>({0, 0, 0});
+    cb.c_n = cells_of(c_n, 3);
+    cb.c_s = cells_of(c_s, 3);
+    cb.Ac = cells_of<double>({1e-4, 1e-4, 1e-4}, 3);
+    cb.fs = cells_of<double>({0, 0, 0}, 3);
     cb.friction = view_of<double>({0.0});
     mat.eps_r = view_of<double>({eps_r});
     mat.eps_theta = view_of<double>({eps_theta});

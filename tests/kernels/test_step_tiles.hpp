@@ -17,7 +17,7 @@ namespace gbdvib::ktest {
 
 // A strip of 2·M triangles over a 2 × (M + 1) node grid (node 2i bottom, 2i + 1 top); every
 // third cell in block 2 (an interface block), the rest in block 0; the first and last columns
-// held; node `lonely` belongs to no cell.
+// held; node `lonely` belongs to no cell. The slots in the given cell order.
 struct Strip {
   std::array<TileBlock, 4> blocks;
   std::vector<std::array<int, 3>> cells[4];
@@ -25,7 +25,7 @@ struct Strip {
   std::vector<char> is_free;
   int lonely = 0;
 
-  explicit Strip(int M) {
+  explicit Strip(int M, CellOrder order = CellOrder::cell_major) {
     const int nnode = 2 * (M + 1) + 1;
     lonely = nnode - 1;
     for (int i = 0; i < M; ++i) {
@@ -44,7 +44,8 @@ struct Strip {
     for (int k = 0; k < 4; ++k)
       for (std::size_t c = 0; c < cells[k].size(); ++c)
         for (int a = 0; a < 3; ++a)
-          slots[std::size_t(cells[k][c][std::size_t(a)])].push_back(blocks[std::size_t(k)].slot_offset + int(c) * 3 + a);
+          slots[std::size_t(cells[k][c][std::size_t(a)])].push_back(
+              cell_slot(order, blocks[std::size_t(k)].slot_offset, blocks[std::size_t(k)].ncell, 3, int(c), a));
     slot_ptr.push_back(0);
     for (const auto& s : slots) {
       slot_idx.insert(slot_idx.end(), s.begin(), s.end());
@@ -127,6 +128,26 @@ TEST(StepTiles, SmallTilesKeepEveryNodeAfterItsCells) {
   expect_valid_plan(s, p, 8);
   EXPECT_FALSE(p.late_nodes.size() <= 1) << "parts meet somewhere: their shared nodes are late";
   EXPECT_LT(p.late_nodes.size(), p.tile_nodes.size()) << "most nodes are updated inside their part";
+}
+
+// The slots in the entry-major order (CUDA's, kernels/device_state.hpp), told to the plan: the
+// same plan, the cells of each slot found alike.
+TEST(StepTiles, EitherCellOrderGivesThePlan) {
+  TilePlanOptions o;
+  o.tile_cells = 24;
+  o.part_tiles = 3;
+  o.align = 8;
+  const Strip r(200), s(200, CellOrder::entry_major);
+  ASSERT_NE(r.slot_idx, s.slot_idx);
+  const StepTiles a = plan_step_tiles(r.blocks, r.slot_ptr, r.slot_idx, r.is_free, o);
+  o.cell_order = CellOrder::entry_major;
+  const StepTiles b = plan_step_tiles(s.blocks, s.slot_ptr, s.slot_idx, s.is_free, o);
+  expect_valid_plan(s, b, 8);
+  EXPECT_EQ(a.cell_begin, b.cell_begin);
+  EXPECT_EQ(a.part_begin, b.part_begin);
+  EXPECT_EQ(a.tile_node_ptr, b.tile_node_ptr);
+  EXPECT_EQ(a.tile_nodes, b.tile_nodes);
+  EXPECT_EQ(a.late_nodes, b.late_nodes);
 }
 
 TEST(StepTiles, OneTileHoldsEverything) {
