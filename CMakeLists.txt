@@ -38,21 +38,28 @@ endif()
 # The kernels: the only target compiled against Kokkos (under a CUDA Kokkos, the only one that
 # goes through nvcc: Kokkos' launcher sends the compile lines that carry Kokkos' flags to it).
 # Its interface, kernels/engine.hpp and common/, is plain C++.
-add_library(gbdvib_kernels
-  kernels/solver.cpp
-  kernels/kernel_scope.cpp
-  kernels/step_tiles.cpp
-  kernels/nonlocal_plan.cpp
+# gbdvib_kernel_target(<target>): the kernels' sources, include path, Kokkos and flags on a
+# library target (gbdvib_kernels, and the test-only build of tests/CMakeLists.txt).
+set(gbdvib_kernel_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/solver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/kernel_scope.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/step_tiles.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/nonlocal_plan.cpp
 )
-target_include_directories(gbdvib_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gbdvib_kernels PRIVATE Kokkos::kokkos)
-if(gbdvib_kokkos_has_cuda)
-  target_compile_options(gbdvib_kernels PRIVATE --fmad=false)
-else()
-  # sqrt without errno: the same correctly rounded instruction, and the call GCC would keep
-  # beside it for errno no longer stops the cells' SIMD loop (kernels/cell_pack.hpp)
-  target_compile_options(gbdvib_kernels PRIVATE -fno-math-errno)
-endif()
+function(gbdvib_kernel_target target)
+  target_sources(${target} PRIVATE ${gbdvib_kernel_sources})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  target_link_libraries(${target} PRIVATE Kokkos::kokkos)
+  if(gbdvib_kokkos_has_cuda)
+    target_compile_options(${target} PRIVATE --fmad=false)
+  else()
+    # sqrt without errno: the same correctly rounded instruction, and the call GCC would keep
+    # beside it for errno no longer stops the cells' SIMD loop (kernels/cell_pack.hpp)
+    target_compile_options(${target} PRIVATE -fno-math-errno)
+  endif()
+endfunction()
+add_library(gbdvib_kernels)
+gbdvib_kernel_target(gbdvib_kernels)
 
 if(GBDVIB_KERNELS_ONLY)
   if(GBDVIB_TESTS)

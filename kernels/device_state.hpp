@@ -24,7 +24,14 @@ using View1 = Kokkos::View<T*, MemSpace>;
 // slot stores adjacent words (coalesced; cell-major they would be NB words apart). The kernels
 // index them by (c, b) only and the node → slot CSR keeps its (block, cell, node) order, so the
 // layout changes no operation and no sum: the same bits in either.
+// GBDVIB_CELL_LAYOUT_LEFT forces LayoutLeft on a host backend, for a second build of the kernels
+// that only a test links (tests/run/test_cell_layout.cpp): an index right in one layout alone
+// then fails a test on a machine without a GPU.
+#ifdef GBDVIB_CELL_LAYOUT_LEFT
+using CellLayout = Kokkos::LayoutLeft;
+#else
 using CellLayout = ExecSpace::array_layout;
+#endif
 static_assert(std::is_same<CellLayout, Kokkos::LayoutLeft>::value || std::is_same<CellLayout, Kokkos::LayoutRight>::value,
               "the cell arrays' order is LayoutLeft or LayoutRight (common/cell_layout.hpp, CellOrder)");
 constexpr CellOrder kCellOrder =

@@ -65,6 +65,19 @@ gbdvib_test(run/test_run_folder)
 # for speed: their UCS error stays within what docs/performance.md claims.
 gbdvib_test(run/test_skips_bitwise)
 gbdvib_test(run/test_defaults_accuracy)
+# The cell arrays' layout is only a layout: test_cell_layout runs the kernels with LayoutLeft (CUDA's
+# order) on this host backend against gbdvib's natural LayoutRight. A second build of the kernels
+# with GBDVIB_CELL_LAYOUT_LEFT (kernels/device_state.hpp) rather than a layout parameter of the
+# engine: no test-only instance of every kernel in the program. Its objects come before every
+# library on the test's link line and define every symbol of the kernels, so the linker takes no
+# member of the static gbdvib_kernels that gbdvib_core brings (an archive gives only what is still
+# undefined; the test checks kernel_cell_order() of what it runs).
+add_library(gbdvib_kernels_layout_left OBJECT)
+gbdvib_kernel_target(gbdvib_kernels_layout_left)
+target_compile_definitions(gbdvib_kernels_layout_left PRIVATE GBDVIB_CELL_LAYOUT_LEFT)
+gbdvib_test(run/test_cell_layout $<TARGET_OBJECTS:gbdvib_kernels_layout_left>)
+target_compile_definitions(test_cell_layout PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
+add_dependencies(test_cell_layout gbdvib)
 gbdvib_test(study/test_study)
 # gbdvib calibrate: its runs are child processes of the gbdvib binary.
 gbdvib_test(calibrate/test_calibrate)
