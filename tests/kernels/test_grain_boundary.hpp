@@ -84,8 +84,13 @@ TEST(GrainBoundaryLaw, TensileNonlocalReadsTheAverageForTensionAndTheCellForShea
   auto at = [&](double Ayy, double Syy, double Sxy) {
     return int(on_device(SplitAt{{0.0, 0.0, Ayy}, {0.0, Sxy, Syy}, 0.0, 1.0}, 1)[0]);
   };
-  // the cell's own σ_n far above σ̄_n, the average below: intact (the corner's concentration averaged out)
-  EXPECT_EQ(at(t * (1 - 1e-9), 3 * t, 0.0), contact_intact);
+  // the cell's own σ_n twice σ̄_n, the average below: intact (the corner's concentration averaged out)
+  EXPECT_EQ(at(t * (1 - 1e-9), 2 * t, 0.0), contact_intact);
+  // but the shear criterion's own envelope reaches into tension: an own σ_n beyond c / tan φ
+  // fails the bond in shear at τ = 0 (no tension cut-off on the cell's own stress)
+  const double apex = p.cohesion / p.tan_phi;
+  EXPECT_EQ(at(t * (1 - 1e-9), apex * (1 - 1e-9), 0.0), contact_intact);
+  EXPECT_EQ(at(t * (1 - 1e-9), apex * (1 + 1e-9), 0.0), contact_shear);
   // the average above σ̄_n fails it in tension whatever the cell's own stress
   EXPECT_EQ(at(t * (1 + 1e-9), -t, 0.0), contact_tensile);
   // shear from the cell's own stress: its τ against c − σ_n tan φ with its own σ_n (compression)
