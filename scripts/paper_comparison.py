@@ -230,6 +230,7 @@ def friction_calibration(lines):
         return
     reading(lines, folder)
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_mc_platens"))
+    reading(lines, os.path.join(ROOT, "bench", "results", "calibration_nonlocal"))
 
 
 def calibrated_trends(lines, prefix, tag, root=CELL_STUDIES):
