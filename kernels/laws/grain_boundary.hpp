@@ -34,15 +34,21 @@ KOKKOS_INLINE_FUNCTION int interface_bond_failure(Real fn, Real c_n, Real c_s, c
 // lattice (a bond across a vertical boundary is pulled under axial compression). Per bond
 // (a, b) = n/√V, so σ_n = a² Sxx + 2ab Sxy + b² Syy and τ = ab (Syy − Sxx) + (a² − b²) Sxy.
 template <class Real>
+KOKKOS_INLINE_FUNCTION Real cell_normal_traction(Real Sxx, Real Sxy, Real Syy, Real a, Real b) {
+  return a * a * Sxx + Real(2) * a * b * Sxy + b * b * Syy;
+}
+template <class Real>
+KOKKOS_INLINE_FUNCTION Real cell_shear_traction(Real Sxx, Real Sxy, Real Syy, Real a, Real b) {
+  return a * b * (Syy - Sxx) + (a * a - b * b) * Sxy;
+}
+template <class Real>
 KOKKOS_INLINE_FUNCTION int cell_traction_failure(Real Sxx, Real Sxy, Real Syy, Real a, Real b,
                                                  const ContactParams<Real>& p) {
-  const Real sigma_n = a * a * Sxx + Real(2) * a * b * Sxy + b * b * Syy;
-  const Real tau = a * b * (Syy - Sxx) + (a * a - b * b) * Sxy;
-  return contact_failure(sigma_n, tau, p);
+  return contact_failure(cell_normal_traction(Sxx, Sxy, Syy, a, b), cell_shear_traction(Sxx, Sxy, Syy, a, b), p);
 }
 
 // The nonlocal reading with grain_boundary.nonlocal_criteria = "tensile" (ours): the tensile
-// criterion reads the averaged stress (Ax, Axy, Ay: the volume average over the interface cells
+// criterion reads the averaged stress (Axx, Axy, Ayy: the volume average over the interface cells
 // within ℓ), the shear criterion the cell's own (Sxx, Sxy, Syy). Why: the cell reading's tension
 // strength falls with the mesh as its interface cells resolve the grain corners' concentrations
 // of σ_n, while its compressive strength, set by shear on the boundaries, holds (docs/model.md,
@@ -52,11 +58,9 @@ template <class Real>
 KOKKOS_INLINE_FUNCTION int cell_traction_failure_tensile_nonlocal(Real Axx, Real Axy, Real Ayy, Real Sxx, Real Sxy,
                                                                   Real Syy, Real a, Real b,
                                                                   const ContactParams<Real>& p) {
-  const Real sigma_n_avg = a * a * Axx + Real(2) * a * b * Axy + b * b * Ayy;
-  if (sigma_n_avg > p.tensile_strength) return contact_tensile;
-  const Real sigma_n = a * a * Sxx + Real(2) * a * b * Sxy + b * b * Syy;
-  const Real tau = a * b * (Syy - Sxx) + (a * a - b * b) * Sxy;
-  if (km::abs(tau) > p.cohesion - sigma_n * p.tan_phi) return contact_shear;
+  if (cell_normal_traction(Axx, Axy, Ayy, a, b) > p.tensile_strength) return contact_tensile;
+  const Real sigma_n = cell_normal_traction(Sxx, Sxy, Syy, a, b);
+  if (km::abs(cell_shear_traction(Sxx, Sxy, Syy, a, b)) > p.cohesion - sigma_n * p.tan_phi) return contact_shear;
   return contact_intact;
 }
 
