@@ -100,6 +100,9 @@ struct ContactLaw {
   // with nonlocal_length > 0: only the tensile criterion reads the average, the shear criterion
   // the cell's own stress (grain_boundary.nonlocal_criteria = "tensile")
   bool nonlocal_tensile_only = false;
+  // with nonlocal_tensile_only: the shear envelope's tensile branch ends at σ̄_n (Mohr-Coulomb
+  // with a tension cut-off; grain_boundary.shear_tension_cutoff = true)
+  bool shear_tension_cutoff = false;
 };
 
 }  // namespace gbdvib

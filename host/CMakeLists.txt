@@ -48,6 +48,7 @@ gbdvib_layer(model LAYERS case grains SOURCES
 gbdvib_layer(analysis LAYERS model SOURCES
   analysis/fragments.cpp
   analysis/fragment_energy.cpp
+  analysis/failure_band.cpp
   analysis/hoek_brown.cpp
   analysis/modulus.cpp
 )

@@ -54,6 +54,7 @@ class KokkosEngine final : public Engine {
       nl_offset_ = {0, 0, 0, int(m.tri_if.ncell)};
       cp_.nonlocal = true;
       cp_.nonlocal_tensile_only = gb.nonlocal_tensile_only;
+      cp_.shear_tension_cutoff = gb.shear_tension_cutoff;
     }
     std::vector<double> er, et, af;
     for (const RuptureStrains& r : m.rupture) {

@@ -231,6 +231,71 @@ def friction_calibration(lines):
     reading(lines, folder)
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_mc_platens"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_nonlocal"))
+    reading(lines, os.path.join(ROOT, "bench", "results", "failure_band"))
+    failure_bands(lines)
+
+
+BANDS = os.path.join(ROOT, "bench", "readings", "failure_band.plan")
+
+
+def readings_rows(plan):
+    """The rows of bench/results/readings.tsv whose labels a plan lists: {label: {figure: text}};
+    the last row of a label wins (a rerun)."""
+    wanted = []
+    with open(plan) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                wanted.append(line.split()[0])
+    got = {}
+    with open(os.path.join(ROOT, "bench", "results", "readings.tsv")) as f:
+        for line in f:
+            cols = line.rstrip("\n").split("\t")
+            if cols[0] in wanted:
+                got[cols[0]] = dict(c.split("=", 1) for c in cols[3:] if "=" in c)
+    return [(w, got[w]) for w in wanted if w in got]
+
+
+def mean_sd(values):
+    n = len(values)
+    m = sum(values) / n
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1)) if n > 1 else float("nan")
+    return m, sd
+
+
+def band_angle(deg):
+    """A band's direction as a signed angle from the horizontal, in (−90, 90]: 170° is −10°."""
+    return deg - 180.0 if deg > 90.0 else deg
+
+
+def failure_bands(lines):
+    """The failure band (host/analysis/failure_band.hpp) of the calibrations' tension and UCS
+    runs: bench/readings/failure_band.plan's rows of readings.tsv, labels band_<granite>_<test>_<mesh>_seed<k>."""
+    if not os.path.exists(BANDS):
+        return
+    groups = {}
+    for label, f in readings_rows(BANDS):
+        _, granite, test, mesh, seed = label.split("_")
+        groups.setdefault((granite, test, mesh), []).append((seed[4:], f))
+    if not groups:
+        return
+    names = {"mc2": "second calibration (cell reading)", "nl": "third calibration (tensile criterion over 2 mm)"}
+    lines += ["| granite, test (1 mm) | seeds | band angle (°) | cracks in the band | its area | concentration "
+              "(cracks / area) | coverage of its length | height of its centre / H | failure area fraction |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for (granite, test, mesh), runs in groups.items():
+        def col(key, fmt, tr=float):
+            vals = [tr(float(f[key])) for _, f in runs]
+            m, sd = mean_sd(vals)
+            per = " / ".join(fmt.format(v) for v in vals)
+            return f"{fmt.format(m)} ± {fmt.format(sd)} ({per})" if len(vals) > 1 else per
+        conc = [float(f["failure_band_share"]) / float(f["failure_band_area_fraction"]) for _, f in runs]
+        cm, csd = mean_sd(conc)
+        lines.append(f"| {names.get(granite, granite)}, {test} | {', '.join(s for s, _ in runs)} | "
+                     f"{col('failure_band_angle_deg', '{:.0f}', band_angle)} | {col('failure_band_share', '{:.2f}')} | "
+                     f"{col('failure_band_area_fraction', '{:.3f}')} | {cm:.1f} ± {csd:.1f} | "
+                     f"{col('failure_band_coverage', '{:.2f}')} | {col('failure_band_height_fraction', '{:.2f}')} | "
+                     f"{col('failure_area_fraction', '{:.2f}')} |")
+    lines.append("")
 
 
 def calibrated_trends(lines, prefix, tag, root=CELL_STUDIES):

@@ -46,4 +46,8 @@ check(f"difference -39.5 ± {se:.2g}" in v and v.endswith("the opposite of the p
 # one run at an end value: no standard error
 v = pc.verdict([row(2.0, 10, float("nan"), 1), row(3.5, 16, 4, 5)], "grains.mean_size_mm", fig, +1)
 check("no standard error, no verdict" in v, v)
-print("paper_comparison verdicts: 6 checks passed")
+# the failure band's table: signed angles from the horizontal, the sample standard deviation
+check(pc.band_angle(170.0) == -10.0 and pc.band_angle(90.0) == 90.0 and pc.band_angle(3.0) == 3.0, "band_angle")
+m, sd = pc.mean_sd([1.0, 2.0, 3.0])
+check(m == 2.0 and sd == 1.0 and math.isnan(pc.mean_sd([4.0])[1]), "mean_sd")
+print("paper_comparison verdicts: 8 checks passed")

@@ -34,7 +34,7 @@ const std::vector<Section> kSchema = {
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
       "ks_kPa_per_mm", "normal_contact", "contact_area", "contact_stress", "stiffness", "width_mm",
-      "nonlocal_length_mm", "nonlocal_criteria"}},
+      "nonlocal_length_mm", "nonlocal_criteria", "shear_tension_cutoff"}},
     {"model", {"elasticity"}},
     {"loading",
      {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "damping_reference",
@@ -205,6 +205,13 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   b.nonlocal_tensile_only = r.choice("nonlocal_criteria", {"both", "tensile"}, 0) == 1;
   if (b.nonlocal_tensile_only && b.nonlocal_length == 0)
     r.fail("\"tensile\" needs grain_boundary.nonlocal_length_mm > 0 (it says which criteria read the nonlocal average)");
+  // docs/model.md, "Nonlocal stress": the shear envelope's tension cut-off. Where both criteria
+  // read the same stress the tensile one fails a bond before its σ_n passes σ̄_n, so the cut-off
+  // is only a choice when the shear criterion reads the cell's own stress.
+  b.shear_tension_cutoff = r.boolean("shear_tension_cutoff", false);
+  if (b.shear_tension_cutoff && !b.nonlocal_tensile_only)
+    r.fail("true needs grain_boundary.nonlocal_criteria = \"tensile\" (where both criteria read one stress the "
+           "tensile criterion already cuts the shear envelope off at the tensile strength)");
 }
 
 // The reference UCS of an SFUT: given, or the peak stress of a UCS run's summary.json (read

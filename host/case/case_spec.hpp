@@ -61,13 +61,16 @@ struct GrainBoundary {
   // Which criteria read that average: both (false), or the tensile one only, the shear one
   // keeping the cell's own stress (true; grain_boundary.nonlocal_criteria = "tensile").
   bool nonlocal_tensile_only = false;
+  // With "tensile": the shear envelope reads the cell's own σ_n only up to σ̄_n (Mohr-Coulomb
+  // with a tension cut-off; grain_boundary.shear_tension_cutoff = true, ours).
+  bool shear_tension_cutoff = false;
 };
 
 // What the kernels need of it: the contact criterion and the crack-face law.
 inline ContactLaw contact_law(const GrainBoundary& gb) {
   return {gb.tensile_strength, gb.cohesion, gb.friction_deg, gb.k_n, gb.k_s,
           gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell, gb.nonlocal_length,
-          gb.nonlocal_tensile_only};
+          gb.nonlocal_tensile_only, gb.shear_tension_cutoff};
 }
 static_assert(GrainBoundary{}.tensile_strength == ContactLaw{}.tensile_strength &&
                   GrainBoundary{}.cohesion == ContactLaw{}.cohesion &&

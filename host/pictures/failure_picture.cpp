@@ -38,13 +38,8 @@ struct Drawn {
 };
 
 ViewBox reference_box(const HostModel& m) {
-  ViewBox b;
-  if (m.x.empty()) return b;
-  b.x0 = *std::min_element(m.x.begin(), m.x.end());
-  b.x1 = *std::max_element(m.x.begin(), m.x.end());
-  b.y0 = *std::min_element(m.y.begin(), m.y.end());
-  b.y1 = *std::max_element(m.y.begin(), m.y.end());
-  return b;
+  const Box b = specimen_box(m);
+  return {b.x0, b.y0, b.x1, b.y1};
 }
 
 // Every measure from the font size, which follows the width.
@@ -305,6 +300,23 @@ void draw_failure_png(const std::string& path, const HostModel& m, const StateSn
     }
     cv.colour(crack_colour(k));
     cv.stroke(k == crack_intra_shear ? std::max(0.8, 0.5 * line_w) : line_w);
+  }
+
+  // the failure band's two edges, dashed, over the reference specimen
+  if (sc.band) {
+    const Box box = specimen_box(m);
+    const double th = sc.band->angle_deg * M_PI / 180.0, nx = -std::sin(th), ny = std::cos(th);
+    for (double side : {-0.5, 0.5}) {
+      double ax, ay, bx, by;
+      if (!chord(box, nx, ny, sc.band->offset + side * o.band_width, ax, ay, bx, by)) continue;
+      cv.move_to(ax, ay);
+      cv.line_to(bx, by);
+    }
+    const double dashes[2] = {1.2 * L.font, 0.6 * L.font};
+    cairo_set_dash(cv.cr(), dashes, 2, 0);
+    cv.colour(band_colour);
+    cv.stroke(std::max(1.5, 0.15 * L.font));
+    cairo_set_dash(cv.cr(), nullptr, 0, 0);
   }
 
   // ejected pieces: the fragments' cells outlined, debris as dots, an arrow per piece from its

@@ -36,6 +36,7 @@ std::array<double, 3> interface_colour(int mineral);
 constexpr std::array<double, 3> main_body_colour{0.80, 0.80, 0.80};
 constexpr std::array<double, 3> debris_colour{0.15, 0.15, 0.15};
 constexpr std::array<double, 3> cracks_only_fill{0.93, 0.93, 0.93};
+constexpr std::array<double, 3> band_colour{0.0, 0.55, 0.2};  // the failure band's edges: no crack or mineral is green
 std::array<double, 3> fragment_colour(int rank);
 
 // The region of the specimen plane a picture shows (m).
@@ -63,6 +64,9 @@ struct FailurePictureOptions {
   bool mark_ejected = true;
   // The run's stress–strain curve for the inset, this snapshot marked on it; null: no inset.
   const StressStrainCurve* curve = nullptr;
+  // > 0: the failure band of this width (m; host/analysis/failure_band.hpp) drawn over the
+  // specimen, its two edges dashed, its angle and share in the legend; 0: none.
+  double band_width = 0;
 };
 
 // The reference specimen and the drawn (magnified) positions, but at most half the specimen's

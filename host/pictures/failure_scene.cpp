@@ -48,6 +48,19 @@ Scene scene_of(const HostModel& m, const StateSnapshot& st, const FailurePicture
     lg.add(it);
   }
   const LegendItem gap{LegendItem::note, ""};  // half a section apart
+  if (o.band_width > 0) {
+    const std::vector<CrackPoint> points = crack_points(m, st.rupture_mask);
+    if (!points.empty()) {
+      sc.band = find_failure_band(points, specimen_box(m), o.band_width);
+      lg.add(gap);
+      LegendItem it{LegendItem::line, fmt("failure band, %.3g mm wide", o.band_width * 1e3)};
+      it.colour = band_colour;
+      it.line_px = 1.5;
+      lg.add(it);
+      lg.add({LegendItem::note, fmt("%.0f deg: %.0f %% of the cracks", sc.band->angle_deg, 100 * sc.band->share)});
+      lg.add({LegendItem::note, fmt("on %.0f %% of the area", 100 * sc.band->area_fraction)});
+    }
+  }
   if (is_scalar(o.colour_by)) {
     lg.add(gap);
     LegendItem it{LegendItem::scale, scalar_title(o.colour_by)};

@@ -5,7 +5,10 @@
 #pragma once
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <vector>
+
+#include "host/analysis/failure_band.hpp"
 
 #include "host/pictures/failure_picture.hpp"
 #include "host/pictures/fragment_marks.hpp"
@@ -24,6 +27,7 @@ struct Scene {
   double top = 1;              // scalar modes: the scale's top, SI unit
   bool marks_on = false;
   FragmentMarks marks;
+  std::optional<FailureBand> band;  // with FailurePictureOptions::band_width > 0 and a crack
   Legend legend;
 };
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "host/analysis/failure_band.hpp"
 #include "host/pictures/failure_picture.hpp"
 #include "host/run/checkpoint.hpp"
 #include "host/run/interrupt.hpp"
@@ -59,6 +60,7 @@ void OutputSchedule::write_event(const char* name, const StateSnapshot& st, cons
     // the burst's ejected pieces, by the run's own threshold; other tests have no free face
     po.fragments = fo_;
     po.mark_ejected = cs_.test == TestKind::sfut;
+    po.band_width = failure_band_width(model_, specimen_box(model_));  // as the run's figures read it
     draw_failure_png(path(failure_picture_name(name, st.step)), model_, st, meta, po);
   }
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host/case/case_spec.hpp"
+#include "host/analysis/failure_band.hpp"
 #include "host/analysis/fragment_energy.hpp"
 
 namespace gbdvib {
@@ -71,6 +72,10 @@ struct RunResult {
   // carry more kinetic energy than their reach held at the release. Only for an SFUT that
   // released and did not blow up (the account needs the cells' energies at the release).
   std::optional<FlyingEnergy> flying;
+  // The straight band through the specimen that holds the most cracks of the final state
+  // (host/analysis/failure_band.hpp), of width failure_band_width (m); none when nothing broke.
+  std::optional<FailureBand> failure_band;
+  double failure_band_width = 0;
   std::string restarted_from;   // the checkpoint this run continued, if any
   std::vector<HeadlineFigure> figures;  // the headline numbers, in a fixed order per test kind
 };

@@ -54,6 +54,15 @@ std::vector<HeadlineFigure> run_figures(const CaseSpec& cs, const RunResult& r, 
   f.push_back({"failure_area_mm2", b.failure_area * 1e6});
   f.push_back({"failure_area_fraction", b.failure_area_fraction});
   f.push_back({"fragments", double(b.fragments)});
+  // The failure pattern in numbers (docs/model.md, "Failure band"): the band of two grain
+  // diameters that holds the most cracks; zeros when nothing broke.
+  const FailureBand band = r.failure_band.value_or(FailureBand{});
+  f.push_back({"failure_band_width_mm", r.failure_band_width * 1e3});
+  f.push_back({"failure_band_angle_deg", band.angle_deg});
+  f.push_back({"failure_band_share", band.share});
+  f.push_back({"failure_band_area_fraction", band.area_fraction});
+  f.push_back({"failure_band_coverage", band.coverage});
+  f.push_back({"failure_band_height_fraction", band.height_fraction});
   if (cs.test == TestKind::sfut) {
     double max_ke = 0.0, max_flying_ke = 0.0;
     for (const SeriesRow& row : r.series) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "host/analysis/failure_band.hpp"
 #include "host/analysis/fragment_energy.hpp"
 #include "host/analysis/modulus.hpp"
 #include "host/io/state_file.hpp"
@@ -43,6 +44,12 @@ void finish_run(const CaseSpec& cs, const Mesh& mesh, const HostModel& model, co
   // The components of the final state, found once for the fragment statistics and the account.
   const Components pieces = find_components(model, final_state);
   const FragmentStats burst = analyse_fragments(model, final_state, pieces, fo);
+  {
+    const std::vector<CrackPoint> cracks = crack_points(model, final_state.rupture_mask);
+    const Box box = specimen_box(model);
+    res.failure_band_width = failure_band_width(model, box);
+    if (!cracks.empty()) res.failure_band = find_failure_band(cracks, box, res.failure_band_width);
+  }
   if (sfut && ls.release.done && !res.blew_up && !ls.release_cell_strain.empty()) {
     const EngineCheckpoint end = engine.checkpoint(ls.step, ls.t);
     const CellAccounts at{ls.release_cell_strain, ls.release_cell_rupture, ls.release_cell_friction, {}};

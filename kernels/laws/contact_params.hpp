@@ -15,6 +15,7 @@ struct ContactParams {
   bool cell_stress = false;   // interface σ_n, τ from the cell's stress (true) or the bond's force
   bool nonlocal = false;      // the cell reading's stress averaged over the cells within ℓ (kernels/nonlocal_stress.hpp)
   bool nonlocal_tensile_only = false;  // with nonlocal: only the tensile criterion reads the average, shear the cell's own
+  bool shear_tension_cutoff = false;   // with nonlocal_tensile_only: the own σ_n in the shear envelope capped at σ̄_n
 };
 
 }  // namespace gbdvib

@@ -54,12 +54,19 @@ KOKKOS_INLINE_FUNCTION int cell_traction_failure(Real Sxx, Real Sxy, Real Syy, R
 // of σ_n, while its compressive strength, set by shear on the boundaries, holds (docs/model.md,
 // "Nonlocal stress"); averaging τ and σ_n over ℓ as well left the boundary nearly unbreakable in
 // compression. Tension is checked first, as in contact_failure.
+// With p.shear_tension_cutoff (grain_boundary.shear_tension_cutoff = true, ours) the shear
+// envelope is Mohr-Coulomb's with a tension cut-off: its σ_n is the cell's own but at most σ̄_n,
+// so its strength never falls below c − σ̄_n tan φ. Why: the own σ_n may pass σ̄_n while the
+// average has not (that is what the average is for), and the open envelope then fails the bond
+// in shear at τ ≈ 0 once σ_n passes c / tan φ: a tensile failure booked as shear, before the
+// tensile criterion has said the boundary cracks.
 template <class Real>
 KOKKOS_INLINE_FUNCTION int cell_traction_failure_tensile_nonlocal(Real Axx, Real Axy, Real Ayy, Real Sxx, Real Sxy,
                                                                   Real Syy, Real a, Real b,
                                                                   const ContactParams<Real>& p) {
   if (cell_normal_traction(Axx, Axy, Ayy, a, b) > p.tensile_strength) return contact_tensile;
-  const Real sigma_n = cell_normal_traction(Sxx, Sxy, Syy, a, b);
+  Real sigma_n = cell_normal_traction(Sxx, Sxy, Syy, a, b);
+  if (p.shear_tension_cutoff && sigma_n > p.tensile_strength) sigma_n = p.tensile_strength;
   if (km::abs(cell_shear_traction(Sxx, Sxy, Syy, a, b)) > p.cohesion - sigma_n * p.tan_phi) return contact_shear;
   return contact_intact;
 }

@@ -101,4 +101,31 @@ TEST(GrainBoundaryLaw, TensileNonlocalReadsTheAverageForTensionAndTheCellForShea
   EXPECT_EQ(at(-500e6, sigma, strength * (1 + 1e-9)), contact_shear);
 }
 
+TEST(GrainBoundaryLaw, ShearTensionCutoffHoldsTheEnvelopeAtTheTensileStrength) {
+  // grain_boundary.shear_tension_cutoff: the own σ_n enters the shear envelope only up to σ̄_n,
+  // so beyond it the shear strength stays c − σ̄_n tan φ (not the open envelope's c − σ_n tan φ)
+  ContactParams<double> p = paper_boundary();
+  p.shear_tension_cutoff = true;
+  const double t = p.tensile_strength, floor = p.cohesion - t * p.tan_phi;
+  auto at = [&](double Ayy, double Syy, double Sxy) {
+    SplitAt f{{0.0, 0.0, Ayy}, {0.0, Sxy, Syy}, 0.0, 1.0};
+    f.p = p;
+    return int(on_device(f, 1)[0]);
+  };
+  const double apex = p.cohesion / p.tan_phi;  // where the open envelope closes (test above)
+  for (double own : {1.5 * t, apex * (1 + 1e-9), 10 * apex}) {
+    EXPECT_EQ(at(t * (1 - 1e-9), own, 0.0), contact_intact) << own;
+    EXPECT_EQ(at(t * (1 - 1e-9), own, floor * (1 - 1e-9)), contact_intact) << own;
+    EXPECT_EQ(at(t * (1 - 1e-9), own, -floor * (1 + 1e-9)), contact_shear) << own;
+  }
+  // below σ̄_n, and in compression, the envelope is the open one's
+  for (double own : {0.5 * t, -50e6}) {
+    const double strength = p.cohesion - own * p.tan_phi;
+    EXPECT_EQ(at(0.0, own, strength * (1 - 1e-9)), contact_intact) << own;
+    EXPECT_EQ(at(0.0, own, strength * (1 + 1e-9)), contact_shear) << own;
+  }
+  // the tensile criterion still reads the average
+  EXPECT_EQ(at(t * (1 + 1e-9), 0.0, 0.0), contact_tensile);
+}
+
 }  // namespace gbdvib::ktest

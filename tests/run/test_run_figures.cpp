@@ -63,7 +63,11 @@ TEST(RunFigures, UniaxialFromTheSeriesAndTheBurst) {
   b.failure_area = 12.5e-6;
   b.failure_area_fraction = 0.03;
   b.fragments = 3;
-  const std::vector<HeadlineFigure> f = run_figures(cs, uniaxial_run(), b);
+  RunResult r = uniaxial_run();
+  r.failure_band_width = 4.5e-3;
+  // angle 62.5°, centre offset 0, 100 cracks: a quarter of them, on 8 % of the area, covering 0.9, at 0.45 H
+  r.failure_band = FailureBand{62.5, 0.0, 100, 0.25, 0.08, 0.9, 0.45};
+  const std::vector<HeadlineFigure> f = run_figures(cs, r, b);
   // The order is part of the output: summary.json's figures and the study tables' columns.
   EXPECT_EQ(names(f), (std::vector<std::string>{
                           "peak_stress_MPa", "strain_at_peak", "youngs_modulus_GPa", "broken_bonds", "broken_angles",
@@ -71,8 +75,14 @@ TEST(RunFigures, UniaxialFromTheSeriesAndTheBurst) {
                           "inter_granular_shear", "onset_first_crack_fraction", "onset_inter_granular_fraction",
                           "onset_intra_granular_fraction", "onset_1pct_cracks_fraction",
                           "onset_1pct_inter_granular_fraction", "onset_1pct_intra_granular_fraction", "tensile_shear_ratio", "failure_area_mm2",
-                          "failure_area_fraction", "fragments", "energy_balance_error", "steps", "wall_time_s"}));
+                          "failure_area_fraction", "fragments", "failure_band_width_mm", "failure_band_angle_deg",
+                          "failure_band_share", "failure_band_area_fraction", "failure_band_coverage",
+                          "failure_band_height_fraction", "energy_balance_error", "steps", "wall_time_s"}));
   const auto v = by_name(f);
+  const std::pair<const char*, double> band_figures[] = {
+      {"failure_band_width_mm", 4.5}, {"failure_band_angle_deg", 62.5}, {"failure_band_share", 0.25},
+      {"failure_band_area_fraction", 0.08}, {"failure_band_coverage", 0.9}, {"failure_band_height_fraction", 0.45}};
+  for (const auto& [name, want] : band_figures) EXPECT_NEAR(v.at(name), want, 1e-15) << name;
   EXPECT_DOUBLE_EQ(v.at("peak_stress_MPa"), 40.0);
   EXPECT_EQ(v.at("strain_at_peak"), 1.5e-3);
   EXPECT_DOUBLE_EQ(v.at("youngs_modulus_GPa"), 42.5);
@@ -130,6 +140,8 @@ TEST(RunFigures, OnsetIsOneWithoutACrack) {
   v = by_name(run_figures(cs, r, FragmentStats{}));
   EXPECT_EQ(v.at("broken_bonds"), 0.0);
   EXPECT_EQ(v.at("onset_first_crack_fraction"), 1.0);
+  EXPECT_EQ(v.at("failure_band_share"), 0.0);  // nothing broke: no band
+  EXPECT_EQ(v.at("failure_band_angle_deg"), 0.0);
 }
 
 TEST(RunFigures, ConfinedLeadsWithItsPressure) {
