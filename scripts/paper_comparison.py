@@ -213,9 +213,9 @@ def trend_table(lines, rows, key, label, fig, expect):
 CELL_STUDIES = os.path.join(ROOT, "bench", "results", "paper_studies")
 
 
-def reading(lines, folder):
+def reading(lines, folder, name="reading.md"):
     """Our reading of a study, written by hand beside its tables (reading.md), kept with them."""
-    path = os.path.join(folder, "reading.md")
+    path = os.path.join(folder, name)
     if os.path.exists(path):
         with open(path) as f:
             lines.append(f.read().strip() + "\n")
@@ -231,7 +231,7 @@ def friction_calibration(lines):
     reading(lines, folder)
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_mc_platens"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_nonlocal"))
-    reading(lines, os.path.join(ROOT, "bench", "results", "failure_band"))
+    reading(lines, os.path.join(ROOT, "bench", "results", "calibration_quasistatic"))
     failure_bands(lines)
 
 
@@ -267,11 +267,29 @@ def band_angle(deg):
     return deg - 180.0 if deg > 90.0 else deg
 
 
+def band_inclination(deg):
+    """A band's inclination from the horizontal, in [0, 90]: a band and its mirror image alike
+    (the two conjugate directions of a shear band), so that seeds average."""
+    return abs(band_angle(deg))
+
+
 def failure_bands(lines):
     """The failure band (host/analysis/failure_band.hpp) of the calibrations' tension and UCS
-    runs: bench/readings/failure_band.plan's rows of readings.tsv, labels band_<granite>_<test>_<mesh>_seed<k>."""
-    if not os.path.exists(BANDS):
+    runs: bench/readings/failure_band.plan's rows of readings.tsv, labels band_<granite>_<test>_<mesh>_seed<k>,
+    tabulated where bench/results/failure_band/reading.md has its line "<!-- table -->"."""
+    path = os.path.join(ROOT, "bench", "results", "failure_band", "reading.md")
+    if not os.path.exists(BANDS) or not os.path.exists(path):
         return
+    with open(path) as f:
+        before, _, after = f.read().partition("<!-- table -->\n")
+    lines.append(before.strip() + "\n")
+    failure_band_table(lines)
+    if after.strip():
+        lines.append(after.strip() + "\n")
+
+
+def failure_band_table(lines):
+    """The table of failure_bands: one row per granite and test, mean ± s.d. over the seeds (per seed in brackets)."""
     groups = {}
     for label, f in readings_rows(BANDS):
         _, granite, test, mesh, seed = label.split("_")
@@ -279,8 +297,8 @@ def failure_bands(lines):
     if not groups:
         return
     names = {"mc2": "second calibration (cell reading)", "nl": "third calibration (tensile criterion over 2 mm)"}
-    lines += ["| granite, test (1 mm) | seeds | band angle (°) | cracks in the band | its area | concentration "
-              "(cracks / area) | coverage of its length | height of its centre / H | failure area fraction |",
+    lines += ["| granite, test (1 mm) | seeds | band inclination from the horizontal (°) | cracks in the band | its area | concentration "
+              "(cracks / area) | coverage of its length | height of its midpoint / H | failure area fraction |",
               "|---|---|---|---|---|---|---|---|---|"]
     for (granite, test, mesh), runs in groups.items():
         def col(key, fmt, tr=float):
@@ -291,7 +309,7 @@ def failure_bands(lines):
         conc = [float(f["failure_band_share"]) / float(f["failure_band_area_fraction"]) for _, f in runs]
         cm, csd = mean_sd(conc)
         lines.append(f"| {names.get(granite, granite)}, {test} | {', '.join(s for s, _ in runs)} | "
-                     f"{col('failure_band_angle_deg', '{:.0f}', band_angle)} | {col('failure_band_share', '{:.2f}')} | "
+                     f"{col('failure_band_angle_deg', '{:.0f}', band_inclination)} | {col('failure_band_share', '{:.2f}')} | "
                      f"{col('failure_band_area_fraction', '{:.3f}')} | {cm:.1f} ± {csd:.1f} | "
                      f"{col('failure_band_coverage', '{:.2f}')} | {col('failure_band_height_fraction', '{:.2f}')} | "
                      f"{col('failure_area_fraction', '{:.2f}')} |")
@@ -345,6 +363,8 @@ def mc2_trends(lines, root=CELL_STUDIES):
                  "Verdicts: the difference of the end values' means against its standard error. Tables from "
                  "bench/results/paper_studies/<study>/.\n")
     calibrated_trends(lines, "calibrated_mc2_", "second calibration", root)
+    lines.append("### Against the mesh: seeds 1–3 at 1 and 0.5 mm (second calibration)\n")
+    reading(lines, os.path.join(ROOT, "bench", "results", "calibrated_mc2_sfut_mesh"), "README.md")
 
 
 def trends(root, lines):

@@ -48,6 +48,7 @@ v = pc.verdict([row(2.0, 10, float("nan"), 1), row(3.5, 16, 4, 5)], "grains.mean
 check("no standard error, no verdict" in v, v)
 # the failure band's table: signed angles from the horizontal, the sample standard deviation
 check(pc.band_angle(170.0) == -10.0 and pc.band_angle(90.0) == 90.0 and pc.band_angle(3.0) == 3.0, "band_angle")
+check(pc.band_inclination(125.0) == 55.0 and pc.band_inclination(62.0) == 62.0, "band_inclination")
 m, sd = pc.mean_sd([1.0, 2.0, 3.0])
 check(m == 2.0 and sd == 1.0 and math.isnan(pc.mean_sd([4.0])[1]), "mean_sd")
-print("paper_comparison verdicts: 8 checks passed")
+print("paper_comparison verdicts: 9 checks passed")
