@@ -174,10 +174,8 @@ FailureBand find_failure_band(const std::vector<CrackPoint>& points, const Box& 
       hit[std::size_t(b)] = 1;
     }
     best.coverage = double(std::count(hit.begin(), hit.end(), 1)) / bins;
-    // where the centre line crosses the mid-width (a line nearly along y: its chord's midpoint)
-    const double xm = 0.5 * (box.x0 + box.x1);
-    const double y = std::abs(ny) > 1e-12 ? (mid - nx * xm) / ny : 0.5 * (ay + by);
-    best.height_fraction = (std::clamp(y, box.y0, box.y1) - box.y0) / (box.y1 - box.y0);
+    // the height of its centre line's chord midpoint (a horizontal band: its height)
+    best.height_fraction = (0.5 * (ay + by) - box.y0) / (box.y1 - box.y0);
   }
   return best;
 }

@@ -29,8 +29,8 @@ struct FailureBand {
   double area_fraction = 0;  // of the box's area that the band covers: the share uniform damage would give
   double coverage = 0;       // of its centre line's chord through the box: the share of bins of one
                              // band width along it that hold a crack of the band
-  double height_fraction = 0;  // where its centre line crosses x = the box's mid-width, over the
-                               // box's height from its bottom (a steep band: the chord's midpoint)
+  double height_fraction = 0;  // the midpoint of its centre line's chord through the box: its
+                               // height over the box's, from the bottom (a horizontal band: its height)
 };
 
 struct Box {

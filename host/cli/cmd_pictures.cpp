@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "host/analysis/failure_band.hpp"
 #include "host/case/atomic_file.hpp"
 #include "host/pictures/failure_picture.hpp"
 #include "host/pictures/picture_inset.hpp"
@@ -95,6 +96,8 @@ int cmd_pictures(const std::string& run_dir, const PicturesOptions& o) {
   po.colour_by = colour_by;
   po.cracks_only = o.cracks_only;
   po.fragments.speed_threshold = o.ejection_speed;
+  // the failure band as the run drew it: snapshots.h5 keeps the grains, hence the same width
+  po.band_width = failure_band_width(m, specimen_box(m));
   std::size_t events = 0;
   for (const SnapshotEntry& s : e) events += s.meta.event != "interval";
   std::printf("pictures: %s: %zu snapshots (%zu events), steps %lld to %lld, t %.4g to %.4g ms; %zu cells, %zu nodes; "
@@ -124,6 +127,7 @@ int cmd_pictures(const std::string& run_dir, const PicturesOptions& o) {
   for (std::size_t i = 0; i < e.size(); ++i)
     if (i % std::size_t(o.every) == 0 || i + 1 == e.size()) pick.push_back(i);
   po.view = failure_view(m, r.state(e.size() - 1), o.magnification);
+  po.band_width = 0;  // frames show the cracks as they come, without a band of each frame
   // one colour scale for all frames: the largest value over them
   if (is_scalar(colour_by)) {
     po.scale_top = 0;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "host/analysis/failure_band.hpp"
 #include "host/pictures/failure_picture.hpp"
 #include "common/cell_layout.hpp"
 #include "tests/support/png_test_util.hpp"
@@ -122,4 +123,41 @@ TEST(FailurePicture, SnapshotOfAnotherModelIsRefused) {
   st.x.pop_back();
   EXPECT_THROW(draw_failure_png(temp_png("bad"), f.model(), st, f.metas[0], FailurePictureOptions{}),
                std::invalid_argument);
+}
+
+// The failure band (host/analysis/failure_band.hpp) drawn dashed along its two edges when asked,
+// in a colour that no mineral or crack has; none without band_width.
+TEST(FailurePicture, FailureBandEdgesAreDrawnWhenAsked) {
+  const SnapshotFixture& f = fixture();
+  const HostModel& m = f.model();
+  const StateSnapshot& st = f.states.back();
+  const Box box = specimen_box(m);
+  const double w = 0.2 * (box.x1 - box.x0);
+  const FailureBand band = find_failure_band(crack_points(m, st.rupture_mask), box, w);
+  ASSERT_GT(band.cracks, 0u);
+  const auto green_share = [&](double band_width) {
+    FailurePictureOptions o;
+    o.width_px = 700;
+    o.band_width = band_width;
+    o.mark_ejected = false;
+    const std::string path = temp_png("failure_band");
+    draw_failure_png(path, m, st, f.metas.back(), o);
+    const Frame fr = failure_picture_frame(m, st, o);
+    Png p(path);
+    EXPECT_TRUE(p.ok());
+    const double th = band.angle_deg * M_PI / 180.0, nx = -std::sin(th), ny = std::cos(th);
+    int on = 0, n = 0;
+    for (double side : {-0.5, 0.5}) {
+      double ax, ay, bx, by;
+      if (!chord(box, nx, ny, band.offset + side * w, ax, ay, bx, by)) continue;
+      for (int k = 1; k < 40; ++k, ++n) {
+        const double s = k / 40.0;
+        on += colour_near(p, fr.x_px(ax + s * (bx - ax)), fr.y_px(ay + s * (by - ay)), band_colour, 1, 0.08);
+      }
+    }
+    std::remove(path.c_str());
+    return n ? double(on) / n : 0.0;
+  };
+  EXPECT_GT(green_share(w), 0.3);  // dashes of 1.2 font sizes, gaps of 0.6: about two thirds drawn
+  EXPECT_EQ(green_share(0.0), 0.0);
 }
