@@ -600,6 +600,10 @@ def differs(at, lattice_studies):
         "## Where ours differs, and what we think causes it", "",
         "- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s." + res + " The quick "
         "figures are not the model's answer at the paper's 0.25 mm; compare strengths with that in mind.",
+        "- **Loading rate.** At 0.2 m/s the UCS is not yet static: the second calibration's, seed 1, 1 mm, is "
+        "186.8 / 174.9 / 167.9 / 170.2 MPa at 0.2 / 0.1 / 0.05 / 0.025 m/s (+10 % at the cases' speed over 0.05 m/s; "
+        "the tension strength holds at its cases' 0.05 m/s). The first three calibrations met the UCS at 0.2 m/s; "
+        "the fourth (`cases/paper/calibrated_qs/`) loads every test at 0.05 m/s (\"Fourth calibration\").",
         "- **Mesh.** " + ("Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose orientation alone "
                           "moved the UCS by a factor of two between mesh sizes (the table above); they are to be "
                           "rerun on the Delaunay mesh." if lattice_studies else
