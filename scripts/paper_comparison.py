@@ -548,22 +548,9 @@ LEVERS = os.path.join(ROOT, "bench", "readings", "m_i_levers.plan")
 def m_i_levers(lines):
     """What moves m_i: the runs of bench/readings/m_i_levers.plan (rows in readings.tsv), one
     lever at a time from the calibrated granite, seed 1, 1 mm; sigma_1 per sigma_3 and the fit."""
-    wanted = {}
-    with open(LEVERS) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                wanted[line.split()[0]] = line.split()[2:]
-    got = {}
-    with open(os.path.join(ROOT, "bench", "results", "readings.tsv")) as f:
-        for line in f:
-            cols = line.rstrip("\n").split("\t")
-            if cols[0] in wanted:
-                figs = dict(c.split("=", 1) for c in cols[3:] if "=" in c)
-                got[cols[0]] = figs  # the last row of a label wins (a rerun)
+    got = dict(readings_rows(LEVERS))
     groups = {}
-    for label in wanted:
-        if label not in got:
-            continue
+    for label in got:
         base, _, tail = label.rpartition("_")
         if tail == "tension":
             groups.setdefault(base, {})["tension"] = got[label]

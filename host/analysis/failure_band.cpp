@@ -16,7 +16,7 @@ std::vector<CrackPoint> crack_points(const HostModel& m, const std::vector<std::
   std::vector<CrackPoint> p;
   std::size_t offset = 0;
   for (const CellBlockHost* b : m.blocks()) {
-    const int N = b->N, nb = b->bonds_per_cell(), na = b->angles_per_cell();
+    const int N = b->N, nb = b->bonds_per_cell();
     for (std::size_t c = 0; c < b->ncell; ++c) {
       const std::uint32_t mask = masks[offset + c];
       if (!(mask & rupture_mask::rupture_bits)) continue;
@@ -26,7 +26,7 @@ std::vector<CrackPoint> crack_points(const HostModel& m, const std::vector<std::
           const auto i = std::size_t(nd[bond_end_i(N, k)]), j = std::size_t(nd[bond_end_j(N, k)]);
           p.push_back({0.5 * (m.x[i] + m.x[j]), 0.5 * (m.y[i] + m.y[j])});
         }
-      const int angles = popcount(mask & rupture_mask::angle_bits(nb) & (((1u << na) - 1u) << nb));
+      const int angles = popcount(cell_cracks(mask, 0u, nb).intra_shear);  // angles ruptured by ε_θ
       if (angles == 0) continue;
       double cx = 0, cy = 0;
       for (int a = 0; a < N; ++a) {
@@ -135,16 +135,16 @@ FailureBand find_failure_band(const std::vector<CrackPoint>& points, const Box& 
   // kept when the band along it holds at least as many points.
   {
     const double th = top.deg * M_PI / 180.0, nx = -std::sin(th), ny = std::cos(th);
-    double sx = 0, sy = 0, m = 0;
+    std::vector<CrackPoint> in;
     for (const CrackPoint& p : points)
-      if (std::abs(nx * p.x + ny * p.y - top.centre) <= 0.5 * width) sx += p.x, sy += p.y, ++m;
-    if (m >= 3) {
-      const double cx = sx / m, cy = sy / m;
+      if (std::abs(nx * p.x + ny * p.y - top.centre) <= 0.5 * width) in.push_back(p);
+    if (in.size() >= 3) {
+      double cx = 0, cy = 0;
+      for (const CrackPoint& p : in) cx += p.x, cy += p.y;
+      cx /= double(in.size()), cy /= double(in.size());
       double xx = 0, xy = 0, yy = 0;
-      for (const CrackPoint& p : points)
-        if (std::abs(nx * p.x + ny * p.y - top.centre) <= 0.5 * width) {
-          xx += (p.x - cx) * (p.x - cx), xy += (p.x - cx) * (p.y - cy), yy += (p.y - cy) * (p.y - cy);
-        }
+      for (const CrackPoint& p : in)
+        xx += (p.x - cx) * (p.x - cx), xy += (p.x - cx) * (p.y - cy), yy += (p.y - cy) * (p.y - cy);
       double deg = 0.5 * std::atan2(2 * xy, xx - yy) * 180.0 / M_PI;  // the major axis
       if (deg < 0) deg += 180.0;
       if (deg >= 180.0) deg -= 180.0;
