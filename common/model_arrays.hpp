@@ -103,6 +103,9 @@ struct ContactLaw {
   // with nonlocal_tensile_only: the shear envelope's tensile branch ends at σ̄_n (Mohr-Coulomb
   // with a tension cut-off; grain_boundary.shear_tension_cutoff = true)
   bool shear_tension_cutoff = false;
+  // with nonlocal_length > 0: the average leaves out the neighbours with a ruptured bond
+  // (grain_boundary.nonlocal_average = "intact")
+  bool nonlocal_intact = false;
 };
 
 }  // namespace gbdvib

@@ -9,7 +9,8 @@
 // skips their terms, decided per cell on the device (no flag for the host to read each step);
 // FacesEverywhere runs them in every cell instead (the skip off, for the bitwise comparison).
 // VirialOnly writes an interface cell's virial for the nonlocal reading instead
-// (kernels/nonlocal_stress.hpp): the forces as they act before this step's ruptures, nothing else.
+// (kernels/nonlocal_stress.hpp): the forces as they act before this step's ruptures, and for the
+// intact average whether the cell has a ruptured bond; nothing else.
 #pragma once
 #include "common/cell_layout.hpp"
 #include "compat.hpp"
@@ -148,6 +149,7 @@ struct CellForces {
 
     if (VirialOnly) {
       const int g = nl_offset + c;
+      if (cp.nonlocal_intact) nl.broken(g) = (old_mask & rupture_mask::bond_bits(NB)) != 0u;
       Real Sxx, Sxy, Syy;
       virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
       nl.sxx(g) = Sxx;
@@ -276,9 +278,9 @@ struct CellForces {
                                                             std::uint32_t& newly_shear) const {
     Real Sxx, Sxy, Syy, Axx = 0, Axy = 0, Ayy = 0;
     const bool split = cp.nonlocal && cp.nonlocal_tensile_only;  // tension averaged, shear local
-    if (cp.nonlocal && !split) nl.averaged(nl_offset + c, Sxx, Sxy, Syy);
+    if (cp.nonlocal && !split) average(nl_offset + c, Sxx, Sxy, Syy);
     else virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
-    if (split) nl.averaged(nl_offset + c, Axx, Axy, Ayy);
+    if (split) average(nl_offset + c, Axx, Axy, Ayy);
     std::uint32_t failed = 0;
     for (int b = 0; b < NB; ++b) {
       if (!(deferred & rupture_mask::bond_bit(b))) continue;
@@ -289,6 +291,12 @@ struct CellForces {
       if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);
     }
     return failed;
+  }
+
+  // The nonlocal average at interface cell g: over every neighbour, or over the intact ones.
+  KOKKOS_INLINE_FUNCTION void average(int g, Real& Sxx, Real& Sxy, Real& Syy) const {
+    if (cp.nonlocal_intact) nl.averaged_intact(g, Sxx, Sxy, Syy);
+    else nl.averaged(g, Sxx, Sxy, Syy);
   }
 
   // The crack face of cell c's ruptured bond b, of gap s = r − l0 (formed in double, as

@@ -32,6 +32,7 @@ NonlocalPlan plan_nonlocal(const ModelArrays& m, double length) {
   p.ptr.reserve(n + 1);
   p.ptr.push_back(0);
   p.scale.resize(n);
+  p.volume = vol;
   const double l2 = length * length;
   std::vector<int> near;
   for (std::size_t g = 0; g < n; ++g) {

@@ -11,6 +11,7 @@ namespace gbdvib {
 struct NonlocalPlan {
   std::vector<int> ptr, idx;  // CSR over the interface cells (tri_if's, then quad_if's), ascending
   std::vector<double> scale;  // V(g) / Σ V(g') over g's neighbours
+  std::vector<double> volume;  // V(g)
 };
 
 // Throws std::invalid_argument unless length > 0.

@@ -55,6 +55,11 @@ class KokkosEngine final : public Engine {
       cp_.nonlocal = true;
       cp_.nonlocal_tensile_only = gb.nonlocal_tensile_only;
       cp_.shear_tension_cutoff = gb.shear_tension_cutoff;
+      cp_.nonlocal_intact = gb.nonlocal_intact;
+      if (gb.nonlocal_intact) {
+        nl_.volume = upload<double>("nonlocal_volume", np.volume);
+        nl_.broken = View1<int>("nonlocal_broken", n);
+      }
     }
     std::vector<double> er, et, af;
     for (const RuptureStrains& r : m.rupture) {

@@ -34,7 +34,7 @@ const std::vector<Section> kSchema = {
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
       "ks_kPa_per_mm", "normal_contact", "contact_area", "contact_stress", "stiffness", "width_mm",
-      "nonlocal_length_mm", "nonlocal_criteria", "shear_tension_cutoff"}},
+      "nonlocal_length_mm", "nonlocal_criteria", "shear_tension_cutoff", "nonlocal_average"}},
     {"model", {"elasticity"}},
     {"loading",
      {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "damping_reference",
@@ -212,6 +212,10 @@ void read_grain_boundary(Reader& r, CaseSpec& c) {
   if (b.shear_tension_cutoff && !b.nonlocal_tensile_only)
     r.fail("true needs grain_boundary.nonlocal_criteria = \"tensile\" (where both criteria read one stress the "
            "tensile criterion already cuts the shear envelope off at the tensile strength)");
+  // docs/model.md, "Nonlocal stress": which neighbours the average reads
+  b.nonlocal_intact = r.choice("nonlocal_average", {"all", "intact"}, 0) == 1;
+  if (b.nonlocal_intact && b.nonlocal_length == 0)
+    r.fail("\"intact\" needs grain_boundary.nonlocal_length_mm > 0 (it says which neighbours the nonlocal average reads)");
 }
 
 // The reference UCS of an SFUT: given, or the peak stress of a UCS run's summary.json (read

@@ -64,13 +64,16 @@ struct GrainBoundary {
   // With "tensile": the shear envelope reads the cell's own σ_n only up to σ̄_n (Mohr-Coulomb
   // with a tension cut-off; grain_boundary.shear_tension_cutoff = true, ours).
   bool shear_tension_cutoff = false;
+  // The average over the neighbours without a ruptured bond (grain_boundary.nonlocal_average =
+  // "intact", ours) instead of over every neighbour ("all").
+  bool nonlocal_intact = false;
 };
 
 // What the kernels need of it: the contact criterion and the crack-face law.
 inline ContactLaw contact_law(const GrainBoundary& gb) {
   return {gb.tensile_strength, gb.cohesion, gb.friction_deg, gb.k_n, gb.k_s,
           gb.normal_contact == NormalContact::joint, gb.contact_stress == ContactStress::cell, gb.nonlocal_length,
-          gb.nonlocal_tensile_only, gb.shear_tension_cutoff};
+          gb.nonlocal_tensile_only, gb.shear_tension_cutoff, gb.nonlocal_intact};
 }
 static_assert(GrainBoundary{}.tensile_strength == ContactLaw{}.tensile_strength &&
                   GrainBoundary{}.cohesion == ContactLaw{}.cohesion &&

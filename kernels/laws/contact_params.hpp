@@ -16,6 +16,7 @@ struct ContactParams {
   bool nonlocal = false;      // the cell reading's stress averaged over the cells within ℓ (kernels/nonlocal_stress.hpp)
   bool nonlocal_tensile_only = false;  // with nonlocal: only the tensile criterion reads the average, shear the cell's own
   bool shear_tension_cutoff = false;   // with nonlocal_tensile_only: the own σ_n in the shear envelope capped at σ̄_n
+  bool nonlocal_intact = false;        // with nonlocal: the average over the neighbours without a ruptured bond
 };
 
 }  // namespace gbdvib

@@ -186,6 +186,11 @@ TEST(CaseFileBad, NonlocalLength) {
                       "shear envelope off at the tensile strength)"});
   expect_one("[grain_boundary]\nshear_tension_cutoff = 1\n",
              {kFile + ": grain_boundary.shear_tension_cutoff = 1: must be true or false"});
+  expect_one("[grain_boundary]\nnonlocal_average = \"intact\"\n",
+             {kFile + ": grain_boundary.nonlocal_average = \"intact\": \"intact\" needs "
+                      "grain_boundary.nonlocal_length_mm > 0 (it says which neighbours the nonlocal average reads)"});
+  expect_one("[grain_boundary]\ncontact_stress = \"cell\"\nnonlocal_length_mm = 1.0\nnonlocal_average = \"broken\"\n",
+             {kFile + ": grain_boundary.nonlocal_average = \"broken\": must be one of \"all\", \"intact\""});
 }
 TEST(CaseFileBad, Precision) {
   expect_one("[solver]\nprecision = \"half\"\n",
@@ -290,10 +295,11 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 62u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 63u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_EQ(t["grain_boundary"]["nonlocal_length_mm"].value<double>(), 0.0);  // each cell's own stress unless asked
   EXPECT_EQ(t["grain_boundary"]["nonlocal_criteria"].value<std::string>(), "both");
   EXPECT_EQ(t["grain_boundary"]["shear_tension_cutoff"].value<bool>(), false);
+  EXPECT_EQ(t["grain_boundary"]["nonlocal_average"].value<std::string>(), "all");
   EXPECT_EQ(t["material"]["angle_friction"].value<double>(), 0.0);  // the paper's fixed ε_θ unless asked
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping

@@ -145,6 +145,53 @@ std::vector<std::uint32_t> masks_under(double exx, double eyy, double sigma_n, d
   e->compute_forces();
   return e->current_state(0, 0).rupture_mask;
 }
+// After one force pass under the stretch of TensileCriteria… (σ̄_n 2 MPa, no shear failure, ℓ 2 mm),
+// the cells' masks when every `every`-th interface cell starts with its first bond ruptured (0:
+// none), averaged over all neighbours or over the intact ones; `cracked` marks those cells.
+struct CrackedMasks {
+  std::vector<std::uint32_t> masks;
+  std::vector<char> cracked;
+  // the cells that fail in this pass, the pre-cracked ones left out
+  long long fresh() const {
+    long long n = 0;
+    for (std::size_t c = 0; c < masks.size(); ++c) n += !cracked[c] && masks[c] != 0u;
+    return n;
+  }
+};
+CrackedMasks masks_with_cracks(int every, bool intact) {
+  CaseSpec cs = small_case();
+  cs.grain_boundary.contact_stress = ContactStress::cell;
+  cs.grain_boundary.tensile_strength = 2e6;
+  cs.grain_boundary.cohesion = 1e9;
+  const Built b = build_grains(cs);
+  const HostModel& m = b.gm.model;
+  std::vector<double> x = m.x, y = m.y;
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    x[n] *= 1.0 - 2e-4;
+    y[n] *= 1.0 + 1e-3;
+  }
+  EngineOptions o;
+  o.dt = 1e-9;
+  o.contact = contact_law(cs.grain_boundary);
+  o.contact.nonlocal_length = 2e-3;
+  o.contact.nonlocal_tensile_only = true;
+  o.contact.nonlocal_intact = intact;
+  auto e = make_engine(m, Constraints{}, o);
+  StateSnapshot st = at_rest(m, x, y);
+  CrackedMasks r;
+  r.cracked.assign(st.rupture_mask.size(), 0);
+  const std::size_t first_if = m.tri.ncell + m.quad.ncell;
+  if (every > 0)
+    for (std::size_t c = first_if; c < st.rupture_mask.size(); c += std::size_t(every)) {
+      st.rupture_mask[c] = rupture_mask::bond_bit(0);
+      r.cracked[c] = 1;
+    }
+  e->set_state(st);
+  e->compute_forces();
+  r.masks = e->current_state(0, 0).rupture_mask;
+  return r;
+}
+
 long long count_failed(const std::vector<std::uint32_t>& v) {
   return std::count_if(v.begin(), v.end(), [](std::uint32_t m) { return m != 0; });
 }
@@ -171,4 +218,21 @@ TEST(NonlocalStress, TensileCriteriaKeepTheCellsOwnStressForShear) {
   EXPECT_GT(count_failed(own), 20) << "the compression must fail interface bonds in shear, or the comparison tests nothing";
   EXPECT_EQ(tensile, own);
   EXPECT_NE(tensile, both);
+}
+
+TEST(NonlocalStress, IntactAverageIsTheAverageOverAllBeforeAnyRupture) {
+  // No cell has a ruptured bond yet: the intact reading leaves nothing out (the same bits).
+  const auto all = masks_with_cracks(0, false), intact = masks_with_cracks(0, true);
+  EXPECT_GT(all.fresh(), 20) << "the stretch must fail interface bonds, or the comparison tests nothing";
+  EXPECT_EQ(intact.masks, all.masks);
+}
+
+TEST(NonlocalStress, IntactAverageLeavesTheCrackedCellsOutOfTheirNeighboursAverage) {
+  // Every third interface cell starts cracked: its open bond carries nothing, so its stress is
+  // relieved and, averaged in, it lowers its neighbours' σ_n: fewer cells fail than without the
+  // cracks. Left out, the neighbours read the intact material's stress: more of them fail.
+  const auto none = masks_with_cracks(0, false);
+  const auto all = masks_with_cracks(3, false), intact = masks_with_cracks(3, true);
+  EXPECT_LT(all.fresh(), none.fresh());
+  EXPECT_GT(intact.fresh(), all.fresh());
 }
