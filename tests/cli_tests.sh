@@ -15,6 +15,19 @@ small=(--set geometry.height_mm=20 --set geometry.thickness_mm=10 --set mesh.siz
 "$exe" check "$src/cases/ucs_homogeneous.toml" >check.txt 2>&1 && grep -q "size_mm = 2" check.txt &&
   ok "check prints the resolved case" || bad "check"
 
+# Every file the project ships in cases/ is valid as what it is: a calibration (calibrate --dry-run),
+# a study (study --dry-run) or a case (check), and none of them writes anything. A renamed key or a
+# moved include fails here, not in a user's first run.
+shipped_fails=0
+while IFS= read -r f; do
+  if grep -q '^\[calibration\]' "$f"; then "$exe" calibrate "$f" --dry-run --out shipped_out >/dev/null 2>shipped.err
+  elif grep -q '^\[study\]' "$f"; then "$exe" study "$f" --dry-run --out shipped_out >/dev/null 2>shipped.err
+  else "$exe" check "$f" >/dev/null 2>shipped.err; fi ||
+    { shipped_fails=$((shipped_fails + 1)); echo "  ${f#$src/}: $(head -c 300 shipped.err)"; }
+done < <(find "$src/cases" -name '*.toml' | sort)
+[ $shipped_fails = 0 ] && [ ! -e shipped_out ] && ok "every file in cases/ is a valid case, study or calibration" ||
+  bad "shipped files in cases/: $shipped_fails invalid"
+
 "$exe" run "$src/cases/ucs_homogeneous.toml" --set material.mu=0.7 --out bad_out >bad.txt 2>&1
 rc=$?
 [ $rc = 2 ] && grep -q "material.mu = 0.7" bad.txt && grep -q "(-1, 0.5)" bad.txt && [ ! -e bad_out ] &&

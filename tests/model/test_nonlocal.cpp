@@ -121,30 +121,50 @@ TEST(NonlocalStress, AveragingChangesWhichBondsFail) {
 
 namespace {
 
-// The interface cells' rupture masks after one force pass under a homogeneous strain of the small
-// case's nodes (ε_xx, ε_yy), with the cell reading at ℓ (0: the cell's own) and its criteria.
-std::vector<std::uint32_t> masks_under(double exx, double eyy, double sigma_n, double c, double ell, bool tensile_only) {
+// The small case with the cell reading at σ̄_n and c, and its nodes under a homogeneous strain
+// (ε_xx, ε_yy).
+struct Strained {
+  Built b;
+  std::vector<double> x, y;
+  const HostModel& model() const { return b.gm.model; }
+};
+Strained strained(double exx, double eyy, double sigma_n, double c, ContactLaw& law) {
   CaseSpec cs = small_case();
   cs.grain_boundary.contact_stress = ContactStress::cell;
   cs.grain_boundary.tensile_strength = sigma_n;
   cs.grain_boundary.cohesion = c;
-  const Built b = build_grains(cs);
-  const HostModel& m = b.gm.model;
-  std::vector<double> x = m.x, y = m.y;
-  for (std::size_t n = 0; n < x.size(); ++n) {
-    x[n] *= 1.0 + exx;
-    y[n] *= 1.0 + eyy;
+  law = contact_law(cs.grain_boundary);
+  Strained s{build_grains(cs), {}, {}};
+  s.x = s.model().x;
+  s.y = s.model().y;
+  for (std::size_t n = 0; n < s.x.size(); ++n) {
+    s.x[n] *= 1.0 + exx;
+    s.y[n] *= 1.0 + eyy;
   }
+  return s;
+}
+
+// The rupture masks after one force pass from state st with the contact law `law`.
+std::vector<std::uint32_t> one_pass(const Strained& s, const ContactLaw& law, const StateSnapshot& st) {
   EngineOptions o;
   o.dt = 1e-9;
-  o.contact = contact_law(cs.grain_boundary);
-  o.contact.nonlocal_length = ell;
-  o.contact.nonlocal_tensile_only = tensile_only;
-  auto e = make_engine(m, Constraints{}, o);
-  e->set_state(at_rest(m, x, y));
+  o.contact = law;
+  auto e = make_engine(s.model(), Constraints{}, o);
+  e->set_state(st);
   e->compute_forces();
   return e->current_state(0, 0).rupture_mask;
 }
+
+// The interface cells' rupture masks after one force pass under a homogeneous strain of the small
+// case's nodes (ε_xx, ε_yy), with the cell reading at ℓ (0: the cell's own) and its criteria.
+std::vector<std::uint32_t> masks_under(double exx, double eyy, double sigma_n, double c, double ell, bool tensile_only) {
+  ContactLaw law;
+  const Strained s = strained(exx, eyy, sigma_n, c, law);
+  law.nonlocal_length = ell;
+  law.nonlocal_tensile_only = tensile_only;
+  return one_pass(s, law, at_rest(s.model(), s.x, s.y));
+}
+
 // After one force pass under the stretch of TensileCriteria… (σ̄_n 2 MPa, no shear failure, ℓ 2 mm),
 // the cells' masks when every `every`-th interface cell starts with its first bond ruptured (0:
 // none), averaged over all neighbours or over the intact ones; `cracked` marks those cells.
@@ -159,36 +179,21 @@ struct CrackedMasks {
   }
 };
 CrackedMasks masks_with_cracks(int every, bool intact) {
-  CaseSpec cs = small_case();
-  cs.grain_boundary.contact_stress = ContactStress::cell;
-  cs.grain_boundary.tensile_strength = 2e6;
-  cs.grain_boundary.cohesion = 1e9;
-  const Built b = build_grains(cs);
-  const HostModel& m = b.gm.model;
-  std::vector<double> x = m.x, y = m.y;
-  for (std::size_t n = 0; n < x.size(); ++n) {
-    x[n] *= 1.0 - 2e-4;
-    y[n] *= 1.0 + 1e-3;
-  }
-  EngineOptions o;
-  o.dt = 1e-9;
-  o.contact = contact_law(cs.grain_boundary);
-  o.contact.nonlocal_length = 2e-3;
-  o.contact.nonlocal_tensile_only = true;
-  o.contact.nonlocal_intact = intact;
-  auto e = make_engine(m, Constraints{}, o);
-  StateSnapshot st = at_rest(m, x, y);
+  ContactLaw law;
+  const Strained s = strained(-2e-4, 1e-3, 2e6, 1e9, law);
+  law.nonlocal_length = 2e-3;
+  law.nonlocal_tensile_only = true;
+  law.nonlocal_intact = intact;
+  StateSnapshot st = at_rest(s.model(), s.x, s.y);
   CrackedMasks r;
   r.cracked.assign(st.rupture_mask.size(), 0);
-  const std::size_t first_if = m.tri.ncell + m.quad.ncell;
+  const std::size_t first_if = s.model().tri.ncell + s.model().quad.ncell;
   if (every > 0)
     for (std::size_t c = first_if; c < st.rupture_mask.size(); c += std::size_t(every)) {
       st.rupture_mask[c] = rupture_mask::bond_bit(0);
       r.cracked[c] = 1;
     }
-  e->set_state(st);
-  e->compute_forces();
-  r.masks = e->current_state(0, 0).rupture_mask;
+  r.masks = one_pass(s, law, st);
   return r;
 }
 
