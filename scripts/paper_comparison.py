@@ -232,6 +232,7 @@ def friction_calibration(lines):
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_mc_platens"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_nonlocal"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_quasistatic"))
+    reading(lines, os.path.join(ROOT, "bench", "results", "calibration_intact"))
     failure_bands(lines)
 
 
@@ -296,7 +297,8 @@ def failure_band_table(lines):
         groups.setdefault((granite, test, mesh), []).append((seed[4:], f))
     if not groups:
         return
-    names = {"mc2": "second calibration (cell reading)", "nl": "third calibration (tensile criterion over 2 mm)"}
+    names = {"mc2": "second calibration (cell reading)", "nl": "third calibration (tensile criterion over 2 mm)",
+             "intact": "fifth calibration (over the intact cells, 0.05 m/s)"}
     lines += ["| granite, test (1 mm) | seeds | band inclination from the horizontal (°) | cracks in the band | its area | concentration "
               "(cracks / area) | coverage of its length | height of its midpoint / H | failure area fraction |",
               "|---|---|---|---|---|---|---|---|---|"]
@@ -591,6 +593,7 @@ def differs(at, lattice_studies):
         "186.8 / 174.9 / 167.9 / 170.2 MPa at 0.2 / 0.1 / 0.05 / 0.025 m/s (+10 % at the cases' speed over 0.05 m/s; "
         "the tension strength holds at its cases' 0.05 m/s). The first three calibrations met the UCS at 0.2 m/s; "
         "the fourth (`cases/paper/calibrated_qs/`) loads every test at 0.05 m/s (\"Fourth calibration\").",
+        "- **Crack onsets and the tension crack: a crack's self-shielding (ours).** The nonlocal average over every neighbour (third calibration) counts the cracked cells, whose stress their cracks have relieved, so a crack lowers the average around its own tip and grows only as the load rises: thousands of boundary cracks before the tension peak and the first at 0.76 of σ_t. Left out of the average (`grain_boundary.nonlocal_average = \"intact\"`), the crack runs once it starts: the fifth calibration (`cases/paper/calibrated_intact/`, every test at 0.05 m/s) meets E, σ_t, the UCS, the two-point Hoek–Brown σc and m_i and all three onsets at 1 mm (first tension crack at 0.89 of σ_t, inter-granular UCS cracks from 0.62 of the UCS), breaks in tension along one crack and holds σ_t at 0.5 mm (−1.4 %). Its compression failure stays diffuse (no through-going shear band) and its four-point Hoek–Brown σc falls below the UCS (\"Fifth calibration\").",
         "- **Mesh.** " + ("Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose orientation alone "
                           "moved the UCS by a factor of two between mesh sizes (the table above); they are to be "
                           "rerun on the Delaunay mesh." if lattice_studies else

@@ -58,6 +58,7 @@ TEST(NonlocalStress, NeighbourhoodsAreEveryInterfaceCellWithinTheLength) {
     const std::vector<int> got(p.idx.begin() + p.ptr[g], p.idx.begin() + p.ptr[g + 1]);
     ASSERT_EQ(got, brute) << "interface cell " << g;
     EXPECT_NEAR(p.scale[g], c.v[g] / vsum, 1e-15) << "interface cell " << g;
+    EXPECT_EQ(p.volume[g], c.v[g]) << "interface cell " << g;  // the intact average's own Σ V
   }
   EXPECT_THROW(plan_nonlocal(m, 0.0), std::invalid_argument);
 }
