@@ -5,22 +5,13 @@
 #pragma once
 #include <gtest/gtest.h>
 
-#include <string>
 #include <vector>
 
+#include "kernels/device_transfer.hpp"
 #include "kernels/nonlocal_stress.hpp"
 #include "on_device.hpp"
 
 namespace gbdvib::ktest {
-
-template <class T>
-View1<T> view_of(const char* name, const std::vector<T>& v) {
-  View1<T> d(std::string(name), v.size());
-  auto h = Kokkos::create_mirror_view(d);
-  for (std::size_t i = 0; i < v.size(); ++i) h(i) = v[i];
-  Kokkos::deep_copy(d, h);
-  return d;
-}
 
 struct NonlocalAverageAt {
   NonlocalStress<double> nl;
@@ -41,22 +32,22 @@ struct Neighbourhoods {
       syy{10.0, 4.0, -3.0, 0.5, 6.0};
   std::vector<double> volume{1.0, 2.5, 0.75, 1.5, 3.0};
 
-  NonlocalStress<double> upload(const std::vector<int>& broken) const {
+  NonlocalStress<double> on_backend(const std::vector<int>& broken) const {
     NonlocalStress<double> nl;
-    nl.ptr = view_of("ptr", ptr);
-    nl.idx = view_of("idx", idx);
-    nl.sxx = view_of("sxx", sxx);
-    nl.sxy = view_of("sxy", sxy);
-    nl.syy = view_of("syy", syy);
-    nl.volume = view_of("volume", volume);
+    nl.ptr = device_transfer::upload<int>("ptr", ptr);
+    nl.idx = device_transfer::upload<int>("idx", idx);
+    nl.sxx = device_transfer::upload<double>("sxx", sxx);
+    nl.sxy = device_transfer::upload<double>("sxy", sxy);
+    nl.syy = device_transfer::upload<double>("syy", syy);
+    nl.volume = device_transfer::upload<double>("volume", volume);
     std::vector<double> scale;
     for (std::size_t g = 0; g + 1 < ptr.size(); ++g) {
       double v = 0;
       for (int q = ptr[g]; q < ptr[g + 1]; ++q) v += volume[std::size_t(idx[std::size_t(q)])];
       scale.push_back(volume[g] / v);
     }
-    nl.scale = view_of("scale", scale);
-    nl.broken = view_of("broken", broken);
+    nl.scale = device_transfer::upload<double>("scale", scale);
+    nl.broken = device_transfer::upload<int>("broken", broken);
     return nl;
   }
 
@@ -79,7 +70,7 @@ struct Neighbourhoods {
 TEST(NonlocalAverage, IntactLeavesOutTheBrokenNeighboursButNeverTheCellItself) {
   const Neighbourhoods n;
   const std::vector<int> broken{0, 1, 0, 1, 1};  // 3 and 4 are broken themselves and keep their own stress
-  const NonlocalStress<double> nl = n.upload(broken);
+  const NonlocalStress<double> nl = n.on_backend(broken);
   for (int g = 0; g < 5; ++g) {
     const std::vector<double> got = on_device(NonlocalAverageAt{nl, g, true}, 3), want = n.intact_average(g, broken);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[std::size_t(k)], want[std::size_t(k)], 1e-14 * 20) << "cell " << g << ", component " << k;
@@ -93,14 +84,14 @@ TEST(NonlocalAverage, IntactLeavesOutTheBrokenNeighboursButNeverTheCellItself) {
 
 TEST(NonlocalAverage, IntactWithNoBrokenNeighbourIsTheAverageOverAllToTheBit) {
   const Neighbourhoods n;
-  const NonlocalStress<double> nl = n.upload({0, 0, 0, 0, 0});
+  const NonlocalStress<double> nl = n.on_backend({0, 0, 0, 0, 0});
   for (int g = 0; g < 5; ++g) {
     const std::vector<double> intact = on_device(NonlocalAverageAt{nl, g, true}, 3),
                               all = on_device(NonlocalAverageAt{nl, g, false}, 3);
     for (int k = 0; k < 3; ++k) EXPECT_TRUE(same_bits(intact[std::size_t(k)], all[std::size_t(k)])) << "cell " << g;
   }
   // a broken cell alone in its neighbourhood reads its own stress either way
-  const NonlocalStress<double> lone = n.upload({0, 0, 1, 0, 0});
+  const NonlocalStress<double> lone = n.on_backend({0, 0, 1, 0, 0});
   const std::vector<double> c2 = on_device(NonlocalAverageAt{lone, 2, true}, 3);
   EXPECT_NEAR(c2[0], 0.25, 1e-15);
   EXPECT_NEAR(c2[2], -3.0, 1e-15);
