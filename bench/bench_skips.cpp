@@ -5,6 +5,8 @@
 //  - no angle kernel where every λ = 0 (μ = 0.25);
 //  - no contact criterion (grain-boundary kernel) in grain cells, none at all without grains;
 //  - no crack-face arithmetic in a cell without a ruptured bond (before the first rupture: none);
+//  - the nonlocal average where the screen clears it (kernels/nonlocal_screen.hpp), on the fifth
+//    calibration's granite in tension and compression (40 × 20 mm, its 0.05 m/s);
 //  - reductions only at sampling steps (output.sample_every 200 against 1);
 //  - held nodes in their own kernel, out of the free-node integrator (against every node
 //    through the held-node kernel with its mask branch: Engine-level, same loading).
@@ -41,6 +43,7 @@ struct Row {
   long long steps = 0;
   std::size_t cells = 0;
   std::string note;
+  double screen_share = -1;  // the on run's nonlocal averages over its interface cell-steps (−1: no screen)
 };
 
 // Field-by-field bitwise comparison of two time-series rows.
@@ -68,6 +71,7 @@ Row compare(const std::string& scene, const std::string& skip, const CaseSpec& c
     row.identical = row.identical && same;
     row.steps = a.steps;
     row.cells = a.cells;
+    if (a.nonlocal_cell_passes > 0) row.screen_share = double(a.nonlocal_averages) / double(a.nonlocal_cell_passes);
   }
   return row;
 }
@@ -208,6 +212,21 @@ int main(int argc, char** argv) {
                            repeats));
     rows.push_back(compare("granite UCS", "crack faces before first rupture", load("ucs_granite.toml", {}), off,
                            repeats));
+  }
+  {
+    // the fifth calibration's granite: its tensile criterion reads the average over the intact
+    // interface cells within 2 mm, screened (kernels/nonlocal_screen.hpp) against taken everywhere
+    RunOptions off;
+    off.nonlocal_refresh_steps = 0;
+    for (const char* test : {"tension", "ucs"}) {
+      Row r = compare(std::string("calibrated granite ") + test + " (nonlocal, 0.05 m/s)", "nonlocal average where screened",
+                      load(std::string("paper/calibrated_intact/") + test + ".toml", {"output.pictures=false"}), off,
+                      repeats);
+      char note[96];
+      std::snprintf(note, sizeof note, "averages taken in %.3g %% of interface cell-steps", 100.0 * r.screen_share);
+      r.note = note;
+      rows.push_back(r);
+    }
   }
   rows.push_back(compare_sampling("granite UCS, 4000 steps", load("ucs_granite.toml", {}), 4000, repeats));
   rows.push_back(compare_held("homogeneous UCS, 4000 steps", load("ucs_homogeneous.toml", {}), 4000, repeats));

@@ -60,6 +60,7 @@ struct CellForces {
   double dt = 0;
   NonlocalStress<Real> nl = {};  // the nonlocal reading (cp.nonlocal): the interface cells' virials
   int nl_offset = 0;             // this block's first interface cell in nl's global index
+  bool nl_refresh = false;       // VirialOnly with the screen: this step refreshes its snapshot
 
   KOKKOS_INLINE_FUNCTION void operator()(const int c) const {
     int nd[N];
@@ -149,12 +150,14 @@ struct CellForces {
 
     if (VirialOnly) {
       const int g = nl_offset + c;
-      if (cp.nonlocal_intact) nl.broken(g) = (old_mask & rupture_mask::bond_bits(NB)) != 0u;
+      const int cracked = (old_mask & rupture_mask::bond_bits(NB)) != 0u ? 1 : 0;
+      if (cp.nonlocal_intact) nl.broken(g) = cracked;
       Real Sxx, Sxy, Syy;
       virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
       nl.sxx(g) = Sxx;
       nl.sxy(g) = Sxy;
       nl.syy(g) = Syy;
+      if (nl.screen.on) nl.screen.record(g, Sxx, Sxy, Syy, nl.volume(g), cracked, nl_refresh);
       return;
     }
 
@@ -280,17 +283,41 @@ struct CellForces {
     const bool split = cp.nonlocal && cp.nonlocal_tensile_only;  // tension averaged, shear local
     if (cp.nonlocal && !split) average(nl_offset + c, Sxx, Sxy, Syy);
     else virial(vxb, vyb, inv_r, f_over_r, ft, G, faces, Sxx, Sxy, Syy);
-    if (split) average(nl_offset + c, Axx, Axy, Ayy);
+    const bool averaged = split && tensile_average(nl_offset + c, deferred, Axx, Axy, Ayy);
     std::uint32_t failed = 0;
     for (int b = 0; b < NB; ++b) {
       if (!(deferred & rupture_mask::bond_bit(b))) continue;
-      const int failure = split ? cell_traction_failure_tensile_nonlocal(Axx, Axy, Ayy, Sxx, Sxy, Syy, cb.c_n(c, b), cb.c_s(c, b), cp)
-                                : cell_traction_failure(Sxx, Sxy, Syy, cb.c_n(c, b), cb.c_s(c, b), cp);
+      const Real a = cb.c_n(c, b), bb = cb.c_s(c, b);
+      const int failure = !split    ? cell_traction_failure(Sxx, Sxy, Syy, a, bb, cp)
+                          : averaged ? cell_traction_failure_tensile_nonlocal(Axx, Axy, Ayy, Sxx, Sxy, Syy, a, bb, cp)
+                                     : cell_traction_failure_local_shear(Sxx, Sxy, Syy, a, bb, cp);
       if (failure == contact_intact) continue;
       failed |= rupture_mask::bond_bit(b);
       if (failure == contact_shear) newly_shear |= rupture_mask::shear_bit(b);
     }
     return failed;
+  }
+
+  // The tensile criterion's average A at interface cell g of deferred bonds `deferred`, unless
+  // the screen clears every one of them (then false, A untouched: no bond can fail in tension).
+  KOKKOS_INLINE_FUNCTION bool tensile_average(int g, std::uint32_t deferred, Real& Axx, Real& Axy, Real& Ayy) const {
+    const NonlocalScreen<Real>& sc = nl.screen;
+    if (!sc.on) {
+      average(g, Axx, Axy, Ayy);
+      return true;
+    }
+    const int mode = sc.mode_of(g);
+    if (mode == screen_bound) {
+      const int c = g - nl_offset;
+      bool cleared = true;
+      for (int b = 0; b < NB && cleared; ++b)
+        if (deferred & rupture_mask::bond_bit(b)) cleared = sc.clears(g, cb.c_n(c, b), cb.c_s(c, b), nl.volume(g), cp.tensile_strength);
+      if (cleared) return false;
+    }
+    average(g, Axx, Axy, Ayy);
+    sc.averages(g) += 1;
+    if (mode == screen_refresh) sc.keep(g, Axx, Axy, Ayy);
+    return true;
   }
 
   // The nonlocal average at interface cell g: over every neighbour, or over the intact ones.

@@ -74,6 +74,10 @@ struct EngineOptions {
   // (kernels/fused_step.hpp), the same bits as compute_forces() then advance(); off: those two.
   bool fuse_step = true;
   int tile_cells = 2048;  // cells per tile of the fused step
+  // The nonlocal tensile reading's screen (kernels/nonlocal_screen.hpp): every cell takes its
+  // average exactly each this many steps, and between them only where its bound does not clear
+  // it; 0: the average everywhere every step. The same bits for any value (a cost, not a model).
+  int nonlocal_refresh_steps = 64;
 };
 
 class Engine {
@@ -122,6 +126,12 @@ class Engine {
   virtual void track_peak(double sign_over_2width, double strain) = 0;
   virtual void peak(double& stress, double& strain) const = 0;
   virtual void set_peak(double stress, double strain) = 0;
+  // The nonlocal screen's record since the engine was made: the averages the force passes took,
+  // summed over the interface cells, and the interface cells times the force passes (−1, −1
+  // without the screen).
+  virtual void nonlocal_screen_record(long long& taken, long long& cell_passes) const {
+    taken = cell_passes = -1;
+  }
   virtual EngineCheckpoint checkpoint(long long step, double time) const = 0;
   virtual void restore(const EngineCheckpoint& c) = 0;
 };

@@ -10,7 +10,9 @@
 // Each step, a pass over the interface cells writes their virials (kernels/cell_forces.hpp in its
 // VirialOnly mode: the forces as they act before this step's ruptures), then the force pass reads
 // the averages: the same step's stresses, no state carried between steps (restarts unchanged).
-// The sums run over a fixed CSR order: the same bits for any thread count.
+// The sums run over a fixed CSR order: the same bits for any thread count. With the tensile
+// criterion alone reading the average, kernels/nonlocal_screen.hpp skips it where it provably
+// cannot fail a bond (same bits).
 //
 // With grain_boundary.nonlocal_average = "intact" (ours) the average leaves out the neighbours that
 // have a ruptured bond (their state before this step, flagged by the same virial pass): the
@@ -21,6 +23,7 @@
 // "Nonlocal stress"). Before any rupture the two readings are the same bits.
 #pragma once
 #include "device_state.hpp"
+#include "nonlocal_screen.hpp"
 
 namespace gbdvib {
 
@@ -32,6 +35,7 @@ struct NonlocalStress {
   View1<Real> scale;          // V(g) / Σ V(g') over its neighbours: Σ S(g') · scale = V(g) σ̄(g)
   View1<double> volume;       // V(g) (m² per m), for the intact reading's own Σ V
   View1<int> broken;          // the intact reading: 1 when cell g had a ruptured bond before this step
+  NonlocalScreen<Real> screen;  // the tensile reading's screen: where the average need not be taken
 
   // The virial the cell reading would read for cell g: V(g) σ̄(g).
   KOKKOS_INLINE_FUNCTION void averaged(int g, Real& Sxx, Real& Sxy, Real& Syy) const {

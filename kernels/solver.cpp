@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <stdexcept>
 #include <type_traits>
@@ -56,10 +57,10 @@ class KokkosEngine final : public Engine {
       cp_.nonlocal_tensile_only = gb.nonlocal_tensile_only;
       cp_.shear_tension_cutoff = gb.shear_tension_cutoff;
       cp_.nonlocal_intact = gb.nonlocal_intact;
-      if (gb.nonlocal_intact) {
+      if (gb.nonlocal_intact || (gb.nonlocal_tensile_only && opt.nonlocal_refresh_steps > 0))
         nl_.volume = upload<double>("nonlocal_volume", np.volume);
-        nl_.broken = View1<int>("nonlocal_broken", n);
-      }
+      if (gb.nonlocal_intact) nl_.broken = View1<int>("nonlocal_broken", n);
+      if (gb.nonlocal_tensile_only && opt.nonlocal_refresh_steps > 0) plan_screen(np);
     }
     std::vector<double> er, et, af;
     for (const RuptureStrains& r : m.rupture) {
@@ -149,18 +150,72 @@ class KokkosEngine final : public Engine {
   }
 
   // The nonlocal reading: every interface cell's virial at x(n), before the force pass reads
-  // their averages (kernels/nonlocal_stress.hpp).
+  // their averages (kernels/nonlocal_stress.hpp); with the screen, its bins' bounds
+  // (kernels/nonlocal_screen.hpp), refreshed every opt_.nonlocal_refresh_steps passes.
   void nonlocal_virials() {
     if (!cp_.nonlocal) return;
+    const bool refresh = nl_.screen.on && nl_clock_ % opt_.nonlocal_refresh_steps == 0;
     for (int k : {2, 3}) {
       const CellBlock<Real>& cb = blocks_[std::size_t(k)];
       if (cb.ncell == 0) continue;
       with_kernel(k, [&](auto n, auto a, auto i, auto f) {
-        const auto v =
-            cell_kernel<decltype(n)::value, decltype(a)::value, false, decltype(i)::value, decltype(f)::value, true>(cb);
+        auto v = cell_kernel<decltype(n)::value, decltype(a)::value, false, decltype(i)::value, decltype(f)::value, true>(cb);
+        v.nl_refresh = refresh;
         Kokkos::parallel_for("cell_virials", Kokkos::RangePolicy<ExecSpace>(0, cb.ncell), v);
       });
     }
+    if (!nl_.screen.on) return;
+    const int nbin = int(nl_.screen.mode.extent(0));
+    Kokkos::parallel_for("screen_bins", Kokkos::RangePolicy<ExecSpace>(0, nbin), NonlocalScreenBins<Real>{nl_.screen});
+    Kokkos::parallel_for("screen_near", Kokkos::RangePolicy<ExecSpace>(0, nbin),
+                         NonlocalScreenNear<Real>{nl_.screen, refresh});
+    ++nl_clock_;
+    ++nl_passes_;
+  }
+
+  // The screen's bins and per-cell records (kernels/nonlocal_screen.hpp), from the plan.
+  void plan_screen(const NonlocalPlan& np) {
+    NonlocalScreen<Real>& sc = nl_.screen;
+    const std::size_t n = np.bin_of.size(), nbin = np.bin_ptr.size() - 1;
+    sc.on = true;
+    sc.margin = Real(16.0 * (np.max_neighbours + 16) * double(std::numeric_limits<Real>::epsilon()));
+    sc.bin_of = upload<int>("screen_bin_of", np.bin_of);
+    sc.bin_ptr = upload<int>("screen_bin_ptr", np.bin_ptr);
+    sc.bin_cells = upload<int>("screen_bin_cells", np.bin_cells);
+    sc.near_ptr = upload<int>("screen_near_ptr", np.near_ptr);
+    sc.near_bins = upload<int>("screen_near_bins", np.near_bins);
+    sc.s0xx = View1<Real>("screen_s0xx", n);
+    sc.s0xy = View1<Real>("screen_s0xy", n);
+    sc.s0yy = View1<Real>("screen_s0yy", n);
+    sc.broken0 = View1<int>("screen_broken0", n);
+    sc.a0xx = View1<Real>("screen_a0xx", n);
+    sc.a0xy = View1<Real>("screen_a0xy", n);
+    sc.a0yy = View1<Real>("screen_a0yy", n);
+    sc.rise = View1<Real>("screen_rise", n);
+    sc.size = View1<Real>("screen_size", n);
+    sc.moved = View1<int>("screen_moved", n);
+    sc.bin_rise = View1<Real>("screen_bin_rise", nbin);
+    sc.bin_size = View1<Real>("screen_bin_size", nbin);
+    sc.bin_moved = View1<int>("screen_bin_moved", nbin);
+    sc.near_rise = View1<Real>("screen_near_rise", nbin);
+    sc.near_size = View1<Real>("screen_near_size", nbin);
+    sc.mode = View1<int>("screen_mode", nbin);
+    sc.averages = View1<int>("screen_averages", n);
+  }
+
+  void nonlocal_screen_record(long long& taken, long long& cell_passes) const override {
+    if (!nl_.screen.on) {
+      taken = cell_passes = -1;
+      return;
+    }
+    const View1<int> av = nl_.screen.averages;
+    const int n = int(av.extent(0));
+    long long t = 0;
+    Kokkos::parallel_reduce(
+        "screen_record", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(const int g, long long& acc) { acc += av(g); },
+        t);
+    taken = t;
+    cell_passes = nl_passes_ * n;
   }
 
   // Crack faces act in the cells with a ruptured bond (kernels/cell_forces.hpp): whether there
@@ -397,6 +452,7 @@ class KokkosEngine final : public Engine {
     copy_in(ns_.y, st.y, 0);
     copy_in(ns_.vx, st.vx, 0);
     copy_in(ns_.vy, st.vy, 0);
+    nl_clock_ = 0;  // the screen's snapshot is of another state: the next pass refreshes it
     std::size_t oc = 0, ob = 0;
     for (auto& cb : blocks_) {
       copy_in(cb.rupture_mask, st.rupture_mask, oc);
@@ -617,6 +673,8 @@ class KokkosEngine final : public Engine {
   View1<Real> fx_slot_, fy_slot_;
   NonlocalStress<Real> nl_;               // the nonlocal reading's neighbourhoods and virials
   std::array<int, 4> nl_offset_ = {0, 0, 0, 0};  // per block: its first cell in nl_'s index
+  long long nl_clock_ = 0;   // the screen's passes since its last snapshot could be trusted (0: refresh next)
+  long long nl_passes_ = 0;  // the screen's passes since the engine was made (its record)
   FusedStep fused_;           // the tiled step's plan (host backends, fuse_step)
   bool fused_ready_ = false;
   View1<double> good_x_, good_y_, good_vx_, good_vy_;

@@ -77,6 +77,9 @@ int cmd_run(const std::string& exe, const std::string& path, const std::vector<s
               r.peak_stress * 1e-6, r.strain_at_peak, r.youngs_modulus * 1e-9, 100 * r.balance_error);
   std::printf("  wall %.2f s (time loop %.2f s, %.3g cell-steps/s); outputs in %s/\n", r.wall_s, r.loop_wall_s,
               r.loop_wall_s > 0 ? double(r.cells) * r.steps / r.loop_wall_s : 0.0, out.c_str());
+  if (r.nonlocal_cell_passes > 0)  // the screen of kernels/nonlocal_screen.hpp: what it saved
+    std::printf("  nonlocal averages taken in %.3g %% of the interface cell-steps (the rest screened)\n",
+                100.0 * double(r.nonlocal_averages) / double(r.nonlocal_cell_passes));
   return 0;
 }
 

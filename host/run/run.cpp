@@ -137,6 +137,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   eo.skip_crack_faces = opt.skip_crack_faces;
   eo.fuse_step = opt.fuse_step;
   eo.tile_cells = opt.tile_cells;
+  eo.nonlocal_refresh_steps = opt.nonlocal_refresh_steps;
   eo.contact = contact_law(cs.grain_boundary);
   auto engine = make_engine(model, bc, eo);
   res.angle_kernel = engine->runs_angle_kernel();
@@ -249,6 +250,7 @@ RunResult run_case(const CaseSpec& cs, const RunOptions& opt) {
   res.steps = ls.step;
   res.time = ls.t;
   res.loop_wall_s = seconds_since(t_loop);
+  engine->nonlocal_screen_record(res.nonlocal_averages, res.nonlocal_cell_passes);
   const SeriesRow& now = out.latest();
   progress.update(ls.phase, ls.step, ls.t, now.strain, now.stress, now.broken_cells,
                   ends.progress(ls, now, phases.release_target()), ls.step - first_step, res.loop_wall_s, true);

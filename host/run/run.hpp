@@ -64,6 +64,9 @@ struct RunResult {
   std::size_t cells = 0, nodes = 0;
   double mesh_orientation_order = 0;  // host/mesh/mesh.hpp orientation_order: 0 isotropic, 1 a lattice
   double loop_wall_s = 0, wall_s = 0;
+  // The nonlocal screen's record (kernels/nonlocal_screen.hpp): the averages the force passes took,
+  // and the interface cells times the force passes; −1 without the screen.
+  long long nonlocal_averages = -1, nonlocal_cell_passes = -1;
   double balance_error = 0;     // |W − (U + K + D + R)| / W at the end
   bool angle_kernel = true;
   std::string state_digest;     // FNV-1a of the final (or last good) state's bits
@@ -90,6 +93,9 @@ struct RunOptions {
   // tile size in cells: tests compare it with the unfused step on small tiles.
   bool fuse_step = true;
   int tile_cells = 2048;
+  // The nonlocal tensile reading's screen: an exact average every this many steps, bounds between
+  // (kernels/nonlocal_screen.hpp; same bits for any value); 0: the average everywhere every step.
+  int nonlocal_refresh_steps = 64;
   std::string restart;          // a checkpoint.h5 of this case to continue from
   bool handle_signals = false;  // SIGINT/SIGTERM end the run with a checkpoint (the CLI sets it)
   long long interrupt_at_step = 0;  // > 0: behave as if SIGINT came after this step (tests)

@@ -60,15 +60,23 @@ KOKKOS_INLINE_FUNCTION int cell_traction_failure(Real Sxx, Real Sxy, Real Syy, R
 // average has not (that is what the average is for), and the open envelope then fails the bond
 // in shear at τ ≈ 0 once σ_n passes c / tan φ: a tensile failure booked as shear, before the
 // tensile criterion has said the boundary cracks.
+// First its shear criterion alone, on the cell's own stress: the whole criterion where the screen
+// (kernels/nonlocal_screen.hpp) has shown that the averaged one cannot fail the bond in tension.
+template <class Real>
+KOKKOS_INLINE_FUNCTION int cell_traction_failure_local_shear(Real Sxx, Real Sxy, Real Syy, Real a, Real b,
+                                                             const ContactParams<Real>& p) {
+  Real sigma_n = cell_normal_traction(Sxx, Sxy, Syy, a, b);
+  if (p.shear_tension_cutoff && sigma_n > p.tensile_strength) sigma_n = p.tensile_strength;
+  if (km::abs(cell_shear_traction(Sxx, Sxy, Syy, a, b)) > p.cohesion - sigma_n * p.tan_phi) return contact_shear;
+  return contact_intact;
+}
+
 template <class Real>
 KOKKOS_INLINE_FUNCTION int cell_traction_failure_tensile_nonlocal(Real Axx, Real Axy, Real Ayy, Real Sxx, Real Sxy,
                                                                   Real Syy, Real a, Real b,
                                                                   const ContactParams<Real>& p) {
   if (cell_normal_traction(Axx, Axy, Ayy, a, b) > p.tensile_strength) return contact_tensile;
-  Real sigma_n = cell_normal_traction(Sxx, Sxy, Syy, a, b);
-  if (p.shear_tension_cutoff && sigma_n > p.tensile_strength) sigma_n = p.tensile_strength;
-  if (km::abs(cell_shear_traction(Sxx, Sxy, Syy, a, b)) > p.cohesion - sigma_n * p.tan_phi) return contact_shear;
-  return contact_intact;
+  return cell_traction_failure_local_shear(Sxx, Sxy, Syy, a, b, p);
 }
 
 }  // namespace gbdvib

@@ -1,8 +1,8 @@
 // Every skip by construction on (the default) against every skip off: the same bits, for the
 // final state (state_digest) and for every field of every time-series row, on a granite UCS
 // and a granite SFUT at quick resolution, and on a homogeneous case with every λ = 0 (the only
-// scene where the angle kernel is skipped). Small specimens: the whole file runs in well under
-// 30 s on one thread.
+// scene where the angle kernel is skipped), and the nonlocal screen on the calibrated granite in
+// tension and compression. Small specimens: the whole file runs in well under 30 s on one thread.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -26,6 +26,7 @@ RunOptions all_off() {
   o.skip_interfaces = false;
   o.skip_crack_faces = false;
   o.fuse_step = false;
+  o.nonlocal_refresh_steps = 0;
   return o;
 }
 
@@ -85,4 +86,38 @@ TEST(SkipsBitwise, HomogeneousEveryLambdaZero) {
   EXPECT_FALSE(on.angle_kernel);
   EXPECT_TRUE(off.angle_kernel);
   expect_identical(on, off);
+}
+
+// The nonlocal tensile reading's screen (kernels/nonlocal_screen.hpp) on the fifth calibration's
+// granite (intact neighbours averaged over 2 mm), with its refresh every 64 steps and every 5:
+// the same bits as the average taken everywhere, while taking it far less often.
+void expect_screen_identical(const CaseSpec& cs) {
+  const auto [on, off] = run_both(cs);
+  expect_identical(on, off);
+  EXPECT_GT(on.series.back().inter_tensile, 0) << "boundaries must fail in tension, or the screen decides nothing";
+  EXPECT_EQ(off.nonlocal_averages, -1) << "refresh 0: no screen";
+  ASSERT_GT(on.nonlocal_cell_passes, 0);
+  EXPECT_GT(on.nonlocal_averages, 0);
+  EXPECT_LT(on.nonlocal_averages, on.nonlocal_cell_passes / 2) << "the screen must skip most averages";
+  RunOptions often;
+  often.nonlocal_refresh_steps = 5;
+  const RunResult five = run_case(cs, often);
+  EXPECT_EQ(five.state_digest, off.state_digest);
+  EXPECT_GT(five.nonlocal_averages, on.nonlocal_averages) << "a refresh every 5 steps takes more averages";
+}
+
+TEST(SkipsBitwise, NonlocalScreenInTension) {
+  expect_screen_identical(small("paper/calibrated_intact/tension.toml",
+                                {"geometry.height_mm=24", "geometry.thickness_mm=12", "output.pictures=false"}));
+}
+
+TEST(SkipsBitwise, NonlocalScreenInCompression) {
+  expect_screen_identical(small("paper/calibrated_intact/ucs.toml", {"geometry.height_mm=24", "geometry.thickness_mm=12",
+                                                                     "loading.platen_velocity_m_s=0.2",
+                                                                     "output.pictures=false"}));
+}
+
+TEST(SkipsBitwise, NonlocalScreenInTensionInFloat) {  // the margin of float's rounding
+  expect_screen_identical(small("paper/calibrated_intact/tension.toml", {"geometry.height_mm=24", "geometry.thickness_mm=12",
+                                                                         "solver.precision=float", "output.pictures=false"}));
 }
