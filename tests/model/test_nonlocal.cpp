@@ -63,6 +63,47 @@ TEST(NonlocalStress, NeighbourhoodsAreEveryInterfaceCellWithinTheLength) {
   EXPECT_THROW(plan_nonlocal(m, 0.0), std::invalid_argument);
 }
 
+TEST(NonlocalStress, TheScreensBinsHoldEveryCellOnceAndSeeEveryNeighbour) {
+  // kernels/nonlocal_screen.hpp bounds a cell's average by maxima over its bin's near bins: they
+  // must hold every neighbour of every cell of the bin, and a bin only cells within ℓ/2 squares.
+  const Built b = build_grains(small_case());
+  const HostModel& m = b.gm.model;
+  const Centroids c = interface_centroids(m);
+  const double ell = 1.3e-3;
+  const NonlocalPlan p = plan_nonlocal(m, ell);
+  const std::size_t n = c.x.size(), nbin = p.bin_ptr.size() - 1;
+  ASSERT_EQ(p.bin_of.size(), n);
+  ASSERT_EQ(p.bin_cells.size(), n);
+  ASSERT_EQ(p.near_ptr.size(), nbin + 1);
+  EXPECT_GT(nbin, 20u);
+  std::vector<int> seen(n, 0);
+  for (std::size_t k = 0; k < nbin; ++k) {
+    ASSERT_LT(p.bin_ptr[k], p.bin_ptr[k + 1]) << "bin " << k << " is empty";
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (int q = p.bin_ptr[k]; q < p.bin_ptr[k + 1]; ++q) {
+      const std::size_t g = std::size_t(p.bin_cells[std::size_t(q)]);
+      ++seen[g];
+      EXPECT_EQ(p.bin_of[g], int(k));
+      x0 = std::min(x0, c.x[g]), x1 = std::max(x1, c.x[g]), y0 = std::min(y0, c.y[g]), y1 = std::max(y1, c.y[g]);
+    }
+    EXPECT_LE(x1 - x0, 0.5 * ell);
+    EXPECT_LE(y1 - y0, 0.5 * ell);
+    const std::vector<int> near(p.near_bins.begin() + p.near_ptr[k], p.near_bins.begin() + p.near_ptr[k + 1]);
+    EXPECT_TRUE(std::is_sorted(near.begin(), near.end()) && std::adjacent_find(near.begin(), near.end()) == near.end());
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), (long)n) << "every cell in exactly one bin";
+  int longest = 0;
+  for (std::size_t g = 0; g < n; ++g) {
+    const std::size_t k = std::size_t(p.bin_of[g]);
+    const auto first = p.near_bins.begin() + p.near_ptr[k], last = p.near_bins.begin() + p.near_ptr[k + 1];
+    longest = std::max(longest, p.ptr[g + 1] - p.ptr[g]);
+    for (int q = p.ptr[g]; q < p.ptr[g + 1]; ++q)
+      ASSERT_TRUE(std::binary_search(first, last, p.bin_of[std::size_t(p.idx[std::size_t(q)])]))
+          << "cell " << g << "'s neighbour " << p.idx[std::size_t(q)] << " is in no near bin of its bin";
+  }
+  EXPECT_EQ(p.max_neighbours, longest);
+}
+
 TEST(NonlocalStress, ALengthBelowTheCellSpacingIsTheCellReading) {
   CaseSpec cs = small_case();
   cs.grain_boundary.contact_stress = ContactStress::cell;
