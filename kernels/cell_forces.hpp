@@ -157,7 +157,7 @@ struct CellForces {
       nl.sxx(g) = Sxx;
       nl.sxy(g) = Sxy;
       nl.syy(g) = Syy;
-      if (nl.screen.on) nl.screen.record(g, Sxx, Sxy, Syy, nl.volume(g), cracked, nl_refresh);
+      if (nl.screen.on) nl.screen.record(g, Sxx, Sxy, Syy, cracked, nl_refresh);
       return;
     }
 
@@ -311,7 +311,7 @@ struct CellForces {
       const int c = g - nl_offset;
       bool cleared = true;
       for (int b = 0; b < NB && cleared; ++b)
-        if (deferred & rupture_mask::bond_bit(b)) cleared = sc.clears(g, cb.c_n(c, b), cb.c_s(c, b), nl.volume(g), cp.tensile_strength);
+        if (deferred & rupture_mask::bond_bit(b)) cleared = sc.clears(g, cb.c_n(c, b), cb.c_s(c, b), cp.tensile_strength);
       if (cleared) return false;
     }
     average(g, Axx, Axy, Ayy);

@@ -9,16 +9,19 @@
 // The proof. The average is a convex combination of its neighbours' stresses, σ̄(g) = Σ w_h σ_h
 // with σ_h = S_h / V_h and w_h = V_h / Σ V ≥ 0 (over every neighbour, or over the intact ones with
 // the same weights for as long as none of them cracks). So for a bond of normal n,
-//   n·σ̄(t)·n ≤ n·σ̄(t₀)·n + λ_max(σ̄(t) − σ̄(t₀)) |n|² ≤ n·σ̄(t₀)·n + max_h λ_max(σ_h(t) − σ_h(t₀)) |n|²
-// (λ_max is convex). Every `refresh` steps each cell takes its average exactly and keeps it
-// (σ̄(t₀)); in the steps between, each interface cell writes λ_max of its stress change since then
-// (the "rise") and the size of its stress, bins of side ℓ/2 keep their maxima, and each bin the
-// maxima over the bins that hold a neighbour of one of its cells (kernels/nonlocal_plan.cpp).
-// A bond is safe when n·σ̄(t₀)·n + (rise + margin · size) |n|² < σ̄_n: the margin, 16 (k + 16) ε of
-// the Real type for rows of at most k neighbours, covers the rounding of the sums it replaces. A
-// cell with an unsafe bond, or with a neighbour cracked since t₀ (the intact reading's weights
-// change), takes its average exactly, as before. Every pass writes only its own cell's or bin's
-// entries and maxima are exact in any order: the same bits for any thread count.
+//   n·σ̄(t)·n = n·σ̄(t₀)·n + Σ w_h n·(σ_h(t) − σ_h(t₀))·n ≤ n·σ̄(t₀)·n + max_h λ_max(σ_h(t) − σ_h(t₀)) |n|²,
+// and the rounding of the two sums is at most 16 (k + 16) ε Σ w_h (‖σ_h(t)‖ + ‖σ_h(t₀)‖) for rows of
+// at most k neighbours (ε of the Real type): a weighted mean again, so within the maximum over h
+// of the cell's "reach" r_h = λ_max(Δσ_h) + 16 (k + 16) ε (‖σ_h(t)‖ + ‖σ_h(t₀)‖), each term taken
+// by its cheap upper bound (λ_max ≤ m + |d| + |τ|, ‖·‖ ≤ |m| + |d| + |τ|, m and d the mean and
+// half difference of the normal components: no square root).
+// Every `refresh` steps each cell takes its average exactly and keeps it (σ̄(t₀)); in the steps
+// between, each interface cell writes its reach (+∞ once it has cracked since t₀: the intact
+// reading's weights change), bins of side ℓ/2 keep the maximum over their cells, and each bin the
+// maximum over the bins that hold a neighbour of one of its cells (kernels/nonlocal_plan.cpp). A
+// bond is cleared when n·σ̄(t₀)·n + R |n|² < σ̄_n, R its cell's bin's maximum; a cell with a bond
+// not cleared takes its average exactly, as before. Every pass writes only its own cell's or bin's
+// entries, and maxima are exact in any order: the same bits for any thread count.
 #pragma once
 #include "compat.hpp"
 #include "device_state.hpp"
@@ -29,20 +32,18 @@ namespace gbdvib {
 // What a bin's cells do this step.
 enum NonlocalScreenMode : int {
   screen_bound = 0,    // screened: the average only where the bound does not clear a bond
-  screen_exact = 1,    // a neighbour cracked since the last refresh: the average, as always
   screen_refresh = 2,  // the average, kept for the bound of the steps to the next refresh
 };
 
-// λ_max and the spectral norm of the symmetric 2 × 2 tensor (xx, xy; xy, yy).
+// Upper bounds of λ_max and of the spectral norm of the symmetric 2 × 2 tensor (xx, xy; xy, yy):
+// m ± √(d² + xy²) with √(d² + xy²) ≤ |d| + |xy|.
 template <class Real>
-KOKKOS_INLINE_FUNCTION Real largest_eigenvalue(Real xx, Real xy, Real yy) {
-  const Real m = Real(0.5) * (xx + yy), d = Real(0.5) * (xx - yy);
-  return m + km::sqrt(d * d + xy * xy);
+KOKKOS_INLINE_FUNCTION Real largest_eigenvalue_bound(Real xx, Real xy, Real yy) {
+  return Real(0.5) * (xx + yy) + Real(0.5) * km::abs(xx - yy) + km::abs(xy);
 }
 template <class Real>
-KOKKOS_INLINE_FUNCTION Real spectral_norm(Real xx, Real xy, Real yy) {
-  const Real m = Real(0.5) * (xx + yy), d = Real(0.5) * (xx - yy);
-  return km::abs(m) + km::sqrt(d * d + xy * xy);
+KOKKOS_INLINE_FUNCTION Real norm_bound(Real xx, Real xy, Real yy) {
+  return Real(0.5) * (km::abs(xx + yy) + km::abs(xx - yy)) + km::abs(xy);
 }
 
 template <class Real>
@@ -52,83 +53,59 @@ struct NonlocalScreen {
   View1<int> bin_of;                   // per interface cell, its bin
   View1<int> bin_ptr, bin_cells;       // CSR: each bin's cells
   View1<int> near_ptr, near_bins;      // CSR: the bins holding a neighbour of each bin's cells
+  View1<Real> inv_volume;              // per cell: 1 / V
   View1<Real> s0xx, s0xy, s0yy;        // per cell: its virial at the last refresh
+  View1<Real> size0;                   // per cell: the norm bound of its stress then (Pa)
   View1<int> broken0;                  // per cell, the intact reading: its crack flag then
   View1<Real> a0xx, a0xy, a0yy;        // per cell: its averaged virial V(g) σ̄(g) at the last refresh
-  View1<Real> rise, size;              // per cell: λ_max of σ − σ(t₀); max(‖σ‖, ‖σ(t₀)‖) (Pa)
-  View1<int> moved;                    // per cell: cracked since the last refresh
-  View1<Real> bin_rise, bin_size;      // per bin: the maxima over its cells
-  View1<int> bin_moved;
-  View1<Real> near_rise, near_size;    // per bin: the maxima over its near bins
+  View1<Real> reach;                   // per cell: r_h (Pa), +∞ once cracked since the refresh
+  View1<Real> bin_reach;               // per bin: the maximum over its cells
+  View1<Real> near_reach;              // per bin: the maximum over its near bins
   View1<int> mode;                     // per bin: a NonlocalScreenMode
   View1<int> averages;                 // per cell: the averages its force passes took (the screen's record)
 
-  // The virial pass, cell g of virial S and volume v, cracked or not: the snapshot at a refresh,
-  // else its rise and size since then.
-  KOKKOS_INLINE_FUNCTION void record(int g, Real Sxx, Real Sxy, Real Syy, double v, int cracked, bool refresh) const {
-    const Real inv_v = Real(1.0 / v);
-    const Real now = spectral_norm(Sxx * inv_v, Sxy * inv_v, Syy * inv_v);
+  // The virial pass, cell g of virial S, cracked or not: the snapshot at a refresh, else its reach.
+  KOKKOS_INLINE_FUNCTION void record(int g, Real Sxx, Real Sxy, Real Syy, int cracked, bool refresh) const {
+    const Real iv = inv_volume(g);
     if (refresh) {
       s0xx(g) = Sxx;
       s0xy(g) = Sxy;
       s0yy(g) = Syy;
+      size0(g) = norm_bound(Sxx * iv, Sxy * iv, Syy * iv);
       broken0(g) = cracked;
-      rise(g) = Real(0);
-      size(g) = now;
-      moved(g) = 0;
       return;
     }
-    const Real dxx = (Sxx - s0xx(g)) * inv_v, dxy = (Sxy - s0xy(g)) * inv_v, dyy = (Syy - s0yy(g)) * inv_v;
-    rise(g) = largest_eigenvalue(dxx, dxy, dyy);
-    size(g) = km::max(now, spectral_norm(s0xx(g) * inv_v, s0xy(g) * inv_v, s0yy(g) * inv_v));
-    moved(g) = cracked != broken0(g) ? 1 : 0;
-  }
-
-  // Bin k's maxima over its cells (every bin holds one at least).
-  KOKKOS_INLINE_FUNCTION void gather_bin(int k) const {
-    Real r, s;
-    int mv;
-    maxima(bin_ptr, bin_cells, k, rise, size, moved, r, s, mv);
-    bin_rise(k) = r;
-    bin_size(k) = s;
-    bin_moved(k) = mv;
-  }
-
-  // Bin k's maxima over its near bins (its own among them), and its mode this step.
-  KOKKOS_INLINE_FUNCTION void gather_near(int k, bool refresh) const {
-    Real r, s;
-    int mv;
-    maxima(near_ptr, near_bins, k, bin_rise, bin_size, bin_moved, r, s, mv);
-    near_rise(k) = r;
-    near_size(k) = s;
-    mode(k) = refresh ? screen_refresh : (mv ? screen_exact : screen_bound);
-  }
-
-  // The maxima of (rise, size, moved) over row k of a CSR (never empty).
-  static KOKKOS_INLINE_FUNCTION void maxima(const View1<int>& ptr, const View1<int>& list, int k, const View1<Real>& r_of,
-                                            const View1<Real>& s_of, const View1<int>& m_of, Real& r, Real& s, int& mv) {
-    int q = ptr(k);
-    int e = list(q);
-    r = r_of(e);
-    s = s_of(e);
-    mv = m_of(e);
-    for (++q; q < ptr(k + 1); ++q) {
-      e = list(q);
-      r = km::max(r, r_of(e));
-      s = km::max(s, s_of(e));
-      mv = km::max(mv, m_of(e));
+    if (cracked != broken0(g)) {
+      reach(g) = Kokkos::Experimental::infinity<Real>::value;
+      return;
     }
+    const Real rise = largest_eigenvalue_bound((Sxx - s0xx(g)) * iv, (Sxy - s0xy(g)) * iv, (Syy - s0yy(g)) * iv);
+    reach(g) = rise + margin * (norm_bound(Sxx * iv, Sxy * iv, Syy * iv) + size0(g));
+  }
+
+  // Bin k's maximum over its cells (every bin holds one at least).
+  KOKKOS_INLINE_FUNCTION void gather_bin(int k) const { bin_reach(k) = maximum(bin_ptr, bin_cells, k, reach); }
+
+  // Bin k's maximum over its near bins (its own among them), and its mode this step.
+  KOKKOS_INLINE_FUNCTION void gather_near(int k, bool refresh) const {
+    if (!refresh) near_reach(k) = maximum(near_ptr, near_bins, k, bin_reach);
+    mode(k) = refresh ? screen_refresh : screen_bound;
+  }
+
+  // The maximum of v over row k of a CSR (never empty).
+  static KOKKOS_INLINE_FUNCTION Real maximum(const View1<int>& ptr, const View1<int>& list, int k, const View1<Real>& v) {
+    Real r = v(list(ptr(k)));
+    for (int q = ptr(k) + 1; q < ptr(k + 1); ++q) r = km::max(r, v(list(q)));
+    return r;
   }
 
   KOKKOS_INLINE_FUNCTION int mode_of(int g) const { return mode(bin_of(g)); }
 
   // Whether the bound clears cell g's bond of cell-reading coefficients (a, b) = n/√V(g) of
   // tension at strength sigma_t: the average cannot fail it this step.
-  KOKKOS_INLINE_FUNCTION bool clears(int g, Real a, Real b, double v, Real sigma_t) const {
-    const int k = bin_of(g);
+  KOKKOS_INLINE_FUNCTION bool clears(int g, Real a, Real b, Real sigma_t) const {
     const Real t0 = cell_normal_traction(a0xx(g), a0xy(g), a0yy(g), a, b);
-    const Real n2 = (a * a + b * b) * Real(v);
-    return t0 + (near_rise(k) + margin * near_size(k)) * n2 < sigma_t;
+    return t0 + near_reach(bin_of(g)) * (a * a + b * b) / inv_volume(g) < sigma_t;
   }
 
   // The refresh's exact average of cell g, kept.

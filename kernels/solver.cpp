@@ -57,8 +57,7 @@ class KokkosEngine final : public Engine {
       cp_.nonlocal_tensile_only = gb.nonlocal_tensile_only;
       cp_.shear_tension_cutoff = gb.shear_tension_cutoff;
       cp_.nonlocal_intact = gb.nonlocal_intact;
-      if (gb.nonlocal_intact || (gb.nonlocal_tensile_only && opt.nonlocal_refresh_steps > 0))
-        nl_.volume = upload<double>("nonlocal_volume", np.volume);
+      if (gb.nonlocal_intact) nl_.volume = upload<double>("nonlocal_volume", np.volume);
       if (gb.nonlocal_intact) nl_.broken = View1<int>("nonlocal_broken", n);
       if (gb.nonlocal_tensile_only && opt.nonlocal_refresh_steps > 0) plan_screen(np);
     }
@@ -184,21 +183,20 @@ class KokkosEngine final : public Engine {
     sc.bin_cells = upload<int>("screen_bin_cells", np.bin_cells);
     sc.near_ptr = upload<int>("screen_near_ptr", np.near_ptr);
     sc.near_bins = upload<int>("screen_near_bins", np.near_bins);
+    std::vector<double> inv_v(n);
+    for (std::size_t g = 0; g < n; ++g) inv_v[g] = 1.0 / np.volume[g];
+    sc.inv_volume = upload<Real>("screen_inv_volume", inv_v);
     sc.s0xx = View1<Real>("screen_s0xx", n);
     sc.s0xy = View1<Real>("screen_s0xy", n);
     sc.s0yy = View1<Real>("screen_s0yy", n);
+    sc.size0 = View1<Real>("screen_size0", n);
     sc.broken0 = View1<int>("screen_broken0", n);
     sc.a0xx = View1<Real>("screen_a0xx", n);
     sc.a0xy = View1<Real>("screen_a0xy", n);
     sc.a0yy = View1<Real>("screen_a0yy", n);
-    sc.rise = View1<Real>("screen_rise", n);
-    sc.size = View1<Real>("screen_size", n);
-    sc.moved = View1<int>("screen_moved", n);
-    sc.bin_rise = View1<Real>("screen_bin_rise", nbin);
-    sc.bin_size = View1<Real>("screen_bin_size", nbin);
-    sc.bin_moved = View1<int>("screen_bin_moved", nbin);
-    sc.near_rise = View1<Real>("screen_near_rise", nbin);
-    sc.near_size = View1<Real>("screen_near_size", nbin);
+    sc.reach = View1<Real>("screen_reach", n);
+    sc.bin_reach = View1<Real>("screen_bin_reach", nbin);
+    sc.near_reach = View1<Real>("screen_near_reach", nbin);
     sc.mode = View1<int>("screen_mode", nbin);
     sc.averages = View1<int>("screen_averages", n);
   }

@@ -3,8 +3,8 @@
 // against the average's traction written out here in double. The screen must never clear a bond
 // whose traction at t₁ reaches the strength (what a bound that missed the rise since t₀, its own
 // rounding or a neighbour's bin would do), must clear every bond when the strength lies above the
-// largest possible rise (or it saves nothing), and must send the bins near a newly cracked cell to
-// the exact average.
+// largest possible rise (or it saves nothing), and must clear no bond in the bins near a newly
+// cracked cell (the intact reading's weights have changed).
 #pragma once
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ struct ScreenTrial {
         nl.sxx(g) = s(3 * g);
         nl.sxy(g) = s(3 * g + 1);
         nl.syy(g) = s(3 * g + 2);
-        sc.record(g, nl.sxx(g), nl.sxy(g), nl.syy(g), nl.volume(g), refresh ? 0 : cracked(g), refresh);
+        sc.record(g, nl.sxx(g), nl.sxy(g), nl.syy(g), refresh ? 0 : cracked(g), refresh);
       }
       for (int k = 0; k < nbin; ++k) sc.gather_bin(k);
       for (int k = 0; k < nbin; ++k) sc.gather_near(k, refresh);
@@ -55,7 +55,7 @@ struct ScreenTrial {
       for (int m = 0; m < nnormal; ++m) {
         const int o = 3 * (g * nnormal + m);
         const double a = nx(m) * r, b = ny(m) * r;
-        out[o] = sc.clears(g, a, b, nl.volume(g), sigma_t(g * nnormal + m)) ? 1.0 : 0.0;
+        out[o] = sc.clears(g, a, b, sigma_t(g * nnormal + m)) ? 1.0 : 0.0;
         out[o + 1] = sc.mode_of(g);
         out[o + 2] = cell_normal_traction(Axx, Axy, Ayy, a, b);
       }
@@ -102,12 +102,14 @@ struct ScreenScene {
     sc.bin_cells = upload<int>("bin_cells", bin_cells);
     sc.near_ptr = upload<int>("near_ptr", near_ptr);
     sc.near_bins = upload<int>("near_bins", near_bins);
-    for (View1<double>* v : {&sc.s0xx, &sc.s0xy, &sc.s0yy, &sc.a0xx, &sc.a0xy, &sc.a0yy, &sc.rise, &sc.size})
+    std::vector<double> inv_v;
+    for (double v : volume) inv_v.push_back(1.0 / v);
+    sc.inv_volume = upload<double>("inv_volume", inv_v);
+    for (View1<double>* v : {&sc.s0xx, &sc.s0xy, &sc.s0yy, &sc.size0, &sc.a0xx, &sc.a0xy, &sc.a0yy, &sc.reach})
       *v = View1<double>("screen", n);
     sc.broken0 = View1<int>("broken0", n);
-    sc.moved = View1<int>("moved", n);
-    for (View1<double>* v : {&sc.bin_rise, &sc.bin_size, &sc.near_rise, &sc.near_size}) *v = View1<double>("bins", nbin);
-    sc.bin_moved = View1<int>("bin_moved", nbin);
+    sc.bin_reach = View1<double>("bin_reach", nbin);
+    sc.near_reach = View1<double>("near_reach", nbin);
     sc.mode = View1<int>("mode", nbin);
     sc.averages = View1<int>("averages", n);
     return nl;
@@ -126,13 +128,13 @@ struct ScreenScene {
     const double v = neighbour_volume(g), x = nx[std::size_t(m)], y = ny[std::size_t(m)];
     return (x * x * a[0] + 2 * x * y * a[1] + y * y * a[2]) / v;
   }
-  // The largest rise λ_max(Δσ_h) over every cell.
+  // The largest rise over every cell, by the screen's bound of λ_max(Δσ_h) (no square root).
   double largest_rise(const std::vector<double>& s0, const std::vector<double>& s1) const {
     double r = -1e300;
     for (std::size_t h = 0; h < volume.size(); ++h) {
       const double xx = (s1[3 * h] - s0[3 * h]) / volume[h], xy = (s1[3 * h + 1] - s0[3 * h + 1]) / volume[h],
                    yy = (s1[3 * h + 2] - s0[3 * h + 2]) / volume[h];
-      r = std::max(r, 0.5 * (xx + yy) + std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy));
+      r = std::max(r, 0.5 * (xx + yy) + 0.5 * std::abs(xx - yy) + std::abs(xy));  // the screen's bound of λ_max
     }
     return r;
   }
@@ -186,18 +188,17 @@ TEST(NonlocalScreen, NeverClearsABondTheAverageFailsAndClearsAllBelowTheLargestR
 }
 
 TEST(NonlocalScreen, ATightBoundIsNotClearedByItsRounding) {
-  // Every cell's stress changes by the same D, and the normals are D's principal direction: then
-  // the bound t₀ + λ_max(D) is the traction at t₁ itself, and only the margin keeps the rounding
-  // of the sums from clearing a bond at its strength.
+  // Every cell's stress changes by the same diagonal D, and the normals are along its larger
+  // component: then the bound t₀ + λ_max(D) (exact for a diagonal D) is the traction at t₁ itself,
+  // and only the margin keeps the rounding of the sums from clearing a bond at its strength.
   ScreenScene sc;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   long long cleared = 0, trials = 0;
   for (int t = 0; t < 300; ++t) {
-    const double dxx = 2e6 * u(rng), dxy = 2e6 * u(rng), dyy = 2e6 * u(rng);
-    const double angle = 0.5 * std::atan2(2 * dxy, dxx - dyy);  // D's principal direction of λ_max
-    sc.nx.assign(8, std::cos(angle));
-    sc.ny.assign(8, std::sin(angle));
+    const double dxx = 2e6 * u(rng), dxy = 0.0, dyy = 2e6 * u(rng);
+    sc.nx.assign(8, dxx >= dyy ? 1.0 : 0.0);
+    sc.ny.assign(8, dxx >= dyy ? 0.0 : 1.0);
     const NonlocalStress<double> nl = sc.on_backend();
     std::vector<double> s0, s1;
     for (int g = 0; g < sc.ncell(); ++g) {
@@ -219,18 +220,22 @@ TEST(NonlocalScreen, ATightBoundIsNotClearedByItsRounding) {
   EXPECT_EQ(cleared, 0) << "of " << trials << " bonds at their strength with the bound exact";
 }
 
-TEST(NonlocalScreen, ACellCrackedSinceTheRefreshSendsItsNearBinsToTheExactAverage) {
+TEST(NonlocalScreen, ACellCrackedSinceTheRefreshClearsNoBondOfTheBinsThatSeeIt) {
   ScreenScene sc;
   sc.near_bins = {0, 0, 1};  // bin 0 sees itself only, bin 1 both (a plan where cell 0 … 2 see no bin-1 cell)
   sc.near_ptr = {0, 1, 3};
   const NonlocalStress<double> nl = sc.on_backend();
   const std::vector<double> s(3 * std::size_t(sc.ncell()), 1e6);
   const std::vector<double> strength(std::size_t(sc.ncell() * sc.nnormal()), 1e9);
-  const std::vector<double> got = sc.run(nl, s, s, {0, 0, 0, 0, 1}, strength);  // cell 4 (bin 1) cracks
-  for (int g = 0; g < sc.ncell(); ++g)
-    EXPECT_EQ(got[3 * std::size_t(g * sc.nnormal())], 1.0) << "the bound itself still clears cell " << g;
-  EXPECT_EQ(got[1], double(screen_bound)) << "bin 0 does not see bin 1";
-  EXPECT_EQ(got[3 * std::size_t(4 * sc.nnormal()) + 1], double(screen_exact)) << "bin 1 holds the crack";
+  // unchanged stresses far below a strength of 1 GPa: every bond cleared, until cell 4 (bin 1) cracks
+  const std::vector<double> calm = sc.run(nl, s, s, {0, 0, 0, 0, 0}, strength),
+                            got = sc.run(nl, s, s, {0, 0, 0, 0, 1}, strength);
+  for (int g = 0; g < sc.ncell(); ++g) {
+    const std::size_t o = 3 * std::size_t(g * sc.nnormal());
+    EXPECT_EQ(calm[o], 1.0) << "cell " << g;
+    EXPECT_EQ(got[o], g < 3 ? 1.0 : 0.0) << "cell " << g << (g < 3 ? ": bin 0 does not see bin 1" : ": bin 1 holds the crack");
+    EXPECT_EQ(got[o + 1], double(screen_bound));
+  }
 }
 
 }  // namespace gbdvib::ktest
