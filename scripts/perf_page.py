@@ -114,7 +114,10 @@ def machine_section(results):
               "build-perf/bench/bench_accuracy --tests sfut --knobs mesh,velocity,at_default_mesh --sfut-ref-mesh 0.5 --sfut-ref-velocity 0.05",
               "OMP_NUM_THREADS=1 build-perf/bench/bench_stability                   # stability.csv",
               "build-perf/bench/bench_kernels                                       # kernels.csv (1 and 2 threads)",
-              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 5   # skips.csv",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 3   # skips.csv",
+              "# nonlocal_screen.csv (by hand): gbdvib run cases/paper/calibrated_intact/tension.toml --set grains.seed=1 "
+              "--set mesh.size_mm=0.5, and ucs.toml --set stop.steps=40000, each with this build and with the build "
+              "before the screen (569f16f^), side by side, one thread each",
               "(build-perf/bench/bench_step --size-mm 0.25; bench/lammps/run.sh 0.25 400) > bench/results/bench_step.txt"
               "   # two kernels against the tiled step, then LAMMPS (apt-get install lammps)",
               "/usr/bin/python3 scripts/perf_page.py                                       # docs/images/perf_*.png and this page",
@@ -781,6 +784,7 @@ def skips_section(results):
         lines.append("")
     else:
         lines += ["`bench_skips` has not been run.", ""]
+    lines += nonlocal_screen_lines(results)
     lines += [
         "- **Not switchable, not measured:** no damping arithmetic in the free-node kernel when α = 0 (a template "
         "parameter chosen per step from α; there is no option to run the damped instance at α = 0).",
@@ -789,7 +793,31 @@ def skips_section(results):
         "engine has no compaction, so there is nothing to measure.",
         "- `tests/run/test_skips_bitwise.cpp` checks in CTest that every skip on gives the same bits as every skip "
         "off (state digest and every time-series field) on a granite UCS, a granite SFUT and a homogeneous case "
-        "with every λ = 0.", ""]
+        "with every λ = 0, and the nonlocal screen on against off on the fifth calibration's granite in tension "
+        "(double and float) and compression.", ""]
+    return lines
+
+
+def nonlocal_screen_lines(results):
+    """The nonlocal screen on the full specimens (bench/results/nonlocal_screen.csv: runs of the CLI with the
+    screen and without it, side by side)."""
+    rows = read_csv(os.path.join(results, "nonlocal_screen.csv"))
+    if not rows:
+        return []
+    lines = ["The nonlocal screen (kernels/nonlocal_screen.hpp) on the full specimens of the fifth calibration's "
+             "cases (100 × 50 mm), the CLI's time loop with it and without it (the build before it), its "
+             "bits the same (state digests):", ""]
+    trs = [[r["scene"], r["cells"], r["steps"], fnum(r["off_loop_s"], "{:.1f}"), fnum(r["on_loop_s"], "{:.1f}"),
+            fnum(r["gain"], "{:.2f}") + "×", r["identical"], r["averages_taken_pct"] + " %", r["how"]] for r in rows]
+    lines.append(table(["run", "cells", "steps", "without (s)", "with (s)", "gain", "identical",
+                        "averages taken", "how"], trs))
+    lines.append("")
+    lines.append("The average's share of a step grows with its neighbour lists (ℓ = 2 mm holds about 4× the cells "
+                 "at 0.5 mm as at 1 mm), so the screen buys most on the finer meshes; at 1 mm what is left is "
+                 "the virial pass over the interface cells and the screen's own two bin passes.")
+    lines.append("")
+    SUMMARY.append("**Nonlocal screen** (same bits): " + "; ".join(
+        f"{r['scene']}: {fnum(r['gain'], '{:.2f}')}×" for r in rows) + ".")
     return lines
 
 
