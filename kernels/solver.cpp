@@ -57,8 +57,10 @@ class KokkosEngine final : public Engine {
       cp_.nonlocal_tensile_only = gb.nonlocal_tensile_only;
       cp_.shear_tension_cutoff = gb.shear_tension_cutoff;
       cp_.nonlocal_intact = gb.nonlocal_intact;
-      if (gb.nonlocal_intact) nl_.volume = upload<double>("nonlocal_volume", np.volume);
-      if (gb.nonlocal_intact) nl_.broken = View1<int>("nonlocal_broken", n);
+      if (gb.nonlocal_intact) {
+        nl_.volume = upload<double>("nonlocal_volume", np.volume);
+        nl_.broken = View1<int>("nonlocal_broken", n);
+      }
       if (gb.nonlocal_tensile_only && opt.nonlocal_refresh_steps > 0) plan_screen(np);
     }
     std::vector<double> er, et, af;
