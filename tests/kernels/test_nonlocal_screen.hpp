@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "kernels/device_transfer.hpp"
@@ -85,23 +86,18 @@ struct ScreenScene {
     using device_transfer::upload;
     NonlocalStress<double> nl;
     const std::size_t n = volume.size(), nbin = bin_ptr.size() - 1;
-    nl.ptr = upload<int>("ptr", ptr);
-    nl.idx = upload<int>("idx", idx);
     nl.volume = upload<double>("volume", volume);
-    nl.sxx = View1<double>("sxx", n);
-    nl.sxy = View1<double>("sxy", n);
-    nl.syy = View1<double>("syy", n);
+    for (View1<double>* v : {&nl.sxx, &nl.sxy, &nl.syy}) *v = View1<double>("virial", n);
     std::vector<double> scale;
     for (std::size_t g = 0; g < n; ++g) scale.push_back(volume[g] / neighbour_volume(int(g)));
     nl.scale = upload<double>("scale", scale);
     NonlocalScreen<double>& sc = nl.screen;
     sc.on = true;
     sc.margin = 16.0 * (5 + 16) * std::numeric_limits<double>::epsilon();
-    sc.bin_of = upload<int>("bin_of", bin_of);
-    sc.bin_ptr = upload<int>("bin_ptr", bin_ptr);
-    sc.bin_cells = upload<int>("bin_cells", bin_cells);
-    sc.near_ptr = upload<int>("near_ptr", near_ptr);
-    sc.near_bins = upload<int>("near_bins", near_bins);
+    const std::pair<View1<int>*, const std::vector<int>*> lists[] = {
+        {&nl.ptr, &ptr}, {&nl.idx, &idx}, {&sc.bin_of, &bin_of}, {&sc.bin_ptr, &bin_ptr},
+        {&sc.bin_cells, &bin_cells}, {&sc.near_ptr, &near_ptr}, {&sc.near_bins, &near_bins}};
+    for (const auto& [view, list] : lists) *view = upload<int>("list", *list);
     std::vector<double> inv_v;
     for (double v : volume) inv_v.push_back(1.0 / v);
     sc.inv_volume = upload<double>("inv_volume", inv_v);
