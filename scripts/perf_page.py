@@ -114,7 +114,7 @@ def machine_section(results):
               "build-perf/bench/bench_accuracy --tests sfut --knobs mesh,velocity,at_default_mesh --sfut-ref-mesh 0.5 --sfut-ref-velocity 0.05",
               "OMP_NUM_THREADS=1 build-perf/bench/bench_stability                   # stability.csv",
               "build-perf/bench/bench_kernels                                       # kernels.csv (1 and 2 threads)",
-              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 3   # skips.csv",
+              "OMP_NUM_THREADS=1 build-perf/bench/bench_skips --size-mm 1 --repeats 5   # skips.csv",
               "# nonlocal_screen.csv (by hand): gbdvib run cases/paper/calibrated_intact/tension.toml --set grains.seed=1 "
               "--set mesh.size_mm=0.5, and ucs.toml --set stop.steps=40000, each with this build and with the build "
               "before the screen (569f16f^), side by side, one thread each",
