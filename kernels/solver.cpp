@@ -167,7 +167,8 @@ class KokkosEngine final : public Engine {
     }
     if (!nl_.screen.on) return;
     const int nbin = int(nl_.screen.mode.extent(0));
-    Kokkos::parallel_for("screen_bins", Kokkos::RangePolicy<ExecSpace>(0, nbin), NonlocalScreenBins<Real>{nl_.screen});
+    if (!refresh)  // a refresh step records no reach: its bins are not read
+      Kokkos::parallel_for("screen_bins", Kokkos::RangePolicy<ExecSpace>(0, nbin), NonlocalScreenBins<Real>{nl_.screen});
     Kokkos::parallel_for("screen_near", Kokkos::RangePolicy<ExecSpace>(0, nbin),
                          NonlocalScreenNear<Real>{nl_.screen, refresh});
     ++nl_clock_;
