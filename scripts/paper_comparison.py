@@ -369,6 +369,19 @@ def mc2_trends(lines, root=CELL_STUDIES):
     reading(lines, os.path.join(ROOT, "bench", "results", "calibrated_mc2_sfut_mesh"), "README.md")
 
 
+def intact_trends(lines, root=CELL_STUDIES):
+    lines.append("## The rock burst on the fifth calibration (section 4)\n")
+    lines.append("The SFUT of cases/paper/calibrated_intact/sfut.toml (E, σ_t, the UCS, the two-point Hoek–Brown and "
+                 "all three crack onsets met over seeds 1–3 at 1 mm; the boundary tension averaged over the intact "
+                 "cells within 2 mm), H 150 mm, T 60 mm (T 30 mm in the H/T study), 1 mm mesh, loaded at 0.05 m/s to "
+                 "80 % of its UCS (185.2 MPa, the mean of seeds 1–3), then the right face unloaded by a wall "
+                 "retreating at 0.2 m/s, five microstructures (seeds 1–5) per value. The studies after the H/T one "
+                 "approach at 0.2 m/s up to 90 MPa before loading at 0.05 m/s (`loading.approach_velocity_m_s`, "
+                 "ours; docs/model.md, \"Loading\"). Verdicts: the difference of the end values' means against its "
+                 "standard error. Tables from bench/results/paper_studies/<study>/.\n")
+    calibrated_trends(lines, "calibrated_intact_", "fifth calibration", root)
+
+
 def trends(root, lines):
     lines.append("## The rock burst: SFUT trends (section 4)\n")
     lines.append("The SFUT of cases/paper/sfut.toml: H 150 mm, T 60 mm (T 30 mm in the H/T study), 1 mm mesh, "
@@ -705,6 +718,7 @@ def main():
     confined(root, lines)
     friction_calibration(lines)
     trends(root, lines)
+    intact_trends(lines)
     cell_trends(lines)
     mc_trends(lines)
     mc2_trends(lines)

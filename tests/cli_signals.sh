@@ -91,7 +91,7 @@ with h5py.File(sys.argv[1], "r") as f:
     assert f.attrs["format"].decode() if isinstance(f.attrs["format"], bytes) else f.attrs["format"]
     for name in f:
         f[name][()]
-    assert f["x"].shape == f["vx"].shape and f["loop"].shape == (22,)
+    assert f["x"].shape == f["vx"].shape and f["loop"].shape == (28,)
     assert len(f.attrs["source_commit"]) >= 7 and f.attrs["gbdvib_version"]
 PY
   then readable=$((readable + 1)); fi

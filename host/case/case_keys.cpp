@@ -37,7 +37,8 @@ const std::vector<Section> kSchema = {
       "nonlocal_length_mm", "nonlocal_criteria", "shear_tension_cutoff", "nonlocal_average"}},
     {"model", {"elasticity"}},
     {"loading",
-     {"test", "platen_velocity_m_s", "ramp_time_s", "platens", "damping", "damping_reference",
+     {"test", "platen_velocity_m_s", "ramp_time_s", "approach_velocity_m_s", "approach_stress_MPa", "platens",
+      "damping", "damping_reference",
       "confining_pressure_MPa",
       "confining_ramp_time_s", "confining_hold_time_s"}},
     {"sfut",
@@ -376,6 +377,16 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
       r.choice("test", {"uniaxial_compression", "direct_tension", "confined_compression", "sfut"}, 0));
   c.platen_velocity = r.number("platen_velocity_m_s", 0.05, {0, 10, true, false}, "m/s");
   c.ramp_time = r.number("ramp_time_s", 0.0, at_least(0), "s");
+  c.approach_velocity = r.number("approach_velocity_m_s", 0.0, {0, 10, false, false},
+                                 "m/s; 0: loading.platen_velocity_m_s throughout");
+  c.approach_stress = r.number("approach_stress_MPa", 0.0, at_least(0), "MPa") * 1e6;
+  if (c.approach_velocity > 0 && !(c.approach_stress > 0) && r.ok({"loading", "approach_stress_MPa"}))
+    r.fail({"loading", "approach_stress_MPa"},
+           "must be > 0 when loading.approach_velocity_m_s > 0: the axial stress at which the platen slows "
+           "from the approach to loading.platen_velocity_m_s (below the first crack)");
+  if (c.approach_stress > 0 && !(c.approach_velocity > 0) && r.ok({"loading", "approach_velocity_m_s"}))
+    r.fail({"loading", "approach_stress_MPa"},
+           "must be 0 unless loading.approach_velocity_m_s > 0 (the platen's speed until that stress)");
   c.platens = r.choice("platens", {"rough", "smooth"}, 0) == 0 ? Platens::rough : Platens::smooth;
   c.damping = r.number("damping", 0.7, {0, 1, false, true}, "");
   // What the local damping acts against (docs/model.md, "Damping"): rest, as the paper's, or
@@ -390,6 +401,13 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   c.confining_hold_time = r.number("confining_hold_time_s", 5e-4, at_least(0), "s");
 
   read_sfut(r, c);
+  // The approach ends before the SFUT's release: the face is released, and cracks, at the loading speed.
+  const double release = c.sfut.release_fraction * c.sfut.reference_ucs;
+  if (c.test == TestKind::sfut && c.approach_velocity > 0 && release > 0 && c.approach_stress >= release &&
+      r.ok({"loading", "approach_stress_MPa"}))
+    r.fail({"loading", "approach_stress_MPa"},
+           "must be below the SFUT's release stress, sfut.release_fraction x the reference UCS = " +
+               fmt_number(release * 1e-6) + " MPa");
 
   r.in("stop");
   c.stop_post_peak_fraction = r.number("post_peak_fraction", 0.3, {0, 1, false, true}, "");

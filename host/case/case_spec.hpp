@@ -137,6 +137,12 @@ struct CaseSpec {
   TestKind test = TestKind::uniaxial_compression;
   double platen_velocity = 0.05;  // m/s, magnitude; the top platen moves, the bottom is held
   double ramp_time = 0.0;         // s, the platen velocity rises linearly over this time
+  // The approach (ours; docs/model.md, "Loading"): with approach_velocity > 0 the platen moves at
+  // it until the axial stress first reaches approach_stress, then slows linearly to
+  // platen_velocity over ramp_time. The elastic stage below the first crack holds the same state
+  // at either speed; what cracks sees only platen_velocity. 0: platen_velocity throughout.
+  double approach_velocity = 0.0; // m/s, magnitude
+  double approach_stress = 0.0;   // Pa, the axial (platen) stress at which the platen slows
   Platens platens = Platens::rough;
   double damping = 0.7;           // local damping coefficient α
   DampingReference damping_reference = DampingReference::rest;

@@ -77,6 +77,19 @@ int cmd_run(const std::string& exe, const std::string& path, const std::vector<s
               r.peak_stress * 1e-6, r.strain_at_peak, r.youngs_modulus * 1e-9, 100 * r.balance_error);
   std::printf("  wall %.2f s (time loop %.2f s, %.3g cell-steps/s); outputs in %s/\n", r.wall_s, r.loop_wall_s,
               r.loop_wall_s > 0 ? double(r.cells) * r.steps / r.loop_wall_s : 0.0, out.c_str());
+  if (cs.approach_velocity > 0) {
+    if (!r.approach.done)
+      std::printf("  the approach at %.4g m/s never reached %.4g MPa: the whole run was at the approach speed\n",
+                  cs.approach_velocity, cs.approach_stress * 1e-6);
+    else
+      std::printf("  approach at %.4g m/s to %.4g MPa (step %lld), then %.4g m/s%s\n", cs.approach_velocity,
+                  r.approach.stress * 1e-6, r.approach.step, cs.platen_velocity,
+                  r.approach.broken_bonds ? "" : "; no bond had broken");
+    if (r.approach.broken_bonds > 0)
+      std::fprintf(stderr, "warning: %lld bonds broke during the approach at %.4g m/s (before the platen slowed at "
+                           "%.4g MPa): they cracked at the approach speed; lower loading.approach_stress_MPa\n",
+                   r.approach.broken_bonds, cs.approach_velocity, cs.approach_stress * 1e-6);
+  }
   if (r.nonlocal_cell_passes > 0)  // the screen of kernels/nonlocal_screen.hpp: what it saved
     std::printf("  nonlocal averages taken in %.3g %% of the interface cell-steps (the rest screened)\n",
                 100.0 * double(r.nonlocal_averages) / double(r.nonlocal_cell_passes));

@@ -44,11 +44,13 @@ std::vector<double> pack_loop(const LoopState& s) {
           double(s.near_release), double(s.release.done), double(s.release.step), s.release.time,
           s.release.stress, s.release.strain, s.release.strain_energy, double(s.post_peak_event), double(s.failed),
           s.failure_time, s.next_snapshot_strain, s.next_frame_time, double(s.bb), double(s.ba),
-          s.next_snapshot_time};
+          s.next_snapshot_time, double(s.approach.done), double(s.approach.step), s.approach.time,
+          s.approach.stress, s.approach.strain, double(s.approach.broken_bonds)};
 }
 
 void unpack_loop(const std::vector<double>& v, LoopState& s) {
-  if (v.size() != 22) throw std::runtime_error("checkpoint: the loop state has the wrong size");
+  // 22 values before the approach's six (a checkpoint of a case without one).
+  if (v.size() != 22 && v.size() != 28) throw std::runtime_error("checkpoint: the loop state has the wrong size");
   s.step = (long long)v[0];
   s.t = v[1];
   s.disp = v[2];
@@ -71,6 +73,14 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
   s.bb = (long long)v[19];
   s.ba = (long long)v[20];
   s.next_snapshot_time = v[21];
+  if (v.size() == 28) {
+    s.approach.done = v[22] != 0;
+    s.approach.step = (long long)v[23];
+    s.approach.time = v[24];
+    s.approach.stress = v[25];
+    s.approach.strain = v[26];
+    s.approach.broken_bonds = (long long)v[27];
+  }
 }
 
 // A dataset of the checkpoint; a missing one means the file is not a checkpoint.

@@ -16,6 +16,7 @@ struct LoopState {
   double peak = 0, strain_at_peak = 0;
   bool near_release = false;  // SFUT: close enough to check the release at every step
   Release release;         // SFUT
+  Approach approach;       // with loading.approach_velocity_m_s: where the platen began to slow
   // SFUT: per cell at the release, the strain energy, rupture energy and crack-face friction
   // (the baseline of the account of what flies, host/analysis/fragment_energy.hpp); empty before it.
   std::vector<double> release_cell_strain, release_cell_rupture, release_cell_friction;

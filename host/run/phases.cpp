@@ -41,7 +41,16 @@ double Phases::begin_step() {
     ls_.phase = Phase::loading;
     ls_.t_load0 = ls_.t;
   }
-  return ls_.phase == Phase::confining ? 0.0 : ramp_scale(cs_, tm - ls_.t_load0);
+  return ls_.phase == Phase::confining ? 0.0 : ramp_scale(cs_, tm - ls_.t_load0) * approach_scale(tm);
+}
+
+double Phases::approach_scale(double tm) const {
+  if (!(cs_.approach_velocity > 0)) return 1.0;
+  const double fast = cs_.approach_velocity / cs_.platen_velocity;
+  if (!ls_.approach.done) return fast;
+  // Slowing down as the start sped up: linearly over ramp_time, so the change sends no wave.
+  const double s = cs_.ramp_time > 0 ? std::clamp((tm - ls_.approach.time) / cs_.ramp_time, 0.0, 1.0) : 1.0;
+  return fast + (1.0 - fast) * s;
 }
 
 void Phases::track_peak() {
@@ -93,6 +102,9 @@ void Phases::after_sample(SeriesRow& row, bool released_now, long long step) {
     ls_.peak_cell_strain = ls_.release_cell_strain;
   }
   if (sfut_ && !ls_.release.done && row.stress >= 0.9 * release_target_) ls_.near_release = true;
+  if (cs_.approach_velocity > 0 && !ls_.approach.done && ls_.phase == Phase::loading &&
+      row.stress >= cs_.approach_stress)
+    ls_.approach = Approach{true, step, ls_.t, row.stress, row.strain, row.broken_bonds + row.broken_angles};
 }
 
 }  // namespace gbdvib

@@ -22,7 +22,8 @@ class Phases {
 
   // The settings for the step from t to t + dt, at its midpoint: the confining load on the
   // engine, the change from confining to loading once the pressure has been held. Returns the
-  // platens' rate, a fraction of full speed.
+  // platens' rate, a fraction of full speed (loading.platen_velocity_m_s): the start's ramp times
+  // the approach's.
   double begin_step();
   // The running peak of the axial stress, over the forces of the step just computed.
   void track_peak();
@@ -40,7 +41,8 @@ class Phases {
   void step_taken(double scale);
   // After the sample of `step` (released_now: the face was released at it): the Release record,
   // the unloading phase (the row's too), the first frame, where the energy is at the release;
-  // before the release, whether the stress is near the target (90 % of it).
+  // before the release, whether the stress is near the target (90 % of it); the end of the
+  // approach, at the first sample whose stress reaches loading.approach_stress_MPa.
   void after_sample(SeriesRow& row, bool released_now, long long step);
 
  private:
@@ -51,6 +53,9 @@ class Phases {
   LoopState& ls_;
   const double dt_;
   void set_wall_speed();  // the retreating wall's nodes move out at sfut.release_speed_m_s
+  // The approach's factor on the loading speed at time tm: approach / loading speed until the
+  // approach ends, then down to 1 over loading.ramp_time_s; 1 without an approach.
+  double approach_scale(double tm) const;
 
   const bool sfut_, retreating_wall_, confined_;
   const double release_target_, confining_end_;

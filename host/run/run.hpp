@@ -42,6 +42,15 @@ struct Release {
   double strain_energy = 0;                 // U (J per m)
 };
 
+// The end of the approach (loading.approach_velocity_m_s): the first sample at which the axial
+// stress reached loading.approach_stress_MPa, where the platen began to slow to its loading speed.
+struct Approach {
+  bool done = false;
+  long long step = 0;
+  double time = 0, stress = 0, strain = 0;  // s, Pa, 1
+  long long broken_bonds = 0;  // bonds and angles ruptured by then (by the end if it never ended): 0 unless it went too far
+};
+
 // One headline number of a run, for summaries and study tables: name (with its unit in it,
 // e.g. "peak_stress_MPa"), value in that unit.
 struct HeadlineFigure {
@@ -71,6 +80,7 @@ struct RunResult {
   bool angle_kernel = true;
   std::string state_digest;     // FNV-1a of the final (or last good) state's bits
   Release release;              // SFUT: the release of the right face
+  Approach approach;            // the end of the fast approach, with loading.approach_velocity_m_s
   // The energy of what flies at the end (host/analysis/fragment_energy.hpp): its pieces and how many
   // carry more kinetic energy than their reach held at the release. Only for an SFUT that
   // released and did not blow up (the account needs the cells' energies at the release).

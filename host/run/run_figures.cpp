@@ -13,6 +13,8 @@ std::vector<HeadlineFigure> run_figures(const CaseSpec& cs, const RunResult& r, 
   f.push_back({"strain_at_peak", r.strain_at_peak});
   f.push_back({"youngs_modulus_GPa", r.youngs_modulus * 1e-9});
   f.push_back({"broken_bonds", double(last.broken_bonds)});
+  // With a fast approach: the bonds broken before the platen slowed, which should be none.
+  if (cs.approach_velocity > 0) f.push_back({"approach_broken_bonds", double(r.approach.broken_bonds)});
   f.push_back({"broken_angles", double(last.broken_angles)});
   f.push_back({"intra_granular_tensile", double(last.intra_tensile)});
   f.push_back({"intra_granular_shear", double(last.intra_shear)});

@@ -21,6 +21,10 @@ void finish_run(const CaseSpec& cs, const Mesh& mesh, const HostModel& model, co
   res.peak_stress = ls.peak;
   res.strain_at_peak = ls.strain_at_peak;
   res.release = ls.release;
+  res.approach = ls.approach;
+  // An approach that never ended: every rupture of the run was at its speed.
+  if (cs.approach_velocity > 0 && !res.approach.done && !ls.series.empty())
+    res.approach.broken_bonds = ls.series.back().broken_bonds + ls.series.back().broken_angles;
   {
     // The modulus of the loading phase before any release (the SFUT's is laterally held).
     std::vector<double> strains, stresses;

@@ -72,6 +72,12 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
                  num(r.release.stress * 1e-6).c_str(), num(r.release.strain).c_str(),
                  num(r.release.strain_energy).c_str(),
                  num(cs.sfut.release_fraction * cs.sfut.reference_ucs * 1e-6).c_str());
+  if (cs.approach_velocity > 0)
+    std::fprintf(f, "  \"approach\": {\"velocity_m_s\": %s, \"until_stress_MPa\": %s, \"ended\": %s, \"step\": %lld, "
+                    "\"time_s\": %s, \"stress_MPa\": %s, \"strain\": %s, \"broken_bonds\": %lld},\n",
+                 num(cs.approach_velocity).c_str(), num(cs.approach_stress * 1e-6).c_str(),
+                 r.approach.done ? "true" : "false", r.approach.step, num(r.approach.time).c_str(),
+                 num(r.approach.stress * 1e-6).c_str(), num(r.approach.strain).c_str(), r.approach.broken_bonds);
   std::fprintf(f, "  \"fragments\": {\"count\": %d, \"main_body_mass_kg_per_m\": %s, \"detached\": %d, "
                   "\"ejected\": %d, \"ejected_mass_kg_per_m\": %s, \"max_ejection_speed_m_s\": %s, "
                   "\"mean_ejection_speed_m_s\": %s, \"ejected_kinetic_energy_J_per_m\": %s, "

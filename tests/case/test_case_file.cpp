@@ -295,7 +295,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 63u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 65u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_EQ(t["grain_boundary"]["nonlocal_length_mm"].value<double>(), 0.0);  // each cell's own stress unless asked
   EXPECT_EQ(t["grain_boundary"]["nonlocal_criteria"].value<std::string>(), "both");
   EXPECT_EQ(t["grain_boundary"]["shear_tension_cutoff"].value<bool>(), false);
@@ -303,6 +303,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   EXPECT_EQ(t["material"]["angle_friction"].value<double>(), 0.0);  // the paper's fixed ε_θ unless asked
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping
+  EXPECT_EQ(t["loading"]["approach_velocity_m_s"].value<double>(), 0.0);     // the loading speed throughout
   EXPECT_FALSE(t.contains("grains"));
   EXPECT_FALSE(t.contains("minerals"));
   EXPECT_EQ(t["grain_boundary"]["mu"].value<std::string>(), "mean");
@@ -416,6 +417,23 @@ TEST(CaseFile, SfutNeedsItsReferenceUcs) {
   EXPECT_DOUBLE_EQ(c.sfut.release_fraction, 0.8);
   expect_one("[loading]\ntest = \"sfut\"\n[sfut]\nreference_ucs_MPa = 150\nreference_summary = \"x.json\"\n",
              {"sfut.reference_summary", "not both"});
+}
+
+// loading.approach_velocity_m_s and approach_stress_MPa go together, and the approach ends before
+// the SFUT's release (80 % of 150 MPa here: 120 MPa).
+TEST(CaseFile, TheApproachNeedsItsStressAndEndsBeforeTheRelease) {
+  expect_one("[loading]\napproach_velocity_m_s = 0.2\n",
+             {kFile + ": loading.approach_stress_MPa = 0.0 (the default): must be > 0 when loading.approach_velocity_m_s > 0"});
+  expect_one("[loading]\napproach_stress_MPa = 50\n",
+             {"loading.approach_stress_MPa = 50", "must be 0 unless loading.approach_velocity_m_s > 0"});
+  expect_one("[loading]\ntest = \"sfut\"\napproach_velocity_m_s = 0.2\napproach_stress_MPa = 120\n[sfut]\n"
+             "reference_ucs_MPa = 150\n",
+             {"loading.approach_stress_MPa = 120", "must be below the SFUT's release stress", "= 120 MPa"});
+  const CaseSpec c = parse("[loading]\ntest = \"sfut\"\napproach_velocity_m_s = 0.2\napproach_stress_MPa = 90\n"
+                           "[sfut]\nreference_ucs_MPa = 150\n");
+  EXPECT_DOUBLE_EQ(c.approach_velocity, 0.2);
+  EXPECT_DOUBLE_EQ(c.approach_stress, 90e6);
+  EXPECT_EQ(parse("").approach_velocity, 0.0);  // off unless asked
 }
 
 TEST(CaseFile, SfutReferenceFromAUcsSummary) {

@@ -206,6 +206,61 @@ TEST(Protocols, SfutRetreatingWallUnloadsTheFaceWithoutTheReleaseWave) {
   EXPECT_LT(most, 0.6 * travel) << "face out by " << most * 1e3 << " mm, the wall by " << travel * 1e3 << " mm";
 }
 
+// loading.approach_velocity_m_s: the platen moves at the approach speed until the axial stress
+// first reaches approach_stress_MPa, then slows linearly to the loading speed over ramp_time_s.
+// An elastic specimen (no ruptures), 0.2 m/s to 30 MPa, then 0.05 m/s: the sampled strain rate
+// is each speed's to rounding, the approach ends at the first sample at or over 30 MPa, the
+// strain reached is the integral of the speed schedule (both ramps), and the stress at the end
+// is the one loaded at 0.05 m/s throughout.
+TEST(Protocols, TheApproachLoadsFastToItsStressThenAtTheLoadingSpeed) {
+  CaseSpec cs = homogeneous(TestKind::uniaxial_compression);
+  cs.material.eps_r = 1.0;
+  cs.material.eps_theta = 1.0;
+  cs.platen_velocity = 0.05;
+  cs.ramp_time = 2e-5;
+  cs.stop_strain = 0.006;
+  const RunResult plain = run_case(cs, RunOptions{});
+  cs.approach_velocity = 0.2;
+  cs.approach_stress = 30e6;
+  const RunResult r = run_case(cs, RunOptions{});
+  ASSERT_FALSE(plain.blew_up || r.blew_up) << plain.diagnosis << r.diagnosis;
+  ASSERT_TRUE(r.approach.done);
+  EXPECT_EQ(r.approach.broken_bonds, 0);
+  const double H = cs.height, ta = r.approach.time, ramp = cs.ramp_time;
+  int before = 0, after = 0;
+  bool seen = false;
+  for (std::size_t i = 1; i < r.series.size(); ++i) {
+    const SeriesRow &a = r.series[i - 1], &b = r.series[i];
+    if (!seen && b.stress >= cs.approach_stress) {
+      seen = true;
+      EXPECT_EQ(b.stress, r.approach.stress) << "the approach ends at the first sample over its stress";
+      EXPECT_EQ(b.strain, r.approach.strain);
+    }
+    const double rate = (b.strain - a.strain) / (b.time - a.time) * H;  // m/s
+    if (a.time > ramp && b.time < ta) {
+      EXPECT_NEAR(rate, 0.2, 1e-9 * 0.2) << "row " << i;
+      ++before;
+    } else if (a.time > ta + ramp) {
+      EXPECT_NEAR(rate, 0.05, 1e-9 * 0.05) << "row " << i;
+      ++after;
+    }
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_GT(before, 10);
+  EXPECT_GT(after, 10);
+  // The integral of the schedule: the start's ramp to 0.2 m/s loses 0.2 ramp / 2 of travel, the
+  // slow-down gains (0.2 − 0.05) ramp / 2 over 0.05 m/s; the midpoint steps are exact on each
+  // linear piece, so only a step over a kink differs, by less than 0.2 m/s x dt.
+  const double t_end = r.series.back().time;
+  const double travel = 0.2 * (ta - ramp / 2) + 0.05 * (t_end - ta) + (0.2 - 0.05) * ramp / 2;
+  EXPECT_NEAR(r.series.back().strain * H, travel, 2 * 0.2 * r.dt);
+  EXPECT_LT(r.steps, plain.steps);  // measured: 21,601 against 28,051 (the approach covers 30 % of the strain)
+  // The same elastic state at the end: the approach's dynamic part has died out. Measured: 101.1684
+  // against 101.1577 MPa (1.1e-4); the tolerance is 5 times that.
+  EXPECT_NEAR(r.series.back().stress / plain.series.back().stress, 1.0, 5e-4)
+      << r.series.back().stress * 1e-6 << " against " << plain.series.back().stress * 1e-6 << " MPa";
+}
+
 TEST(Protocols, GraniteSfutBurstsAndClosesItsEnergyBalance) {
   // The paper's SFUT on a small granite specimen (30 x 60 mm at 1 mm): a whole run through
   // release, failure and flight. Reference UCS low enough to release early.

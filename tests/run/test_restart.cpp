@@ -186,3 +186,29 @@ TEST(RestartSfut, BitwiseWhileTheWallRetreats) {
   EXPECT_EQ(c.state_digest, r.state_digest);
   EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
 }
+
+// The approach (loading.approach_velocity_m_s): where it ended lives in the checkpoint, so a
+// restart from while the platen slows down, and one from before it ends, end in the same bits.
+TEST(RestartApproach, BitwiseBeforeAndWhileThePlatenSlows) {
+  const CaseSpec cs = small_granite({"loading.approach_velocity_m_s=0.8", "loading.approach_stress_MPa=20",
+                                     "loading.ramp_time_s=2e-5"});
+  RunOptions ref;
+  ref.out_dir = dir("approach_reference");
+  const RunResult r = run_case(cs, ref);
+  ASSERT_TRUE(r.approach.done);
+  const long long slowing = r.approach.step + (long long)(1e-5 / r.dt) + 13;  // halfway down the ramp
+  ASSERT_GT(r.steps, slowing + 1000);
+  for (const long long k : {r.approach.step / 2 + 7, slowing}) {
+    RunOptions a;
+    a.out_dir = dir("approach_" + std::to_string(k));
+    a.interrupt_at_step = k;
+    ASSERT_NE(run_case(cs, a).interrupted_by, 0);
+    RunOptions b;
+    b.out_dir = a.out_dir;
+    b.restart = a.out_dir + "/checkpoint.h5";
+    const RunResult c = run_case(cs, b);
+    EXPECT_EQ(c.state_digest, r.state_digest) << "restart after step " << k;
+    EXPECT_EQ(c.approach.step, r.approach.step);
+    EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
+  }
+}
