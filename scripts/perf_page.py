@@ -821,6 +821,35 @@ def nonlocal_screen_lines(results):
     return lines
 
 
+def approach_section(results):
+    """The fast approach (loading.approach_velocity_m_s) against loading at 0.05 m/s throughout
+    (bench/results/approach.csv, written by bench/readings/approach_table.py from readings.tsv)."""
+    rows = read_csv(os.path.join(results, "approach.csv"))
+    if not rows:
+        return []
+    lines = ["## What the fast approach buys", "",
+             "`loading.approach_velocity_m_s` / `approach_stress_MPa` (ours, docs/model.md \"Loading\"): the elastic "
+             "stage at 0.2 m/s up to a stress below the first crack, then the loading speed. Not the same bits "
+             "(the state at the first crack differs by about 1e-8); the figures against the same seed at 0.05 m/s "
+             "throughout, the fifth calibration at 1 mm (steps: the whole run, which ends at a post-peak stress, so "
+             "their ratio also carries the post-peak's length):", ""]
+    trs = [[r["run"], r["test"], r["seed"], r["loading"], r["steps"], r["steps_ratio"] and r["steps_ratio"] + "×",
+            r["peak_stress_MPa"], r["peak_diff_pct"] and r["peak_diff_pct"] + " %", r["first_crack_MPa"],
+            r["first_crack_diff_pct"] and r["first_crack_diff_pct"] + " %", r["youngs_modulus_GPa"]] for r in rows]
+    lines.append(table(["run", "test", "seed", "loading", "steps", "fewer steps", "peak (MPa)", "peak against 0.05 m/s",
+                        "first crack (MPa)", "first crack against 0.05 m/s", "E (GPa)"], trs))
+    lines.append("")
+    lines.append("Runs on the 2-core dev VM, one thread each, beside other runs (no wall times here: the steps are "
+                 "the cost). The controls change the start's ramp only: what a perturbation that changes no physics "
+                 "does to the UCS of one specimen once it cracks.")
+    lines.append("")
+    approach = [r for r in rows if r["steps_ratio"] and "control" not in r["loading"]]
+    SUMMARY.append("**Fast approach** (0.2 m/s to 90 MPa, then 0.05 m/s): " + "; ".join(
+        f"{r['test']} seed {r['seed']} {r['steps_ratio']}× fewer steps, peak {r['peak_diff_pct']} %"
+        for r in approach if "90 MPa" in r["loading"]) + ".")
+    return lines
+
+
 def gpu_section():
     return [
         "## GPU", "",
@@ -862,7 +891,7 @@ def main():
              STALE, ""]
     body = machine_section(a.results) + ensemble_section(a.results) + accuracy_section(a.results)
     body += stability_section(a.results)
-    body += kernels_section(a.results) + skips_section(a.results) + gpu_section()
+    body += kernels_section(a.results) + skips_section(a.results) + approach_section(a.results) + gpu_section()
     lines += ["## Summary", ""] + ["- " + x for x in SUMMARY]
     lines += ["- **GPU**: not run (no GPU in this session); the CUDA build is compiled in CI (kernels and kernel tests through nvcc); the commands are at the end.", ""]
     lines += body

@@ -23,11 +23,12 @@ ALWAYS = [
     "wall_time_s", "time_loop_wall_s", "cell_steps_per_s", "threads", "state_digest", "resolved_case",
 ]
 SFUT_ONLY = ["release"]
-CONDITIONAL = ["restarted_from", "diagnosis"]  # after --restart; after a blow-up
+CONDITIONAL = ["restarted_from", "diagnosis", "approach"]  # after --restart; after a blow-up; a fast approach
 VALUES = {"completed", "interrupted", "blow-up", "-dirty", "unknown", "--restart", "run_figures",
           "delaunay", "frontal", "file"}
 # The nested records, as write_summary (host/run/run_output.cpp) gives them.
 CRACKS = ["intra_granular_tensile", "intra_granular_shear", "inter_granular_tensile", "inter_granular_shear"]
+APPROACH = ["velocity_m_s", "until_stress_MPa", "ended", "step", "time_s", "stress_MPa", "strain", "broken_bonds"]
 RELEASE = ["released", "step", "time_s", "stress_MPa", "strain", "strain_energy_J_per_m", "target_stress_MPa"]
 FRAGMENTS = ["count", "main_body_mass_kg_per_m", "detached", "ejected", "ejected_mass_kg_per_m",
              "max_ejection_speed_m_s", "mean_ejection_speed_m_s", "ejected_kinetic_energy_J_per_m",
@@ -76,7 +77,11 @@ with tempfile.TemporaryDirectory() as work:
                ["geometry.height_mm=60", "geometry.thickness_mm=30", "sfut.reference_ucs_MPa=40",
                 "sfut.after_failure_time_s=2e-4", "output.progress=false", "output.sample_every=100",
                 "output.pictures=false", "output.snapshot_events=false"])
-    for name, s, want in (("uniaxial", ucs, ALWAYS), ("sfut", sfut, ALWAYS + SFUT_ONLY)):
+    fast = run(os.path.join(work, "approach"), os.path.join(src, "cases", "ucs_homogeneous.toml"),
+               ["geometry.height_mm=20", "geometry.thickness_mm=10", "mesh.size_mm=1", "stop.strain=0.004",
+                "output.progress=false", "loading.approach_velocity_m_s=0.2", "loading.approach_stress_MPa=5"])
+    for name, s, want in (("uniaxial", ucs, ALWAYS), ("sfut", sfut, ALWAYS + SFUT_ONLY),
+                          ("approach", fast, ALWAYS + ["approach"])):
         check(set(s) == set(want), f"{name}: missing {sorted(set(want) - set(s))}, "
                                    f"undocumented {sorted(set(s) - set(want))}")
         check(s.get("status") == "completed", f"{name}: status {s.get('status')}")
@@ -88,6 +93,8 @@ with tempfile.TemporaryDirectory() as work:
         check(isinstance(s["resolved_case"], dict) and s["resolved_case"], f"{name}: resolved_case is empty")
         check(re.fullmatch(r"[0-9a-f]{16}", s["state_digest"]) is not None, f"{name}: state_digest {s['state_digest']}")
     same_keys(sfut["release"], RELEASE, "sfut: release")
+    same_keys(fast["approach"], APPROACH, "approach: approach")
+    check(fast["approach"]["ended"] is True, "approach: it never ended")
     check(sfut["release"]["released"] is True, "sfut: not released")
     check("flying_pieces" in sfut["figures"], "sfut: no account of what flies among the figures")
 

@@ -1,5 +1,6 @@
 #include "host/case/case_warnings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -38,6 +39,26 @@ std::string strain_rate_warning(const CaseSpec& cs) {
                 cs.platen_velocity, cs.platen_velocity / cs.height, m.rho * c * cs.platen_velocity * 1e-6,
                 m.name.c_str(), c, 100 * worst_ratio, m.E * m.eps_r * 1e-6, 1.0 / worst_ratio,
                 100 * kQuasiStaticWaveFraction, kQuasiStaticWaveFraction * c * m.eps_r);
+  return b;
+}
+
+// The approach (loading.approach_velocity_m_s) is elastic only if its own stress wave, ρ c v_a,
+// is small beside the stress it loads to: above kQuasiStaticWaveFraction of approach_stress_MPa
+// the specimen is not in equilibrium when the platen slows, and the slow-down's wave may crack it.
+std::string approach_wave_warning(const CaseSpec& cs) {
+  if (!(cs.approach_velocity > 0) || !(cs.approach_stress > 0)) return "";
+  const std::vector<Material> one{cs.material};
+  const std::vector<Material>& mats = cs.has_grains() ? cs.minerals : one;
+  double wave = 0.0;  // Pa, the stiffest mineral's
+  for (const Material& m : mats) wave = std::max(wave, m.rho * std::sqrt(m.E / m.rho) * cs.approach_velocity);
+  if (wave <= kQuasiStaticWaveFraction * cs.approach_stress) return "";
+  char b[500];
+  std::snprintf(b, sizeof b,
+                "loading.approach_velocity_m_s = %.4g: its stress wave rho c v = %.3g MPa is %.0f %% of "
+                "loading.approach_stress_MPa = %.4g; above %.0f %% the specimen is not in equilibrium when the platen "
+                "slows. At most %.3g m/s keeps it below that",
+                cs.approach_velocity, wave * 1e-6, 100 * wave / cs.approach_stress, cs.approach_stress * 1e-6,
+                100 * kQuasiStaticWaveFraction, kQuasiStaticWaveFraction * cs.approach_stress / wave * cs.approach_velocity);
   return b;
 }
 
@@ -90,7 +111,7 @@ std::string resolved_case_value(const std::string& j, const std::string& section
 
 std::vector<std::string> case_warnings(const CaseSpec& cs) {
   std::vector<std::string> w;
-  for (const std::string& s : {strain_rate_warning(cs), reference_mesh_warning(cs)})
+  for (const std::string& s : {strain_rate_warning(cs), approach_wave_warning(cs), reference_mesh_warning(cs)})
     if (!s.empty()) w.push_back(s);
   return w;
 }

@@ -15,6 +15,8 @@ constexpr double kQuasiStaticWaveFraction = 0.1;
 // One line per warning, without the "warning: " prefix:
 //  - the platen velocity: its stress wave ρ c v (c = √(E/ρ), per mineral) above
 //    kQuasiStaticWaveFraction of the stress at the bonds' rupture strain, E ε_r;
+//  - the approach's speed: its stress wave ρ c v_a above kQuasiStaticWaveFraction of
+//    loading.approach_stress_MPa;
 //  - an SFUT whose sfut.reference_summary is a UCS run on another mesh (size, element,
 //    algorithm or mesh file) than this case's.
 std::vector<std::string> case_warnings(const CaseSpec& cs);

@@ -48,6 +48,24 @@ TEST(CaseWarnings, TheStiffestAndWeakestMineralDecides) {
   EXPECT_EQ(case_warnings(load_case(kCases + "ucs_granite.toml", {set_velocity(1.01 * edge)})).size(), 1u);
 }
 
+TEST(CaseWarnings, TheApproachsWaveAgainstItsStress) {
+  // The edge: rho c v_a = 10 % of approach_stress_MPa for the stiffest mineral (the largest rho c).
+  const CaseSpec g = load_case(kCases + "ucs_granite.toml");
+  double rho_c = 0.0;
+  for (const Material& m : g.minerals) rho_c = std::max(rho_c, m.rho * std::sqrt(m.E / m.rho));
+  const double stress = 40e6, edge = kQuasiStaticWaveFraction * stress / rho_c;  // m/s
+  const auto with = [&](double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "loading.approach_velocity_m_s=%.17g", v);
+    return case_warnings(load_case(kCases + "ucs_granite.toml", {b, "loading.approach_stress_MPa=40"}));
+  };
+  EXPECT_TRUE(with(0.99 * edge).empty());
+  const std::vector<std::string> w = with(1.01 * edge);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("loading.approach_velocity_m_s = "), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("is 10 % of loading.approach_stress_MPa = 40"), std::string::npos) << w[0];
+}
+
 TEST(CaseWarnings, AnSfutReferenceFromAnotherMeshIsNamed) {
   TempDir d("case_warnings_ref");
   const auto reference = [&](const std::string& mesh_size) {
