@@ -16,9 +16,13 @@ namespace {
 // loading takes to reach ε_r, inverted. Above 1/10 (fewer than ten transits to the first
 // ruptures; the ends' stresses then differ by more than about a tenth) the peak and the modulus
 // grow with the platen velocity: a dynamic test, not a strength.
+// The materials of a case: its minerals, or its one material.
+std::vector<Material> materials_of(const CaseSpec& cs) {
+  return cs.has_grains() ? cs.minerals : std::vector<Material>{cs.material};
+}
+
 std::string strain_rate_warning(const CaseSpec& cs) {
-  const std::vector<Material> one{cs.material};
-  const std::vector<Material>& mats = cs.has_grains() ? cs.minerals : one;
+  const std::vector<Material> mats = materials_of(cs);
   const Material* worst = nullptr;
   double worst_ratio = 0.0;
   for (const Material& m : mats) {
@@ -47,8 +51,7 @@ std::string strain_rate_warning(const CaseSpec& cs) {
 // the specimen is not in equilibrium when the platen slows, and the slow-down's wave may crack it.
 std::string approach_wave_warning(const CaseSpec& cs) {
   if (!(cs.approach_velocity > 0) || !(cs.approach_stress > 0)) return "";
-  const std::vector<Material> one{cs.material};
-  const std::vector<Material>& mats = cs.has_grains() ? cs.minerals : one;
+  const std::vector<Material> mats = materials_of(cs);
   double wave = 0.0;  // Pa, the stiffest mineral's
   for (const Material& m : mats) wave = std::max(wave, m.rho * std::sqrt(m.E / m.rho) * cs.approach_velocity);
   if (wave <= kQuasiStaticWaveFraction * cs.approach_stress) return "";

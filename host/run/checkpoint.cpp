@@ -49,8 +49,9 @@ std::vector<double> pack_loop(const LoopState& s) {
 }
 
 void unpack_loop(const std::vector<double>& v, LoopState& s) {
-  // 22 values before the approach's six (a checkpoint of a case without one).
-  if (v.size() != 22 && v.size() != 28) throw std::runtime_error("checkpoint: the loop state has the wrong size");
+  // A checkpoint of a build before the approach's six values is refused by its case digest first
+  // (the resolved [loading] lists the approach's keys), so every checkpoint read here has all 28.
+  if (v.size() != 28) throw std::runtime_error("checkpoint: the loop state has the wrong size");
   s.step = (long long)v[0];
   s.t = v[1];
   s.disp = v[2];
@@ -73,14 +74,12 @@ void unpack_loop(const std::vector<double>& v, LoopState& s) {
   s.bb = (long long)v[19];
   s.ba = (long long)v[20];
   s.next_snapshot_time = v[21];
-  if (v.size() == 28) {
-    s.approach.done = v[22] != 0;
-    s.approach.step = (long long)v[23];
-    s.approach.time = v[24];
-    s.approach.stress = v[25];
-    s.approach.strain = v[26];
-    s.approach.broken_bonds = (long long)v[27];
-  }
+  s.approach.done = v[22] != 0;
+  s.approach.step = (long long)v[23];
+  s.approach.time = v[24];
+  s.approach.stress = v[25];
+  s.approach.strain = v[26];
+  s.approach.broken_bonds = (long long)v[27];
 }
 
 // A dataset of the checkpoint; a missing one means the file is not a checkpoint.
