@@ -18,6 +18,10 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
   std::printf("study %s: %zu runs (%zu combinations, %s%s) of %s; outputs in %s/\n", plan.name.c_str(),
               plan.runs.size(), plan.combination_labels.size(), mode_name(plan.mode), seeds.c_str(), plan.base.c_str(),
               out.c_str());
+  if (plan.sfut_reference == SfutReference::own_ucs)
+    std::printf("study %s: sfut_reference = \"own_ucs\": each SFUT is released at sfut.release_fraction of the peak of "
+                "its own specimen's uniaxial run (loading.test = \"uniaxial_compression\", run first, in %s/reference_runs/)\n",
+                plan.name.c_str(), out.c_str());
   for (const StudyRun& run : plan.runs) {
     const std::string dir = run_dir(out, run);
     StudyRow row;
@@ -26,9 +30,13 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
     // "changed": a row.toml of another case (the base or a value changed since): it reruns.
     const char* state = done ? "finished" : std::filesystem::exists(dir + "/row.toml", ec) ? "changed" : "to run";
     finished += done;
-    std::string sets;
+    std::string sets, own;
     for (const std::string& s : run.sets) sets += " --set " + s;
-    std::printf("  %-9s %s:%s\n", state, run.label.c_str(), sets.c_str());
+    if (plan.sfut_reference == SfutReference::own_ucs) {  // its own UCS run first, then the SFUT
+      const bool ucs_done = read_finished_row(reference_run_dir(out, run), run.ucs_digest, row);
+      own = std::string(" (its own UCS run: ") + (ucs_done ? "finished" : "to run") + ")";
+    }
+    std::printf("  %-9s %s%s:%s\n", state, run.label.c_str(), own.c_str(), sets.c_str());
   }
   std::printf("study %s: valid; %zu of %zu runs finished, %zu to run (dry run: nothing ran)\n", plan.name.c_str(),
               finished, plan.runs.size(), plan.runs.size() - finished);

@@ -15,7 +15,7 @@ namespace gbdvib {
 
 namespace {
 
-const std::vector<std::string> kStudyKeys = {"name", "base", "mode", "seeds", "set", "parameter"};
+const std::vector<std::string> kStudyKeys = {"name", "base", "mode", "seeds", "set", "sfut_reference", "parameter"};
 const std::vector<std::string> kParameterKeys = {"key", "values", "labels"};
 
 class StudyReader : public ConfigReader {
@@ -46,6 +46,14 @@ class StudyReader : public ConfigReader {
       if (m == "grid") p.mode = StudyMode::grid;
       else if (m == "zip") p.mode = StudyMode::zip;
       else fail("study.mode", n, "must be \"grid\" (every combination of the values) or \"zip\" (the i-th values together)");
+    }
+
+    if (const toml::node* n = st->get("sfut_reference")) {
+      const std::string m = n->value_or(std::string());
+      if (m == "case") p.sfut_reference = SfutReference::case_file;
+      else if (m == "own_ucs") p.sfut_reference = SfutReference::own_ucs;
+      else fail("study.sfut_reference", n, "must be \"case\" (the release at the case's sfut.reference_ucs_MPa or "
+                "reference_summary) or \"own_ucs\" (at the peak of a uniaxial run of each run's own specimen, run first)");
     }
 
     if (const toml::node* n = st->get("seeds")) p.seeds = seeds("study.seeds", *n);

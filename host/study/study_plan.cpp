@@ -102,7 +102,31 @@ void check_size(const StudyPlan& p) {
                      " in one study; split it into several"});
 }
 
+// An own-UCS SFUT run's reference is not known before its UCS run: its case is checked here with a
+// stand-in reference far above any stress (so only the checks that do not depend on it apply) and
+// loaded again with the real one when its UCS run has finished (own_ucs_case).
+const std::vector<std::string> kStandInReference = {"sfut.reference_summary=\"\"", "sfut.reference_ucs_MPa=1e6"};
+
+void add_own_ucs(const StudyPlan& p, StudyRun& r) {
+  if (r.cs.test != TestKind::sfut)
+    throw CaseError({"study.sfut_reference = \"own_ucs\": the case is loading.test = \"" +
+                     std::string(test_name(r.cs.test)) + "\"; the own UCS is the reference of an SFUT's release, so the "
+                     "runs must be loading.test = \"sfut\" (or set sfut_reference = \"case\")"});
+  r.ucs_sets = r.sets;
+  r.ucs_sets.push_back("loading.test=\"uniaxial_compression\"");
+  r.ucs_cs = load_case(p.base, r.ucs_sets);
+  r.ucs_digest = case_digest(r.ucs_cs);
+  r.digest = text_digest("own_ucs " + case_digest(r.cs) + " " + r.ucs_digest);
+}
+
 }  // namespace
+
+CaseSpec own_ucs_case(const StudyPlan& plan, const StudyRun& run, const std::string& ucs_summary) {
+  std::vector<std::string> sets = run.sets;
+  sets.push_back("sfut.reference_ucs_MPa=0");
+  sets.push_back("sfut.reference_summary=" + toml_string(ucs_summary));
+  return load_case(plan.base, sets);
+}
 
 void expand_study(StudyPlan& p) {
   default_labels(p);
@@ -148,9 +172,13 @@ void expand_study(StudyPlan& p) {
         errors.push_back(p.file + ": run " + r.label + ": two runs have this label (values that read the same, "
                                   "e.g. 2 and 2.0); give the parameter labels");
       try {
-        r.cs = load_case(p.base, r.sets);
+        std::vector<std::string> sets = r.sets;
+        if (p.sfut_reference == SfutReference::own_ucs)
+          sets.insert(sets.end(), kStandInReference.begin(), kStandInReference.end());
+        r.cs = load_case(p.base, sets);
         r.digest = case_digest(r.cs);
         r.seed = r.cs.has_grains() ? std::to_string(r.cs.grains.seed) : "";
+        if (p.sfut_reference == SfutReference::own_ucs) add_own_ucs(p, r);
       } catch (const CaseError& e) {
         run_errors.add(r.label, e.lines);
       }

@@ -20,6 +20,14 @@ struct StudyParameter {
 
 enum class StudyMode { grid, zip };
 
+// Where an SFUT run's reference UCS comes from (its face is released at sfut.release_fraction of
+// it): the case's own sfut.reference_ucs_MPa or reference_summary ("case"), or, as the paper's
+// "when the axial stress reaches about 80 % of the UCS of the specimen" reads (section 4), the
+// peak of a uniaxial run of the same specimen: the run's case with loading.test = "uniaxial_compression", run
+// first ("own_ucs"), so that specimens of different strength are released at the same fraction
+// of their own strength.
+enum class SfutReference { case_file, own_ucs };
+
 // One run of the plan: a combination of parameter values, and a seed.
 struct StudyRun {
   std::string label;              // unique; the run's folder DIR/runs/<label>
@@ -28,7 +36,12 @@ struct StudyRun {
   std::string seed;               // grains.seed as text; "" for a homogeneous case
   std::vector<std::string> sets;  // the run's overrides: the study's set, parameters, seed
   CaseSpec cs;                    // the base case with `sets` applied, validated
-  std::string digest;             // case_digest(cs)
+  std::string digest;             // case_digest(cs); with an own UCS, of cs and ucs_digest together
+  // sfut_reference = "own_ucs": the run's own UCS run, `sets` and loading.test = "uniaxial_compression", in
+  // DIR/reference_runs/<label>; cs then holds a stand-in reference (own_ucs_case gives the real one).
+  std::vector<std::string> ucs_sets;
+  CaseSpec ucs_cs;
+  std::string ucs_digest;
 };
 
 struct StudyPlan {
@@ -39,6 +52,7 @@ struct StudyPlan {
   std::vector<StudyParameter> parameters;
   std::vector<long long> seeds;  // empty: the base's own seed
   std::vector<std::string> sets;
+  SfutReference sfut_reference = SfutReference::case_file;
   std::vector<std::string> combination_labels;  // one per combination of parameter values
   std::vector<StudyRun> runs;  // combination by combination, seeds inner
 };
@@ -57,5 +71,10 @@ void expand_study(StudyPlan& plan);
 
 // FNV-1a (64 bit, hex) of the resolved case text: a run is finished only for the same case.
 std::string case_digest(const CaseSpec& cs);
+
+// An own-UCS run's SFUT case: the run's overrides with the reference read from its own UCS run's
+// summary.json (sfut.reference_summary). Throws CaseError (e.g. an approach stress that the own
+// UCS puts above the release stress).
+CaseSpec own_ucs_case(const StudyPlan& plan, const StudyRun& run, const std::string& ucs_summary);
 
 }  // namespace gbdvib

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "host/case/case_file.hpp"
 #include "host/run/checkpoint.hpp"
 #include "host/run/interrupt.hpp"
 #include "host/run/run_folder.hpp"
@@ -23,11 +24,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const StudyRow& row, double wall_s) {
+void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const std::string& digest,
+               const StudyRow& row, double wall_s) {
   RowRecord rec;
   rec.header = "# One run of study " + plan.name + " (gbdvib study): written after the run; the study skips the run\n"
                "# while this file holds the digest of its case.\n";
-  rec.digest = run.digest;
+  rec.digest = digest;
   rec.seed = run.seed;
   rec.wall_s = wall_s;
   for (std::size_t k = 0; k < plan.parameters.size(); ++k)
@@ -43,6 +45,65 @@ std::string peak_text(const StudyRow& r) {
   char b[48];
   std::snprintf(b, sizeof b, " (peak %.4g MPa)", p->value);
   return b;
+}
+
+// One run of `cs` into `dir`, continued from its checkpoint where it has one; a run that ended
+// (completed or blow-up) has its row.toml written, with `extra` figures after the run's own, and
+// read back. `again_head` repeats the progress line's head after the run's own progress lines;
+// `end` ends the line that says how it ended ("\n", or "," when more of the line follows).
+struct Executed {
+  StudyRow row;
+  std::string failure;     // the run threw: why
+  int interrupted_by = 0;  // the signal that stopped it
+};
+
+Executed execute(const StudyPlan& plan, const StudyRun& run, const CaseSpec& cs, const std::string& dir,
+                 const std::string& digest, const std::string& again_head, const std::vector<HeadlineFigure>& extra,
+                 const StudyOptions& opt, const char* end = "\n") {
+  Executed out;
+  RunOptions ro;
+  ro.out_dir = dir;
+  ro.handle_signals = opt.handle_signals;
+  ro.restart = resumable_checkpoint(dir, cs);
+  ro.interrupt_at_step = opt.interrupt_at_step;
+  if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
+  else remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
+  // The run's own progress line (stderr) comes between the two halves of ours.
+  const bool run_progress = cs.progress;
+  if (run_progress) say(opt.log, "\n");
+  const auto t0 = Clock::now();
+  RunResult r;
+  try {
+    r = run_case(cs, ro);
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const std::string again = run_progress ? again_head : "";
+  if (!out.failure.empty()) {
+    say(opt.log, "%s failed after %.1f s: %s\n", again.c_str(), wall, out.failure.c_str());
+    return out;
+  }
+  if (r.interrupted_by) {
+    out.interrupted_by = r.interrupted_by;
+    say(opt.log, "%s interrupted after %.1f s (signal %d); the study stops, and a later call goes on from here\n",
+        again.c_str(), wall, r.interrupted_by);
+    return out;
+  }
+  StudyRow& row = out.row;
+  row.label = run.label;
+  row.status = r.blew_up ? "blow-up" : "completed";
+  row.message = r.blew_up ? r.diagnosis : r.stop_reason;
+  row.figures = r.figures;
+  row.figures.insert(row.figures.end(), extra.begin(), extra.end());
+  row.gbdvib_version = version();  // run_case ran in this process: this build
+  row.source_commit = source_commit();
+  write_row(dir, plan, run, digest, row, wall);
+  // The tables are written from what row.toml holds, so a resumed study gives the same bytes.
+  if (!read_finished_row(dir, digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
+  if (r.blew_up) say(opt.log, "%s blow-up after %.1f s, recorded: %s%s", again.c_str(), wall, r.diagnosis.c_str(), end);
+  else say(opt.log, "%s done in %.1f s%s%s", again.c_str(), wall, peak_text(row).c_str(), end);
+  return out;
 }
 
 }  // namespace
@@ -70,6 +131,10 @@ std::string study_out_dir(const StudyPlan& plan, const StudyOptions& opt) {
 
 std::string run_dir(const std::string& out_dir, const StudyRun& run) { return out_dir + "/runs/" + run.label; }
 
+std::string reference_run_dir(const std::string& out_dir, const StudyRun& run) {
+  return out_dir + "/reference_runs/" + run.label;
+}
+
 std::string resumable_checkpoint(const std::string& dir, const CaseSpec& cs) {
   const std::string cp = dir + "/checkpoint.h5";
   std::error_code ec;
@@ -88,6 +153,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
   StudyOutcome out;
   out.out_dir = study_out_dir(plan, opt);
   fs::create_directories(out.out_dir + "/runs");
+  const bool own_ucs = plan.sfut_reference == SfutReference::own_ucs;
   const std::size_t total = plan.runs.size();
   // A signal between two runs is seen here; one during a run's set-up, by its time loop.
   if (opt.handle_signals) install_interrupt_handlers();
@@ -100,8 +166,10 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
       break;
     }
     const std::string dir = run_dir(out.out_dir, run);
-    StudyRow row;
+    const std::string udir = own_ucs ? reference_run_dir(out.out_dir, run) : "";
+    StudyRow row, urow;
     if (int(i % std::size_t(opt.shards)) != opt.shard - 1) {  // another shard's run
+      if (own_ucs && read_finished_row(udir, run.ucs_digest, urow)) out.reference_rows.push_back(std::move(urow));
       if (read_finished_row(dir, run.digest, row)) {
         ++out.other_finished;
         out.rows.push_back(std::move(row));
@@ -110,66 +178,76 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
       }
       continue;
     }
-    say(opt.log, "study %s: run %zu/%zu %s ...", plan.name.c_str(), i + 1, total, run.label.c_str());
+    const std::string head = "study " + plan.name + ": run " + std::to_string(i + 1) + "/" + std::to_string(total) +
+                             " " + run.label;
+    say(opt.log, "%s ...", head.c_str());
     if (read_finished_row(dir, run.digest, row)) {
+      if (own_ucs && read_finished_row(udir, run.ucs_digest, urow)) out.reference_rows.push_back(std::move(urow));
       ++out.skipped;
       if (row.status == "blow-up") ++out.blew_up;
       say(opt.log, " skipped (finished%s)\n", row.status == "blow-up" ? ", blow-up" : "");
       out.rows.push_back(std::move(row));
       continue;
     }
-    RunOptions ro;
-    ro.out_dir = dir;
-    ro.handle_signals = opt.handle_signals;
-    ro.restart = resumable_checkpoint(dir, run.cs);
-    ro.interrupt_at_step = opt.interrupt_at_step;
-    if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
-    else remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
-    // The run's own progress line (stderr) comes between the two halves of ours.
-    const bool run_progress = run.cs.progress;
-    if (run_progress) say(opt.log, "\n");
-    const auto t0 = Clock::now();
-    RunResult r;
-    std::string failure;
-    try {
-      r = run_case(run.cs, ro);
-    } catch (const std::exception& e) {
-      failure = e.what();
+    const CaseSpec* cs = &run.cs;
+    CaseSpec own;
+    std::vector<HeadlineFigure> extra;
+    if (own_ucs) {  // the specimen's own UCS first: the SFUT is released at its fraction of it
+      if (read_finished_row(udir, run.ucs_digest, urow)) {
+        say(opt.log, " its own UCS finished%s,", peak_text(urow).c_str());
+      } else {
+        say(opt.log, " its own UCS first ...");
+        Executed u = execute(plan, run, run.ucs_cs, udir, run.ucs_digest, head + " (its own UCS) ...", {}, opt, ",");
+        if (u.interrupted_by) {
+          out.interrupted_by = u.interrupted_by;
+          break;
+        }
+        if (!u.failure.empty()) {
+          ++out.failed;
+          out.rows.push_back({run.label, "failed", "its own UCS run failed: " + u.failure, {}});
+          continue;
+        }
+        ++out.references_ran;
+        urow = std::move(u.row);
+      }
+      out.reference_rows.push_back(urow);
+      const HeadlineFigure* peak = find_figure(urow, "peak_stress_MPa");
+      std::string why;
+      if (urow.status != "completed" || !peak || !(peak->value > 0)) {
+        why = "its own UCS run (" + udir + ") ended without a peak: " + urow.status + ": " + urow.message;
+      } else {
+        try {
+          own = own_ucs_case(plan, run, fs::absolute(udir + "/summary.json").lexically_normal().string());
+          cs = &own;
+          extra.push_back({"reference_ucs_MPa", peak->value});
+        } catch (const CaseError& e) {
+          why = "with its own UCS of " + shortest(peak->value) + " MPa: " + join(e.lines, "; ");
+        }
+      }
+      if (!why.empty()) {
+        ++out.failed;
+        say(opt.log, " failed: %s\n", why.c_str());
+        out.rows.push_back({run.label, "failed", why, {}});
+        continue;
+      }
+      char b[96];
+      std::snprintf(b, sizeof b, " then the SFUT, released at %.4g MPa ...",
+                    cs->sfut.release_fraction * cs->sfut.reference_ucs * 1e-6);
+      say(opt.log, "%s", b);
     }
-    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    const std::string again =
-        run_progress ? "study " + plan.name + ": run " + std::to_string(i + 1) + "/" + std::to_string(total) + " " +
-                           run.label + " ..."
-                     : "";
-    if (!failure.empty()) {
-      ++out.failed;
-      say(opt.log, "%s failed after %.1f s: %s\n", again.c_str(), wall, failure.c_str());
-      out.rows.push_back({run.label, "failed", failure, {}});
-      continue;
-    }
-    if (r.interrupted_by) {
-      out.interrupted_by = r.interrupted_by;
-      say(opt.log, "%s interrupted after %.1f s (signal %d); the study stops, and a later call goes on from here\n",
-          again.c_str(), wall, r.interrupted_by);
+    Executed e = execute(plan, run, *cs, dir, run.digest, head + " ...", extra, opt);
+    if (e.interrupted_by) {
+      out.interrupted_by = e.interrupted_by;
       break;
     }
-    row.label = run.label;
-    row.status = r.blew_up ? "blow-up" : "completed";
-    row.message = r.blew_up ? r.diagnosis : r.stop_reason;
-    row.figures = r.figures;
-    row.gbdvib_version = version();  // run_case ran in this process: this build
-    row.source_commit = source_commit();
-    write_row(dir, plan, run, row, wall);
-    // The tables are written from what row.toml holds, so a resumed study gives the same bytes.
-    if (!read_finished_row(dir, run.digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
-    ++out.ran;
-    if (r.blew_up) {
-      ++out.blew_up;
-      say(opt.log, "%s blow-up after %.1f s, recorded: %s\n", again.c_str(), wall, r.diagnosis.c_str());
-    } else {
-      say(opt.log, "%s done in %.1f s%s\n", again.c_str(), wall, peak_text(row).c_str());
+    if (!e.failure.empty()) {
+      ++out.failed;
+      out.rows.push_back({run.label, "failed", e.failure, {}});
+      continue;
     }
-    out.rows.push_back(std::move(row));
+    ++out.ran;
+    if (e.row.status == "blow-up") ++out.blew_up;
+    out.rows.push_back(std::move(e.row));
   }
 
   if (opt.shards > 1)
@@ -179,6 +257,10 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
         out.other_pending);
   write_study_csv(out.out_dir + "/study.csv", plan, out.rows);
   write_summary_csv(out.out_dir + "/study_summary.csv", plan, out.rows);
+  if (own_ucs) {  // the own UCS runs in tables of their own: the same labels, one row per run
+    write_study_csv(out.out_dir + "/reference_ucs.csv", plan, out.reference_rows);
+    write_summary_csv(out.out_dir + "/reference_ucs_summary.csv", plan, out.reference_rows);
+  }
   say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
                "study_summary.csv\n",
       plan.name.c_str(), out.ran, out.skipped, out.failed, out.blew_up, out.out_dir.c_str());

@@ -24,9 +24,11 @@ struct StudyOptions {
 
 struct StudyOutcome {
   int ran = 0, skipped = 0, failed = 0, blew_up = 0;
+  int references_ran = 0;       // own UCS runs (sfut_reference = "own_ucs") run by this call
   int other_finished = 0, other_pending = 0;  // runs of other shards: on disk, or not yet
   int interrupted_by = 0;       // the signal that stopped the study, or 0
   std::vector<StudyRow> rows;   // the runs that have a result, in plan order
+  std::vector<StudyRow> reference_rows;  // their own UCS runs that have a result (own_ucs), in plan order
   std::string out_dir;
   int exit_code() const;        // 0 all completed, 1 a run failed or blew up, 128 + signal
 };
@@ -35,6 +37,8 @@ std::string study_out_dir(const StudyPlan& plan, const StudyOptions& opt);
 // Parses "K/N" (1 ≤ K ≤ N); false with `why` set otherwise.
 bool parse_shard(const std::string& text, int& shard, int& shards, std::string& why);
 std::string run_dir(const std::string& out_dir, const StudyRun& run);
+// sfut_reference = "own_ucs": the run's own UCS run, DIR/reference_runs/<label>.
+std::string reference_run_dir(const std::string& out_dir, const StudyRun& run);
 
 // An interrupted run (a checkpoint.h5, no row.toml) continues from its checkpoint when that is
 // of this case (checkpoint.hpp: the same case apart from [stop] and [output]): its path; "" otherwise.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "host/case/case_file.hpp"
+#include "host/case/text_file.hpp"
 #include "host/study/study.hpp"
 #include "host/version.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -228,7 +229,7 @@ values = [7.5]
 
 TEST(StudyErrors, KeysAndValuesOfTheStudyFile) {
   expect_one("[study]\nbase = \"base.toml\"\nfoo = 1\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
-             {"study.toml: study.foo = 1: unknown key; allowed in [study]: name, base, mode, seeds, set, parameter"});
+             {"study.toml: study.foo = 1: unknown key; allowed in [study]: name, base, mode, seeds, set, sfut_reference, parameter"});
   expect_one("[study]\nbase = \"base.toml\"\nmode = \"zipper\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
              {"study.mode = \"zipper\"", "\"grid\"", "\"zip\""});
   expect_one("[study]\nbase = \"nothere.toml\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
@@ -253,6 +254,17 @@ TEST(StudyErrors, KeysAndValuesOfTheStudyFile) {
   expect_one("[study]\nbase = \"base.toml\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20, 20.0]\n",
              {"run height_mm=20", "two runs have this label", "labels"});
   expect_one("[study\nbase = 1\n", {"study.toml:1:", "not valid TOML"});
+}
+
+TEST(StudyErrors, TheOwnUcsReferenceIsOfAnSfut) {
+  expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"mine\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\n"
+             "values = [20.0]\n",
+             {"study.sfut_reference = \"mine\"", "\"case\"", "\"own_ucs\""});
+  // The base is a UCS: there is no release to refer to its own strength.
+  expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"own_ucs\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\n"
+             "values = [20.0, 30.0]\n",
+             {"study.toml: every run: study.sfut_reference = \"own_ucs\"", "loading.test = \"uniaxial_compression\"",
+              "must be loading.test = \"sfut\""});
 }
 
 TEST(StudyErrors, SeedsNeedAGrainCase) {
@@ -527,6 +539,102 @@ TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
       if (c != wall || r == 0) {
         EXPECT_EQ(a[r][c], b[r][c]) << "row " << r << " column " << a[0][c];
       }
+}
+
+// The paper releases the face "when the axial stress reaches about 80 % of the UCS of the
+// specimen" (section 4): with sfut_reference = "own_ucs" every SFUT run is preceded by a
+// uniaxial run of its own specimen, and released at its fraction of that run's peak.
+const std::string kOwnUcsSets =
+    "set = [\"geometry.height_mm=40\", \"geometry.thickness_mm=20\", \"mesh.size_mm=2.0\", "
+    "\"loading.platen_velocity_m_s=0.2\", \"sfut.after_failure_time_s=2e-4\", \"sfut.reference_ucs_MPa=0\", "
+    "\"output.progress=false\", \"output.pictures=false\", \"output.snapshot_events=false\", \"output.sample_every=100\"";
+
+std::string paper_sfut() {
+  return "include = \"" + (fs::path(GBDVIB_SOURCE_DIR) / "cases" / "paper" / "sfut.toml").string() + "\"\n";
+}
+
+TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
+  // sfut.reference_ucs_MPa = 0: the case alone could not run (no reference); its own UCS is it.
+  const std::string study = "[study]\nbase = \"base.toml\"\nseeds = [1, 2]\nsfut_reference = \"own_ucs\"\n" + kOwnUcsSets + "]\n";
+  const StudyPlan plan = plan_of("own_ucs", paper_sfut(), study);
+  ASSERT_EQ(plan.runs.size(), 2u);
+  StudyOptions opt;
+  opt.log = nullptr;
+  opt.out_dir = (temp_dir() / "own_ucs" / "out").string();
+  const StudyOutcome o = run_study(plan, opt);
+  EXPECT_EQ(o.exit_code(), 0);
+  EXPECT_EQ(o.ran, 2);
+  EXPECT_EQ(o.references_ran, 2);
+  const fs::path out(opt.out_dir);
+  const Table t = csv(out / "study.csv"), u = csv(out / "reference_ucs.csv");
+  ASSERT_EQ(t.size(), 3u);
+  ASSERT_EQ(u.size(), 3u);
+  const std::size_t ref = column(t, "reference_ucs_MPa"), release = column(t, "release_stress_MPa");
+  std::vector<double> refs, releases;
+  for (std::size_t r = 1; r < 3; ++r) {
+    EXPECT_EQ(t[r][0], u[r][0]);
+    // The reference is its own UCS run's peak, to the bit (row.toml keeps the shortest text).
+    EXPECT_EQ(t[r][ref], u[r][column(u, "peak_stress_MPa")]);
+    // That run is the run's own specimen loaded uniaxially: the same case with loading.test =
+    // "uniaxial_compression", run here on its own, gives the same peak.
+    std::vector<std::string> sets = plan.runs[r - 1].sets;
+    sets.push_back("loading.test=\"uniaxial_compression\"");
+    const RunResult alone = run_case(load_case((temp_dir() / "own_ucs" / "base.toml").string(), sets), RunOptions{});
+    EXPECT_EQ(shortest(alone.peak_stress * 1e-6), t[r][ref]);
+    // Released at 80 % of it: the release is checked every step, so it comes within the stress
+    // the platen adds in a few steps (measured 0.15 % and 0.26 % over at 2 mm and 0.2 m/s).
+    refs.push_back(std::stod(t[r][ref]));
+    releases.push_back(std::stod(t[r][release]));
+    EXPECT_GE(releases.back(), 0.8 * refs.back());
+    EXPECT_LT(releases.back(), 0.8 * refs.back() * 1.01);
+    const std::string summary = read(fs::path(run_dir(opt.out_dir, plan.runs[r - 1])) / "summary.json");
+    EXPECT_NE(summary.find(fs::absolute(fs::path(reference_run_dir(opt.out_dir, plan.runs[r - 1])) / "summary.json")
+                               .lexically_normal().string()),
+              std::string::npos);
+  }
+  // The seeds' specimens differ in strength, so their releases do: each at its own.
+  EXPECT_NE(refs[0], refs[1]);
+  EXPECT_NE(releases[0], releases[1]);
+
+  // A second call runs nothing and writes the same bytes.
+  const std::string csv1 = read(out / "study.csv"), ucs1 = read(out / "reference_ucs.csv");
+  const StudyOutcome again = run_study(plan_of("own_ucs", paper_sfut(), study), opt);
+  EXPECT_EQ(again.ran + again.references_ran, 0);
+  EXPECT_EQ(again.skipped, 2);
+  EXPECT_EQ(read(out / "study.csv"), csv1);
+  EXPECT_EQ(read(out / "reference_ucs.csv"), ucs1);
+
+  // Sharded into the same folder after the SFUT rows are gone: each shard runs its SFUT from the
+  // finished own UCS runs (none run again), and the tables are the same bytes.
+  for (const StudyRun& r : plan.runs) fs::remove(fs::path(run_dir(opt.out_dir, r)) / "row.toml");
+  opt.shards = 2;
+  for (int k = 1; k <= 2; ++k) {
+    opt.shard = k;
+    const StudyOutcome s = run_study(plan, opt);
+    EXPECT_EQ(s.ran, 1) << "shard " << k;
+    EXPECT_EQ(s.references_ran, 0) << "shard " << k;
+  }
+  EXPECT_EQ(read(out / "study.csv").size(), csv1.size());  // the wall times may differ, not their rows
+  EXPECT_EQ(read(out / "reference_ucs.csv"), ucs1);
+  const Table t2 = csv(out / "study.csv");
+  for (std::size_t r = 1; r < 3; ++r) EXPECT_EQ(t2[r][release], t[r][release]);
+}
+
+TEST(StudyRun, OwnUcsThatPutsTheApproachAboveTheReleaseFailsThatRun) {
+  // The plan is valid (the reference is not known before the UCS run); with the own UCS of about
+  // 38-40 MPa the release is at 30-32 MPa, below the approach's 35 MPa: that run fails, saying so.
+  const std::string study = "[study]\nbase = \"base.toml\"\nseeds = [1]\nsfut_reference = \"own_ucs\"\n" + kOwnUcsSets +
+                            ", \"loading.approach_velocity_m_s=0.4\", \"loading.approach_stress_MPa=35\"]\n";
+  StudyOptions opt;
+  opt.log = nullptr;
+  opt.out_dir = (temp_dir() / "own_ucs_approach" / "out").string();
+  const StudyOutcome o = run_study(plan_of("own_ucs_approach", paper_sfut(), study), opt);
+  EXPECT_EQ(o.exit_code(), 1);
+  EXPECT_EQ(o.references_ran, 1);
+  ASSERT_EQ(o.rows.size(), 1u);
+  EXPECT_EQ(o.rows[0].status, "failed");
+  for (const char* part : {"with its own UCS of ", "loading.approach_stress_MPa = 35", "must be below the SFUT's release stress"})
+    EXPECT_NE(o.rows[0].message.find(part), std::string::npos) << part << " not in " << o.rows[0].message;
 }
 
 TEST(StudyShard, ParsesKOverN) {
