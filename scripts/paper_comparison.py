@@ -198,12 +198,13 @@ def verdict(rows, key, fig, expect):
     return f"{what}: difference {diff:.3g} ± {se:.2g} (standard error, {z:+.1f} of it; runs per value: {n}) — {call}"
 
 
-def trend_table(lines, rows, key, label, fig, expect):
+def trend_table(lines, rows, key, label, fig, expect, figs=None):
     """A trend study's figures per value, then the verdict on the paper's direction."""
-    lines.append("| " + label + " | " + " | ".join(h for _, h, _ in FIGS) + " |")
-    lines.append("|---|" + "---|" * len(FIGS))
+    figs = FIGS if figs is None else figs
+    lines.append("| " + label + " | " + " | ".join(h for _, h, _ in figs) + " |")
+    lines.append("|---|" + "---|" * len(figs))
     for r in rows:
-        lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in FIGS) + " |")
+        lines.append(f"| {r.get(key, '').strip(chr(34))} | " + " | ".join(pm(r, f) for f, _, _ in figs) + " |")
     lines.append("")
     lines.append("Verdict: " + verdict(rows, key, fig, expect) + ".\n")
 
@@ -369,6 +370,28 @@ def mc2_trends(lines, root=CELL_STUDIES):
     reading(lines, os.path.join(ROOT, "bench", "results", "calibrated_mc2_sfut_mesh"), "README.md")
 
 
+OWN_UCS_FIGS = [("reference_ucs_MPa", "own UCS (MPa)", 1), ("release_stress_MPa", "release stress (MPa)", 1)]
+
+
+def own_ucs_trends(lines, prefix, tag, root=CELL_STUDIES):
+    """The trends with each specimen released at 80 % of its own UCS (`sfut_reference = "own_ucs"`)."""
+    for study, name, key, label, paper, fig, expect in [(prefix + t[0] + "_own_ucs", prefix + t[0] + "_own_ucs") + t[2:]
+                                                         for t in TRENDS]:
+        if not os.path.exists(os.path.join(ROOT, "cases", "paper", "studies", study + ".toml")):
+            continue
+        lines.append(f"### {label}, each specimen released at 80 % of its own UCS ({tag})\n")
+        rows = load_summary(root, name)
+        if rows is None:
+            lines.append(f"Not run yet: {command(study)} (`--shard 1/2` and `2/2` beside it), then copy its "
+                         f"study.csv, study_summary.csv, reference_ucs.csv and reference_ucs_summary.csv to "
+                         f"bench/results/paper_studies/{name}/.\n")
+            continue
+        lines.append(f"Ours: {command(study)}: before each SFUT its own specimen loaded uniaxially "
+                     "(`sfut_reference = \"own_ucs\"`), the SFUT released at 80 % of that run's peak.\n")
+        trend_table(lines, rows, key, label, fig, expect, OWN_UCS_FIGS + FIGS)
+        reading(lines, os.path.join(root, name))
+
+
 def intact_trends(lines, root=CELL_STUDIES):
     lines.append("## The rock burst on the fifth calibration (section 4)\n")
     lines.append("The SFUT of cases/paper/calibrated_intact/sfut.toml (E, σ_t, the UCS, the two-point Hoek–Brown and "
@@ -380,6 +403,7 @@ def intact_trends(lines, root=CELL_STUDIES):
                  "ours; docs/model.md, \"Loading\"). Verdicts: the difference of the end values' means against its "
                  "standard error. Tables from bench/results/paper_studies/<study>/.\n")
     calibrated_trends(lines, "calibrated_intact_", "fifth calibration", root)
+    own_ucs_trends(lines, "calibrated_intact_", "fifth calibration", root)
 
 
 def trends(root, lines):
