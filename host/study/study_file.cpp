@@ -15,7 +15,8 @@ namespace gbdvib {
 
 namespace {
 
-const std::vector<std::string> kStudyKeys = {"name", "base", "mode", "seeds", "set", "sfut_reference", "parameter"};
+const std::vector<std::string> kStudyKeys = {"name", "base", "mode", "seeds", "set", "sfut_reference", "reference_set",
+                                             "parameter"};
 const std::vector<std::string> kParameterKeys = {"key", "values", "labels"};
 
 class StudyReader : public ConfigReader {
@@ -54,6 +55,16 @@ class StudyReader : public ConfigReader {
       else if (m == "own_ucs") p.sfut_reference = SfutReference::own_ucs;
       else fail("study.sfut_reference", n, "must be \"case\" (the release at the case's sfut.reference_ucs_MPa or "
                 "reference_summary) or \"own_ucs\" (at the peak of a uniaxial run of each run's own specimen, run first)");
+    }
+
+    if (const toml::node* n = st->get("reference_set")) {
+      p.reference_sets = sets("study.reference_set", *n);
+      if (p.sfut_reference != SfutReference::own_ucs)
+        fail("study.reference_set", n, "is for the own UCS runs: only with sfut_reference = \"own_ucs\"");
+      for (const std::string& s : p.reference_sets)
+        if (set_key(s) == "loading.test")
+          errors.push_back(file_ + ": study.reference_set = " + toml_string(s) +
+                           ": the own UCS run is loading.test = \"uniaxial_compression\"; drop it");
     }
 
     if (const toml::node* n = st->get("seeds")) p.seeds = seeds("study.seeds", *n);

@@ -114,6 +114,7 @@ void add_own_ucs(const StudyPlan& p, StudyRun& r) {
                      "runs must be loading.test = \"sfut\" (or set sfut_reference = \"case\")"});
   r.ucs_sets = r.sets;
   r.ucs_sets.push_back("loading.test=\"uniaxial_compression\"");
+  r.ucs_sets.insert(r.ucs_sets.end(), p.reference_sets.begin(), p.reference_sets.end());
   r.ucs_cs = load_case(p.base, r.ucs_sets);
   r.ucs_digest = case_digest(r.ucs_cs);
   r.digest = text_digest("own_ucs " + case_digest(r.cs) + " " + r.ucs_digest);

@@ -37,8 +37,9 @@ struct StudyRun {
   std::vector<std::string> sets;  // the run's overrides: the study's set, parameters, seed
   CaseSpec cs;                    // the base case with `sets` applied, validated
   std::string digest;             // case_digest(cs); with an own UCS, of cs and ucs_digest together
-  // sfut_reference = "own_ucs": the run's own UCS run, `sets` and loading.test = "uniaxial_compression", in
-  // DIR/reference_runs/<label>; cs then holds a stand-in reference (own_ucs_case gives the real one).
+  // sfut_reference = "own_ucs": the run's own UCS run (`sets`, loading.test = "uniaxial_compression",
+  // the study's reference_set) in DIR/reference_runs/<label>; cs then holds a stand-in reference
+  // (own_ucs_case gives the real one).
   std::vector<std::string> ucs_sets;
   CaseSpec ucs_cs;
   std::string ucs_digest;
@@ -53,6 +54,9 @@ struct StudyPlan {
   std::vector<long long> seeds;  // empty: the base's own seed
   std::vector<std::string> sets;
   SfutReference sfut_reference = SfutReference::case_file;
+  // study.reference_set: overrides of the own UCS runs only, after the run's (e.g. an earlier stop
+  // past the peak, which is all the reference reads)
+  std::vector<std::string> reference_sets;
   std::vector<std::string> combination_labels;  // one per combination of parameter values
   std::vector<StudyRun> runs;  // combination by combination, seeds inner
 };

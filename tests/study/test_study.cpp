@@ -229,7 +229,7 @@ values = [7.5]
 
 TEST(StudyErrors, KeysAndValuesOfTheStudyFile) {
   expect_one("[study]\nbase = \"base.toml\"\nfoo = 1\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
-             {"study.toml: study.foo = 1: unknown key; allowed in [study]: name, base, mode, seeds, set, sfut_reference, parameter"});
+             {"study.toml: study.foo = 1: unknown key; allowed in [study]: name, base, mode, seeds, set, sfut_reference, reference_set, parameter"});
   expect_one("[study]\nbase = \"base.toml\"\nmode = \"zipper\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
              {"study.mode = \"zipper\"", "\"grid\"", "\"zip\""});
   expect_one("[study]\nbase = \"nothere.toml\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
@@ -260,6 +260,12 @@ TEST(StudyErrors, TheOwnUcsReferenceIsOfAnSfut) {
   expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"mine\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\n"
              "values = [20.0]\n",
              {"study.sfut_reference = \"mine\"", "\"case\"", "\"own_ucs\""});
+  expect_one("[study]\nbase = \"base.toml\"\nreference_set = [\"stop.steps=10\"]\n[[study.parameter]]\n"
+             "key = \"geometry.height_mm\"\nvalues = [20.0]\n",
+             {"study.reference_set = [\"stop.steps=10\"]", "only with sfut_reference = \"own_ucs\""});
+  expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"own_ucs\"\nreference_set = [\"loading.test=\\\"sfut\\\"\"]\n"
+             "[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
+             {"study.reference_set = \"loading.test=\\\"sfut\\\"\"", "uniaxial_compression", "drop it"});
   // The base is a UCS: there is no release to refer to its own strength.
   expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"own_ucs\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\n"
              "values = [20.0, 30.0]\n",
@@ -558,6 +564,14 @@ TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
   const std::string study = "[study]\nbase = \"base.toml\"\nseeds = [1, 2]\nsfut_reference = \"own_ucs\"\n" + kOwnUcsSets + "]\n";
   const StudyPlan plan = plan_of("own_ucs", paper_sfut(), study);
   ASSERT_EQ(plan.runs.size(), 2u);
+  // reference_set reaches the own UCS runs only.
+  const StudyPlan early = plan_of("own_ucs_early", paper_sfut(),
+                                  "[study]\nbase = \"base.toml\"\nseeds = [1, 2]\nsfut_reference = \"own_ucs\"\n"
+                                  "reference_set = [\"stop.post_peak_fraction=0.9\"]\n" + kOwnUcsSets + "]\n");
+  EXPECT_EQ(early.runs[0].ucs_cs.stop_post_peak_fraction, 0.9);
+  EXPECT_EQ(early.runs[0].cs.stop_post_peak_fraction, plan.runs[0].cs.stop_post_peak_fraction);
+  EXPECT_NE(plan.runs[0].ucs_cs.stop_post_peak_fraction, 0.9);
+  EXPECT_NE(early.runs[0].ucs_digest, plan.runs[0].ucs_digest);
   StudyOptions opt;
   opt.log = nullptr;
   opt.out_dir = (temp_dir() / "own_ucs" / "out").string();
@@ -614,10 +628,15 @@ TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
     EXPECT_EQ(s.ran, 1) << "shard " << k;
     EXPECT_EQ(s.references_ran, 0) << "shard " << k;
   }
-  EXPECT_EQ(read(out / "study.csv").size(), csv1.size());  // the wall times may differ, not their rows
   EXPECT_EQ(read(out / "reference_ucs.csv"), ucs1);
-  const Table t2 = csv(out / "study.csv");
-  for (std::size_t r = 1; r < 3; ++r) EXPECT_EQ(t2[r][release], t[r][release]);
+  const Table t2 = csv(out / "study.csv");  // the same figures, all but the wall time
+  ASSERT_EQ(t2.size(), t.size());
+  const std::size_t wall = column(t, "wall_time_s");
+  for (std::size_t r = 0; r < t.size(); ++r)
+    for (std::size_t c = 0; c < t[r].size(); ++c)
+      if (c != wall || r == 0) {
+        EXPECT_EQ(t2[r][c], t[r][c]) << "row " << r << " column " << t[0][c];
+      }
 }
 
 TEST(StudyRun, OwnUcsThatPutsTheApproachAboveTheReleaseFailsThatRun) {
