@@ -32,9 +32,12 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
     finished += done;
     std::string sets, own;
     for (const std::string& s : run.sets) sets += " --set " + s;
-    if (plan.sfut_reference == SfutReference::own_ucs) {  // its own UCS run first, then the SFUT
-      const bool ucs_done = read_finished_row(reference_run_dir(out, run), run.ucs_digest, row);
-      own = std::string(" (its own UCS run: ") + (ucs_done ? "finished" : "to run") + ")";
+    if (plan.sfut_reference == SfutReference::own_ucs && !done) {  // its own UCS run first, then the SFUT
+      const std::string udir = reference_run_dir(out, run);
+      StudyRow urow;
+      const bool ucs_done = read_finished_row(udir, run.ucs_digest, urow);
+      own = std::string(" (its own UCS run: ") +
+            (ucs_done ? "finished" : std::filesystem::exists(udir + "/row.toml", ec) ? "changed" : "to run") + ")";
     }
     std::printf("  %-9s %s%s:%s\n", state, run.label.c_str(), own.c_str(), sets.c_str());
   }

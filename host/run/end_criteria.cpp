@@ -20,7 +20,7 @@ EndCriteria::Failure EndCriteria::after_sample(LoopState& ls, const SeriesRow& r
       if (pending_.empty())
         pending_ = sfut && !ls.release.done
                        ? "the specimen failed before the release (stop.post_peak_fraction of the peak)"
-                       : "stress fell below stop.post_peak_fraction of the peak";
+                       : kPostPeakStop;
     } else {
       failure = Failure::flight;
       ls.phase = Phase::flight;

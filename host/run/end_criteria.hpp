@@ -14,6 +14,10 @@
 
 namespace gbdvib {
 
+// The stop reason of a run that ended past its peak, the stress fallen below
+// stop.post_peak_fraction of it: a study's own UCS run must end so (its peak is then the UCS).
+inline constexpr const char* kPostPeakStop = "stress fell below stop.post_peak_fraction of the peak";
+
 class EndCriteria {
  public:
   explicit EndCriteria(const CaseSpec& cs) : cs_(cs) {}

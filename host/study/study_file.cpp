@@ -98,6 +98,17 @@ class StudyReader : public ConfigReader {
           errors.push_back(file_ + ": study.set = " + toml_string(s) + ": sets " + name(i) + ".key " + toml_string(key) +
                            " too; drop it from set");
     }
+    if (p.sfut_reference == SfutReference::own_ucs) {  // its own UCS run sets the reference
+      const auto reference_key = [](const std::string& k) { return k.rfind("sfut.reference_", 0) == 0; };
+      for (const std::string& s : p.sets)
+        if (reference_key(set_key(s)))
+          errors.push_back(file_ + ": study.set = " + toml_string(s) + ": with sfut_reference = \"own_ucs\" each run's "
+                           "own UCS run sets the reference; drop it");
+      for (std::size_t i = 0; i < p.parameters.size(); ++i)
+        if (reference_key(p.parameters[i].key))
+          errors.push_back(file_ + ": " + name(i) + ".key = " + toml_string(p.parameters[i].key) +
+                           ": with sfut_reference = \"own_ucs\" each run's own UCS run sets the reference; drop it");
+    }
     if (!p.seeds.empty())
       for (const std::string& s : p.sets)
         if (set_key(s) == "grains.seed")

@@ -106,26 +106,39 @@ void check_size(const StudyPlan& p) {
 // stand-in reference far above any stress (so only the checks that do not depend on it apply) and
 // loaded again with the real one when its UCS run has finished (own_ucs_case).
 const std::vector<std::string> kStandInReference = {"sfut.reference_summary=\"\"", "sfut.reference_ucs_MPa=1e6"};
+const std::vector<std::string> kNoReference = {"sfut.reference_summary=\"\"", "sfut.reference_ucs_MPa=0"};
 
 void add_own_ucs(const StudyPlan& p, StudyRun& r) {
   if (r.cs.test != TestKind::sfut)
     throw CaseError({"study.sfut_reference = \"own_ucs\": the case is loading.test = \"" +
                      std::string(test_name(r.cs.test)) + "\"; the own UCS is the reference of an SFUT's release, so the "
                      "runs must be loading.test = \"sfut\" (or set sfut_reference = \"case\")"});
+  // The SFUT's reference means nothing to its UCS run: left out, so that it neither reads the
+  // base's reference summary nor reruns when that changes.
   r.ucs_sets = r.sets;
   r.ucs_sets.push_back("loading.test=\"uniaxial_compression\"");
+  r.ucs_sets.insert(r.ucs_sets.end(), kNoReference.begin(), kNoReference.end());
   r.ucs_sets.insert(r.ucs_sets.end(), p.reference_sets.begin(), p.reference_sets.end());
-  r.ucs_cs = load_case(p.base, r.ucs_sets);
+  try {
+    r.ucs_cs = load_case(p.base, r.ucs_sets);
+  } catch (const CaseError& e) {
+    std::vector<std::string> lines;
+    for (const std::string& l : e.lines)
+      lines.push_back("its own UCS case (loading.test = \"uniaxial_compression\" and study.reference_set): " + l);
+    throw CaseError(std::move(lines));
+  }
   r.ucs_digest = case_digest(r.ucs_cs);
   r.digest = text_digest("own_ucs " + case_digest(r.cs) + " " + r.ucs_digest);
 }
 
 }  // namespace
 
-CaseSpec own_ucs_case(const StudyPlan& plan, const StudyRun& run, const std::string& ucs_summary) {
+CaseSpec own_ucs_case(const StudyPlan& plan, const StudyRun& run, double own_ucs_MPa) {
+  // The value itself, not the summary's path: the resolved case (so a checkpoint's digest) then
+  // changes with the own UCS, and not with the study folder's place.
   std::vector<std::string> sets = run.sets;
-  sets.push_back("sfut.reference_ucs_MPa=0");
-  sets.push_back("sfut.reference_summary=" + toml_string(ucs_summary));
+  sets.push_back("sfut.reference_summary=\"\"");
+  sets.push_back("sfut.reference_ucs_MPa=" + toml_float(own_ucs_MPa));
   return load_case(plan.base, sets);
 }
 

@@ -76,9 +76,8 @@ void expand_study(StudyPlan& plan);
 // FNV-1a (64 bit, hex) of the resolved case text: a run is finished only for the same case.
 std::string case_digest(const CaseSpec& cs);
 
-// An own-UCS run's SFUT case: the run's overrides with the reference read from its own UCS run's
-// summary.json (sfut.reference_summary). Throws CaseError (e.g. an approach stress that the own
-// UCS puts above the release stress).
-CaseSpec own_ucs_case(const StudyPlan& plan, const StudyRun& run, const std::string& ucs_summary);
+// An own-UCS run's SFUT case: the run's overrides with sfut.reference_ucs_MPa its own UCS run's
+// peak. Throws CaseError (e.g. an approach stress that the own UCS puts above the release stress).
+CaseSpec own_ucs_case(const StudyPlan& plan, const StudyRun& run, double own_ucs_MPa);
 
 }  // namespace gbdvib

@@ -11,6 +11,7 @@
 
 #include "host/case/case_file.hpp"
 #include "host/run/checkpoint.hpp"
+#include "host/run/end_criteria.hpp"
 #include "host/run/interrupt.hpp"
 #include "host/run/run_folder.hpp"
 #include "host/study/study_hoek_brown.hpp"
@@ -211,13 +212,17 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
         urow = std::move(u.row);
       }
       out.reference_rows.push_back(urow);
+      // Its peak is the UCS only when it ended past the peak (not at a strain, time or step limit).
       const HeadlineFigure* peak = find_figure(urow, "peak_stress_MPa");
       std::string why;
-      if (urow.status != "completed" || !peak || !(peak->value > 0)) {
-        why = "its own UCS run (" + udir + ") ended without a peak: " + urow.status + ": " + urow.message;
+      if (urow.status == "blow-up") {
+        why = "its own UCS run blew up (" + udir + "/row.toml): no reference to release at";
+      } else if (urow.message != kPostPeakStop || !peak || !(peak->value > 0)) {
+        why = "its own UCS run (" + udir + ") ended by \"" + urow.message + "\", not past its peak (\"" +
+              kPostPeakStop + "\"): its largest stress is not its UCS; raise that limit in study.reference_set";
       } else {
         try {
-          own = own_ucs_case(plan, run, fs::absolute(udir + "/summary.json").lexically_normal().string());
+          own = own_ucs_case(plan, run, peak->value);
           cs = &own;
           extra.push_back({"reference_ucs_MPa", peak->value});
         } catch (const CaseError& e) {
@@ -264,6 +269,10 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
   say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
                "study_summary.csv\n",
       plan.name.c_str(), out.ran, out.skipped, out.failed, out.blew_up, out.out_dir.c_str());
+  if (own_ucs)
+    say(opt.log, "study %s: %d own UCS runs ran, %zu have a result; their tables in %s/reference_ucs.csv and "
+                 "reference_ucs_summary.csv\n",
+        plan.name.c_str(), out.references_ran, out.reference_rows.size(), out.out_dir.c_str());
   if (has_confining_parameter(plan)) {
     const std::vector<HoekBrownGroup> fits = study_hoek_brown(plan, out.rows);
     write_hoek_brown_json(out.out_dir + "/hoek_brown.json", fits);

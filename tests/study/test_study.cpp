@@ -266,6 +266,10 @@ TEST(StudyErrors, TheOwnUcsReferenceIsOfAnSfut) {
   expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"own_ucs\"\nreference_set = [\"loading.test=\\\"sfut\\\"\"]\n"
              "[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
              {"study.reference_set = \"loading.test=\\\"sfut\\\"\"", "uniaxial_compression", "drop it"});
+  // Its own UCS run sets the reference: a reference in set or a parameter would be overridden.
+  expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"own_ucs\"\nset = [\"sfut.reference_ucs_MPa=150\"]\n"
+             "[[study.parameter]]\nkey = \"geometry.height_mm\"\nvalues = [20.0]\n",
+             {"study.set = \"sfut.reference_ucs_MPa=150\"", "own UCS run sets the reference; drop it"});
   // The base is a UCS: there is no release to refer to its own strength.
   expect_one("[study]\nbase = \"base.toml\"\nsfut_reference = \"own_ucs\"\n[[study.parameter]]\nkey = \"geometry.height_mm\"\n"
              "values = [20.0, 30.0]\n",
@@ -552,15 +556,16 @@ TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
 // uniaxial run of its own specimen, and released at its fraction of that run's peak.
 const std::string kOwnUcsSets =
     "set = [\"geometry.height_mm=40\", \"geometry.thickness_mm=20\", \"mesh.size_mm=2.0\", "
-    "\"loading.platen_velocity_m_s=0.2\", \"sfut.after_failure_time_s=2e-4\", \"sfut.reference_ucs_MPa=0\", "
+    "\"loading.platen_velocity_m_s=0.2\", \"sfut.after_failure_time_s=2e-4\", "
     "\"output.progress=false\", \"output.pictures=false\", \"output.snapshot_events=false\", \"output.sample_every=100\"";
 
+// The paper's SFUT without a reference UCS: alone it could not run; its own UCS run gives one.
 std::string paper_sfut() {
-  return "include = \"" + (fs::path(GBDVIB_SOURCE_DIR) / "cases" / "paper" / "sfut.toml").string() + "\"\n";
+  return "include = \"" + (fs::path(GBDVIB_SOURCE_DIR) / "cases" / "paper" / "sfut.toml").string() + "\"\n" +
+         "[sfut]\nreference_ucs_MPa = 0.0\n";
 }
 
 TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
-  // sfut.reference_ucs_MPa = 0: the case alone could not run (no reference); its own UCS is it.
   const std::string study = "[study]\nbase = \"base.toml\"\nseeds = [1, 2]\nsfut_reference = \"own_ucs\"\n" + kOwnUcsSets + "]\n";
   const StudyPlan plan = plan_of("own_ucs", paper_sfut(), study);
   ASSERT_EQ(plan.runs.size(), 2u);
@@ -601,10 +606,6 @@ TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
     releases.push_back(std::stod(t[r][release]));
     EXPECT_GE(releases.back(), 0.8 * refs.back());
     EXPECT_LT(releases.back(), 0.8 * refs.back() * 1.01);
-    const std::string summary = read(fs::path(run_dir(opt.out_dir, plan.runs[r - 1])) / "summary.json");
-    EXPECT_NE(summary.find(fs::absolute(fs::path(reference_run_dir(opt.out_dir, plan.runs[r - 1])) / "summary.json")
-                               .lexically_normal().string()),
-              std::string::npos);
   }
   // The seeds' specimens differ in strength, so their releases do: each at its own.
   EXPECT_NE(refs[0], refs[1]);
@@ -637,6 +638,78 @@ TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
       if (c != wall || r == 0) {
         EXPECT_EQ(t2[r][c], t[r][c]) << "row " << r << " column " << t[0][c];
       }
+}
+
+TEST(StudyRun, OwnUcsSfutResumesAfterItsUcsAndNotAfterTheUcsChanged) {
+  const std::string head = "[study]\nbase = \"base.toml\"\nseeds = [1]\nsfut_reference = \"own_ucs\"\n";
+  const std::string study = head + kOwnUcsSets + "]\n";
+  const StudyPlan plan = plan_of("own_resume", paper_sfut(), study);
+  StudyOptions opt;
+  opt.log = nullptr;
+  opt.out_dir = (temp_dir() / "own_resume" / "out").string();
+  const StudyOutcome whole = run_study(plan, opt);
+  ASSERT_EQ(whole.exit_code(), 0);
+  ASSERT_EQ(whole.rows.size(), 1u);
+  const fs::path sfut = run_dir(opt.out_dir, plan.runs[0]);
+  const auto interrupt_sfut = [&](const StudyPlan& p) {  // its UCS finished, the SFUT cut after step 600
+    fs::remove(sfut / "row.toml");
+    fs::remove(sfut / "checkpoint.h5");  // the last cut's, which a run that went on to its end leaves
+    StudyOptions cut = opt;
+    cut.interrupt_at_step = 600;
+    const StudyOutcome o = run_study(p, cut);
+    EXPECT_EQ(o.interrupted_by, SIGINT);
+    EXPECT_TRUE(fs::exists(sfut / "checkpoint.h5"));
+  };
+  interrupt_sfut(plan);
+  const StudyOutcome resumed = run_study(plan, opt);
+  EXPECT_EQ(resumed.ran, 1);
+  EXPECT_EQ(resumed.references_ran, 0);
+  EXPECT_NE(read(sfut / "summary.json").find("\"restarted_from\""), std::string::npos);
+  ASSERT_EQ(resumed.rows.size(), 1u);
+  for (const HeadlineFigure& f : whole.rows[0].figures)
+    if (f.name != "wall_time_s") {
+      const HeadlineFigure* g = find_figure(resumed.rows[0], f.name);
+      ASSERT_NE(g, nullptr) << f.name;
+      EXPECT_EQ(g->value, f.value) << f.name;
+    }
+
+  // The own UCS changes (its loading rate): it runs again, and the cut SFUT starts afresh at the
+  // new reference instead of going on from a checkpoint released at the old one.
+  interrupt_sfut(plan);
+  const StudyPlan slower = plan_of("own_resume", paper_sfut(),
+                                   head + "reference_set = [\"loading.platen_velocity_m_s=0.1\"]\n" + kOwnUcsSets + "]\n");
+  const StudyOutcome changed = run_study(slower, opt);
+  EXPECT_EQ(changed.references_ran, 1);
+  EXPECT_EQ(changed.ran, 1);
+  EXPECT_EQ(read(sfut / "summary.json").find("\"restarted_from\""), std::string::npos);
+  const double old_ref = find_figure(whole.rows[0], "reference_ucs_MPa")->value;
+  const double new_ref = find_figure(changed.rows[0], "reference_ucs_MPa")->value;
+  EXPECT_NE(new_ref, old_ref);
+  EXPECT_GE(find_figure(changed.rows[0], "release_stress_MPa")->value, 0.8 * new_ref);
+  EXPECT_LT(find_figure(changed.rows[0], "release_stress_MPa")->value, 0.8 * new_ref * 1.01);
+}
+
+TEST(StudyRun, OwnUcsThatDidNotPassItsPeakOrBlewUpReleasesNothing) {
+  // An own UCS run that stopped at a limit before its peak (its largest stress is not its UCS),
+  // or blew up: that run's SFUT fails, saying why; the study goes on.
+  for (const auto& [extra, part] : std::vector<std::pair<std::string, std::string>>{
+           {"stop.steps=200", "ended by \"step limit (stop.steps)\", not past its peak"},
+           {"solver.dt_s=1e-5", "its own UCS run blew up"}}) {
+    StudyOptions opt;
+    opt.log = nullptr;
+    opt.out_dir = (temp_dir() / "own_limit" / extra).string();
+    const StudyOutcome o = run_study(
+        plan_of("own_limit", paper_sfut(),
+                "[study]\nbase = \"base.toml\"\nseeds = [1]\nsfut_reference = \"own_ucs\"\nreference_set = [\"" + extra +
+                    "\"]\n" + kOwnUcsSets + "]\n"),
+        opt);
+    EXPECT_EQ(o.references_ran, 1) << extra;
+    EXPECT_EQ(o.ran, 0) << extra;
+    EXPECT_EQ(o.exit_code(), 1) << extra;
+    ASSERT_EQ(o.rows.size(), 1u);
+    EXPECT_EQ(o.rows[0].status, "failed");
+    EXPECT_NE(o.rows[0].message.find(part), std::string::npos) << o.rows[0].message;
+  }
 }
 
 TEST(StudyRun, OwnUcsThatPutsTheApproachAboveTheReleaseFailsThatRun) {
