@@ -121,6 +121,17 @@ std::size_t column(const Table& t, const std::string& name) {
   return 0;
 }
 
+// Two study tables hold the same cells, all but the runs' wall times.
+void expect_same_but_wall_time(const Table& a, const Table& b) {
+  ASSERT_EQ(a.size(), b.size());
+  const std::size_t wall = column(a, "wall_time_s");
+  for (std::size_t r = 0; r < a.size(); ++r)
+    for (std::size_t c = 0; c < a[r].size(); ++c)
+      if (c != wall || r == 0) {
+        EXPECT_EQ(a[r][c], b[r][c]) << "row " << r << " column " << a[0][c];
+      }
+}
+
 // ---- plan expansion ----
 
 TEST(StudyPlan, GridIsTheCartesianProductLastParameterFastest) {
@@ -541,14 +552,7 @@ TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
   whole.log = nullptr;
   whole.out_dir = (temp_dir() / "shards" / "whole").string();
   EXPECT_EQ(run_study(plan, whole).ran, 5);
-  const Table a = csv(fs::path(opt.out_dir) / "study.csv"), b = csv(fs::path(whole.out_dir) / "study.csv");
-  ASSERT_EQ(a.size(), b.size());
-  const std::size_t wall = column(a, "wall_time_s");
-  for (std::size_t r = 0; r < a.size(); ++r)
-    for (std::size_t c = 0; c < a[r].size(); ++c)
-      if (c != wall || r == 0) {
-        EXPECT_EQ(a[r][c], b[r][c]) << "row " << r << " column " << a[0][c];
-      }
+  expect_same_but_wall_time(csv(fs::path(opt.out_dir) / "study.csv"), csv(fs::path(whole.out_dir) / "study.csv"));
 }
 
 // The paper releases the face "when the axial stress reaches about 80 % of the UCS of the
@@ -630,14 +634,7 @@ TEST(StudyRun, OwnUcsReleasesEachSpecimenAtItsOwnStrength) {
     EXPECT_EQ(s.references_ran, 0) << "shard " << k;
   }
   EXPECT_EQ(read(out / "reference_ucs.csv"), ucs1);
-  const Table t2 = csv(out / "study.csv");  // the same figures, all but the wall time
-  ASSERT_EQ(t2.size(), t.size());
-  const std::size_t wall = column(t, "wall_time_s");
-  for (std::size_t r = 0; r < t.size(); ++r)
-    for (std::size_t c = 0; c < t[r].size(); ++c)
-      if (c != wall || r == 0) {
-        EXPECT_EQ(t2[r][c], t[r][c]) << "row " << r << " column " << t[0][c];
-      }
+  expect_same_but_wall_time(csv(out / "study.csv"), t);
 }
 
 TEST(StudyRun, OwnUcsSfutResumesAfterItsUcsAndNotAfterTheUcsChanged) {
