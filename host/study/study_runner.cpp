@@ -226,7 +226,9 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
           cs = &own;
           extra.push_back({"reference_ucs_MPa", peak->value});
         } catch (const CaseError& e) {
-          why = "with its own UCS of " + shortest(peak->value) + " MPa: " + join(e.lines, "; ");
+          char ucs[32];
+          std::snprintf(ucs, sizeof ucs, "%.4g", peak->value);
+          why = "with its own UCS of " + std::string(ucs) + " MPa: " + join(e.lines, "; ");
         }
       }
       if (!why.empty()) {
