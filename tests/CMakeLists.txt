@@ -80,6 +80,7 @@ gbdvib_test(run/test_cell_layout $<TARGET_OBJECTS:gbdvib_kernels_layout_left>)
 target_compile_definitions(test_cell_layout PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
 add_dependencies(test_cell_layout gbdvib)
 gbdvib_test(study/test_study)
+gbdvib_test(study/test_study_own_ucs)
 # gbdvib calibrate: its runs are child processes of the gbdvib binary.
 gbdvib_test(calibrate/test_calibrate)
 target_compile_definitions(test_calibrate PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
