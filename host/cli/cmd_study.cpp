@@ -27,8 +27,13 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
     StudyRow row;
     const bool done = read_finished_row(dir, run.digest, row);
     std::error_code ec;
-    // "changed": a row.toml of another case (the base or a value changed since): it reruns.
-    const char* state = done ? "finished" : std::filesystem::exists(dir + "/row.toml", ec) ? "changed" : "to run";
+    // "failed": it failed last time (row.toml says why) and runs again; "changed": a row.toml of
+    // another case (the base or a value changed since): it reruns.
+    StudyRow failed;
+    const char* state = done                                        ? "finished"
+                        : read_failed_row(dir, run.digest, failed)  ? "failed"
+                        : std::filesystem::exists(dir + "/row.toml", ec) ? "changed"
+                                                                         : "to run";
     finished += done;
     std::string sets, own;
     for (const std::string& s : run.sets) sets += " --set " + s;
@@ -40,6 +45,7 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
             (ucs_done ? "finished" : std::filesystem::exists(udir + "/row.toml", ec) ? "changed" : "to run") + ")";
     }
     std::printf("  %-9s %s%s:%s\n", state, run.label.c_str(), own.c_str(), sets.c_str());
+    if (!done && !failed.message.empty()) std::printf("            it failed last time: %s\n", failed.message.c_str());
   }
   std::printf("study %s: valid; %zu of %zu runs finished, %zu to run (dry run: nothing ran)\n", plan.name.c_str(),
               finished, plan.runs.size(), plan.runs.size() - finished);

@@ -20,7 +20,7 @@ const HeadlineFigure* find_figure(const StudyRow& r, const std::string& name) {
   return nullptr;
 }
 
-bool read_finished_row(const std::string& dir, const std::string& digest, StudyRow& row) {
+bool read_row(const std::string& dir, const std::string& digest, StudyRow& row) {
   const std::string path = dir + "/row.toml";
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
@@ -28,7 +28,7 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
   try {
     t = toml::parse_file(path);
   } catch (const toml::parse_error&) {
-    return false;  // a damaged row: the run is not finished
+    return false;  // a damaged row: the run is neither finished nor failed
   }
   if (t["digest"].value_or(std::string()) != digest) return false;
   row.label = t["label"].value_or(std::string());
@@ -46,7 +46,25 @@ bool read_finished_row(const std::string& dir, const std::string& digest, StudyR
     std::stable_sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (auto& e : fs) row.figures.push_back(std::move(e.second));
   }
-  return row.status == "completed" || row.status == "blow-up";
+  return true;
+}
+
+std::string row_status(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(dir + "/row.toml", ec)) return "";
+  try {
+    return toml::parse_file(dir + "/row.toml")["status"].value_or(std::string());
+  } catch (const toml::parse_error&) {
+    return "";
+  }
+}
+
+bool read_finished_row(const std::string& dir, const std::string& digest, StudyRow& row) {
+  return read_row(dir, digest, row) && (row.status == "completed" || row.status == "blow-up");
+}
+
+bool read_failed_row(const std::string& dir, const std::string& digest, StudyRow& row) {
+  return read_row(dir, digest, row) && row.status == "failed";
 }
 
 namespace {

@@ -28,8 +28,11 @@ namespace {
 void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const std::string& digest,
                const StudyRow& row, double wall_s) {
   RowRecord rec;
-  rec.header = "# One run of study " + plan.name + " (gbdvib study): written after the run; the study skips the run\n"
-               "# while this file holds the digest of its case.\n";
+  rec.header = row.status == "failed"
+                   ? "# One run of study " + plan.name + " (gbdvib study): it failed (message); the study's tables hold it\n"
+                     "# as failed, and the next call runs it again.\n"
+                   : "# One run of study " + plan.name + " (gbdvib study): written after the run; the study skips the run\n"
+                     "# while this file holds the digest of its case.\n";
   rec.digest = digest;
   rec.seed = run.seed;
   rec.wall_s = wall_s;
@@ -39,6 +42,23 @@ void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& ru
 }
 
 using Clock = std::chrono::steady_clock;
+
+// A run that failed: its row.toml says so (status "failed", the reason, this build), read back, so
+// that every shard's tables hold the same row for it whichever shard ran it. The run is not
+// finished: the next call runs it again and overwrites this row.
+StudyRow record_failure(const std::string& dir, const StudyPlan& plan, const StudyRun& run, const std::string& digest,
+                        const std::string& why, double wall_s) {
+  StudyRow row;
+  row.label = run.label;
+  row.status = "failed";
+  row.message = why;
+  row.gbdvib_version = version();
+  row.source_commit = source_commit();
+  fs::create_directories(dir);
+  write_row(dir, plan, run, digest, row, wall_s);
+  if (!read_failed_row(dir, digest, row)) throw std::runtime_error(dir + "/row.toml: cannot read back the study row");
+  return row;
+}
 
 std::string peak_text(const StudyRow& r) {
   const HeadlineFigure* p = find_figure(r, "peak_stress_MPa");
@@ -53,7 +73,7 @@ std::string peak_text(const StudyRow& r) {
 // read back. `again_head` repeats the progress line's head after the run's own progress lines;
 // `end` ends the line that says how it ended ("\n", or "," when more of the line follows).
 struct Executed {
-  StudyRow row;
+  StudyRow row;            // as its row.toml holds it (a failed run's too)
   std::string failure;     // the run threw: why
   int interrupted_by = 0;  // the signal that stopped it
 };
@@ -67,8 +87,13 @@ Executed execute(const StudyPlan& plan, const StudyRun& run, const CaseSpec& cs,
   ro.handle_signals = opt.handle_signals;
   ro.restart = resumable_checkpoint(dir, cs);
   ro.interrupt_at_step = opt.interrupt_at_step;
-  if (!ro.restart.empty()) say(opt.log, " continuing from its checkpoint.h5 ...");
-  else remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
+  if (!ro.restart.empty()) {
+    say(opt.log, " continuing from its checkpoint.h5 ...");
+    std::error_code ec;
+    fs::remove(dir + "/row.toml", ec);  // that of a try that failed after the checkpoint: this try replaces it
+  } else {
+    remove_run_files(dir);  // a run of another case, or one that failed: its files are not this run's
+  }
   // The run's own progress line (stderr) comes between the two halves of ours.
   const bool run_progress = cs.progress;
   if (run_progress) say(opt.log, "\n");
@@ -83,6 +108,7 @@ Executed execute(const StudyPlan& plan, const StudyRun& run, const CaseSpec& cs,
   const std::string again = run_progress ? again_head : "";
   if (!out.failure.empty()) {
     say(opt.log, "%s failed after %.1f s: %s\n", again.c_str(), wall, out.failure.c_str());
+    out.row = record_failure(dir, plan, run, digest, out.failure, wall);
     return out;
   }
   if (r.interrupted_by) {
@@ -139,7 +165,10 @@ std::string reference_run_dir(const std::string& out_dir, const StudyRun& run) {
 std::string resumable_checkpoint(const std::string& dir, const CaseSpec& cs) {
   const std::string cp = dir + "/checkpoint.h5";
   std::error_code ec;
-  if (fs::exists(dir + "/row.toml", ec) || !fs::is_regular_file(cp, ec)) return "";
+  if (!fs::is_regular_file(cp, ec)) return "";
+  // A finished run's row (or one of another case) ends it; a failed try's row does not: the
+  // checkpoint says by its own digest whether it is of this case.
+  if (fs::exists(dir + "/row.toml", ec) && row_status(dir) != "failed") return "";
   try {
     EngineCheckpoint e;
     LoopState s;
@@ -174,6 +203,9 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
       if (read_finished_row(dir, run.digest, row)) {
         ++out.other_finished;
         out.rows.push_back(std::move(row));
+      } else if (read_failed_row(dir, run.digest, row)) {  // in the tables as in those of the shard that ran it
+        ++out.other_failed;
+        out.rows.push_back(std::move(row));
       } else {
         ++out.other_pending;
       }
@@ -205,7 +237,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
         }
         if (!u.failure.empty()) {
           ++out.failed;
-          out.rows.push_back({run.label, "failed", "its own UCS run failed: " + u.failure, {}});
+          out.rows.push_back(record_failure(dir, plan, run, run.digest, "its own UCS run failed: " + u.failure, 0));
           continue;
         }
         ++out.references_ran;
@@ -234,7 +266,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
       if (!why.empty()) {
         ++out.failed;
         say(opt.log, " failed: %s\n", why.c_str());
-        out.rows.push_back({run.label, "failed", why, {}});
+        out.rows.push_back(record_failure(dir, plan, run, run.digest, why, 0));
         continue;
       }
       char b[96];
@@ -249,7 +281,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     }
     if (!e.failure.empty()) {
       ++out.failed;
-      out.rows.push_back({run.label, "failed", e.failure, {}});
+      out.rows.push_back(std::move(e.row));
       continue;
     }
     ++out.ran;
@@ -258,10 +290,10 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
   }
 
   if (opt.shards > 1)
-    say(opt.log, "study %s: shard %d/%d; of the other shards' %d runs, %d are finished and %d not yet: the tables "
-                 "hold every finished run\n",
-        plan.name.c_str(), opt.shard, opt.shards, out.other_finished + out.other_pending, out.other_finished,
-        out.other_pending);
+    say(opt.log, "study %s: shard %d/%d; of the other shards' %d runs, %d are finished, %d failed and %d not yet: "
+                 "the tables hold every finished or failed run\n",
+        plan.name.c_str(), opt.shard, opt.shards, out.other_finished + out.other_failed + out.other_pending,
+        out.other_finished, out.other_failed, out.other_pending);
   write_study_csv(out.out_dir + "/study.csv", plan, out.rows);
   write_summary_csv(out.out_dir + "/study_summary.csv", plan, out.rows);
   if (own_ucs) {  // the own UCS runs in tables of their own: the same labels, one row per run

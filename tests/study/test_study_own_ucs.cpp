@@ -1,6 +1,6 @@
 // A study whose SFUTs are released at each specimen's own UCS (sfut_reference = "own_ucs"): the
 // plan's checks, the reference from the own UCS run, resume, a changed own UCS, and the runs that
-// give no reference.
+// give no reference (failed: in every shard's tables).
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -12,6 +12,7 @@
 #include "host/case/case_file.hpp"
 #include "host/case/text_file.hpp"
 #include "host/study/study.hpp"
+#include "host/version.hpp"
 #include "tests/study/study_test_util.hpp"
 
 using namespace gbdvib;
@@ -193,6 +194,49 @@ TEST(StudyRun, OwnUcsThatDidNotPassItsPeakOrBlewUpReleasesNothing) {
     EXPECT_EQ(o.rows[0].status, "failed");
     EXPECT_NE(o.rows[0].message.find(part), std::string::npos) << o.rows[0].message;
   }
+}
+
+TEST(StudyRun, AFailedRunIsInEveryShardsTablesAndRunsAgain) {
+  // Two runs that fail (their own UCS runs stop at a step limit before the peak), one a shard: the
+  // second shard's tables hold the first shard's failed row as the first shard wrote it (status
+  // and build, from its row.toml), the same bytes as a study run whole in one process; the next
+  // call runs the failed runs again.
+  const std::string study = "[study]\nbase = \"base.toml\"\nseeds = [1, 2]\nsfut_reference = \"own_ucs\"\n"
+                            "reference_set = [\"stop.steps=200\"]\n" + kOwnUcsSets + "]\n";
+  const StudyPlan plan = plan_of("own_failed", paper_sfut(), study);
+  StudyOptions opt;
+  opt.log = nullptr;
+  opt.out_dir = (temp_dir() / "own_failed" / "sharded").string();
+  opt.shards = 2;
+  for (int k = 1; k <= 2; ++k) {
+    opt.shard = k;
+    const StudyOutcome o = run_study(plan, opt);
+    EXPECT_EQ(o.failed, 1) << "shard " << k;
+    EXPECT_EQ(o.other_failed, k - 1) << "shard " << k;
+    EXPECT_EQ(o.other_pending, 2 - k) << "shard " << k;
+  }
+  const Table sharded = csv(fs::path(opt.out_dir) / "study.csv");
+  ASSERT_EQ(sharded.size(), 3u);  // the header and both failed runs
+  const std::size_t status = column(sharded, "status"), build = column(sharded, "gbdvib_version");
+  for (std::size_t r = 1; r < 3; ++r) {
+    EXPECT_EQ(sharded[r][status], "failed") << "row " << r;
+    EXPECT_EQ(sharded[r][build], gbdvib::version()) << "row " << r;
+  }
+  StudyOptions whole;
+  whole.log = nullptr;
+  whole.out_dir = (temp_dir() / "own_failed" / "whole").string();
+  const StudyOutcome w = run_study(plan, whole);
+  EXPECT_EQ(w.failed, 2);
+  EXPECT_EQ(read(fs::path(whole.out_dir) / "study.csv"), read(fs::path(opt.out_dir) / "study.csv"));
+  EXPECT_EQ(read(fs::path(whole.out_dir) / "study_summary.csv"), read(fs::path(opt.out_dir) / "study_summary.csv"));
+  // The failed run's row.toml keeps the reason; the next call runs it (and its own UCS) again.
+  StudyRow row;
+  ASSERT_TRUE(read_failed_row(run_dir(whole.out_dir, plan.runs[0]), plan.runs[0].digest, row));
+  EXPECT_NE(row.message.find("not past its peak"), std::string::npos) << row.message;
+  EXPECT_FALSE(read_finished_row(run_dir(whole.out_dir, plan.runs[0]), plan.runs[0].digest, row));
+  const StudyOutcome again = run_study(plan, whole);
+  EXPECT_EQ(again.skipped, 0);
+  EXPECT_EQ(again.failed, 2);
 }
 
 TEST(StudyRun, OwnUcsThatPutsTheApproachAboveTheReleaseFailsThatRun) {
