@@ -54,7 +54,8 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
 
 }  // namespace
 
-int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run, const std::string& shard) {
+int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run, const std::string& shard,
+              bool tables_only) {
   StudyOptions opt;
   if (!shard.empty()) {
     std::string why;
@@ -68,7 +69,8 @@ int cmd_study(const std::string& study_path, const std::string& out_dir, bool dr
   opt.handle_signals = true;
   if (dry_run) return print_plan(plan, study_out_dir(plan, opt));
   KernelScope kernels;
-  return run_study(plan, opt).exit_code();
+  opt.tables_only = tables_only;
+  return run_study(plan, opt).exit_code();  // with --tables, 0: no run of this call failed
 }
 
 }  // namespace gbdvib

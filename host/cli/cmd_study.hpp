@@ -1,4 +1,4 @@
-// `gbdvib study STUDY.toml [--out DIR] [--dry-run] [--shard K/N]`: a parameter study over a base case, its runs
+// `gbdvib study STUDY.toml [--out DIR] [--dry-run] [--shard K/N] [--tables]`: a parameter study over a base case, its runs
 // one after another in this process, finished runs skipped (host/study/study.hpp).
 #pragma once
 #include <string>
@@ -10,7 +10,9 @@ namespace gbdvib {
 // Kokkos unless it is running, runs the study into out_dir (empty: out/study/<name>) and returns
 // 0 when every run completed, 1 when one failed or blew up, 128 + signal when interrupted.
 // shard "K/N" (empty: all): this process runs the runs K, K + N, … (1-based) and writes the
-// tables from every finished row; a bad K/N is exit 2 before anything.
-int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run, const std::string& shard = "");
+// tables from every finished row; a bad K/N is exit 2 before anything. tables_only (--tables):
+// runs nothing, writes the tables from the rows on disk and returns 0.
+int cmd_study(const std::string& study_path, const std::string& out_dir, bool dry_run, const std::string& shard = "",
+              bool tables_only = false);
 
 }  // namespace gbdvib

@@ -131,8 +131,12 @@ int main(int argc, char** argv) {
   study->add_option("--out", out, "output folder (default out/study/<study-name>)");
   study->add_flag("--dry-run", dry_run, "validate every run and print the plan; run nothing");
   std::string shard;
-  study->add_option("--shard", shard, "K/N: run only the runs K, K+N, ... (several processes or a job array run "
-                                      "a study together; the tables hold every finished run)");
+  auto* shard_opt = study->add_option("--shard", shard, "K/N: run only the runs K, K+N, ... (several processes or a job "
+                                                       "array run a study together; the tables hold every finished run)");
+  bool tables_only = false;
+  study->add_flag("--tables", tables_only, "run nothing: write the tables from the runs finished (or failed) so far")
+      ->excludes(shard_opt)
+      ->excludes("--dry-run");
 
   auto* calibrate = app.add_subcommand(
       "calibrate", "fit the material's parameters to targets, stage by stage; finished runs are read, not rerun");
@@ -190,7 +194,7 @@ int main(int argc, char** argv) {
       pictures_opt.inset = !no_inset;
       return gbdvib::cmd_pictures(pictures_dir, pictures_opt);
     }
-    if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard);
+    if (study->parsed()) return gbdvib::cmd_study(study_path, out, dry_run, shard, tables_only);
     if (calibrate->parsed()) return gbdvib::cmd_calibrate(calibration_path, out, jobs, dry_run);
     return cmd_run(argv[0], case_path, sets, out, restart, overwrite);
   } catch (const gbdvib::CaseError& e) {

@@ -198,7 +198,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     const std::string dir = run_dir(out.out_dir, run);
     const std::string udir = own_ucs ? reference_run_dir(out.out_dir, run) : "";
     StudyRow row, urow;
-    if (int(i % std::size_t(opt.shards)) != opt.shard - 1) {  // another shard's run
+    if (opt.tables_only || int(i % std::size_t(opt.shards)) != opt.shard - 1) {  // not this call's run
       if (own_ucs && read_finished_row(udir, run.ucs_digest, urow)) out.reference_rows.push_back(std::move(urow));
       if (read_finished_row(dir, run.digest, row)) {
         ++out.other_finished;
@@ -289,7 +289,10 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     out.rows.push_back(std::move(e.row));
   }
 
-  if (opt.shards > 1)
+  if (opt.tables_only)
+    say(opt.log, "study %s: tables only (nothing ran): of its %zu runs, %d are finished, %d failed and %d not yet\n",
+        plan.name.c_str(), total, out.other_finished, out.other_failed, out.other_pending);
+  else if (opt.shards > 1)
     say(opt.log, "study %s: shard %d/%d; of the other shards' %d runs, %d are finished, %d failed and %d not yet: "
                  "the tables hold every finished or failed run\n",
         plan.name.c_str(), opt.shard, opt.shards, out.other_finished + out.other_failed + out.other_pending,
@@ -300,10 +303,17 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     write_study_csv(out.out_dir + "/reference_ucs.csv", plan, out.reference_rows);
     write_summary_csv(out.out_dir + "/reference_ucs_summary.csv", plan, out.reference_rows);
   }
-  say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
-               "study_summary.csv\n",
-      plan.name.c_str(), out.ran, out.skipped, out.failed, out.blew_up, out.out_dir.c_str());
-  if (own_ucs)
+  if (opt.tables_only)
+    say(opt.log, "study %s: tables in %s/study.csv and study_summary.csv\n", plan.name.c_str(), out.out_dir.c_str());
+  else
+    say(opt.log, "study %s: %d ran, %d skipped (finished), %d failed, %d blew up; tables in %s/study.csv and "
+                 "study_summary.csv\n",
+        plan.name.c_str(), out.ran, out.skipped, out.failed, out.blew_up, out.out_dir.c_str());
+  if (own_ucs && opt.tables_only)
+    say(opt.log, "study %s: %zu own UCS runs have a result; their tables in %s/reference_ucs.csv and "
+                 "reference_ucs_summary.csv\n",
+        plan.name.c_str(), out.reference_rows.size(), out.out_dir.c_str());
+  else if (own_ucs)
     say(opt.log, "study %s: %d own UCS runs ran, %zu have a result; their tables in %s/reference_ucs.csv and "
                  "reference_ucs_summary.csv\n",
         plan.name.c_str(), out.references_ran, out.reference_rows.size(), out.out_dir.c_str());

@@ -20,12 +20,16 @@ struct StudyOptions {
   // others' finished and failed rows are read from disk, so the tables (written from the row files, in
   // plan order) are the same bytes whichever process writes them last, and whatever N.
   int shard = 1, shards = 1;
+  // --tables: run nothing; every run is read from disk as another shard's would be, and the
+  // tables are written from what has finished or failed so far (a study still running elsewhere).
+  bool tables_only = false;
 };
 
 struct StudyOutcome {
   int ran = 0, skipped = 0, failed = 0, blew_up = 0;
   int references_ran = 0;       // own UCS runs (sfut_reference = "own_ucs") run by this call
-  int other_finished = 0, other_failed = 0, other_pending = 0;  // other shards' runs: finished, failed, not yet
+  // Runs this call did not run (other shards', or all with tables_only): finished, failed, not yet.
+  int other_finished = 0, other_failed = 0, other_pending = 0;
   int interrupted_by = 0;       // the signal that stopped the study, or 0
   std::vector<StudyRow> rows;   // the runs that have a result, in plan order
   std::vector<StudyRow> reference_rows;  // their own UCS runs that have a result (own_ucs), in plan order

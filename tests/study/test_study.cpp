@@ -393,7 +393,8 @@ values = [0.0, 10.0, 20.0, 40.0]
 }  // namespace
 
 TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
-  // --shard K/N: three processes' worth of shards over one folder, then the same study unsharded
+  // --shard K/N: three processes' worth of shards over one folder (after each, --tables writes the
+  // same tables without running anything), then the same study unsharded
   // in another folder. Each shard runs only its runs; the last one's tables hold every run; a
   // pass over the folder that runs nothing writes the same bytes; and the figures equal the
   // unsharded study's, every column but the wall time.
@@ -414,6 +415,16 @@ TEST(StudyRun, ShardsRunTheirShareAndTheTablesAreTheSameBytes) {
     EXPECT_EQ(o.other_pending, 5 - ran - o.ran) << "shard " << k;
     ran += o.ran;
     EXPECT_EQ(csv(fs::path(opt.out_dir) / "study.csv").size(), std::size_t(1 + ran));  // header + finished rows
+    // --tables (tables_only): runs nothing and writes the same bytes from the rows so far.
+    const std::string after_shard = read(fs::path(opt.out_dir) / "study.csv");
+    StudyOptions tables = opt;
+    tables.shard = tables.shards = 1;
+    tables.tables_only = true;
+    const StudyOutcome t = run_study(plan, tables);
+    EXPECT_EQ(t.ran + t.skipped, 0) << "shard " << k;
+    EXPECT_EQ(t.other_finished, ran) << "shard " << k;
+    EXPECT_EQ(t.other_pending, 5 - ran) << "shard " << k;
+    EXPECT_EQ(read(fs::path(opt.out_dir) / "study.csv"), after_shard) << "shard " << k;
   }
   const std::string sharded_csv = read(fs::path(opt.out_dir) / "study.csv");
   const std::string sharded_summary = read(fs::path(opt.out_dir) / "study_summary.csv");
