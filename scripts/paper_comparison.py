@@ -371,6 +371,28 @@ def mc2_trends(lines, root=CELL_STUDIES):
 
 
 OWN_UCS_FIGS = [("reference_ucs_MPa", "own UCS (MPa)", 1), ("release_stress_MPa", "release stress (MPa)", 1)]
+# Released at their own UCS, specimens of different strength store different energies: the burst
+# per joule stored (ours) is the largest ejected kinetic energy over the strain energy at the release.
+PER_JOULE = ("max_ejected_per_release_energy", "max ejected KE / strain energy at release", 1)
+
+
+def add_per_run_ratio(root, name, rows, fig, num_fig, den_fig):
+    """Puts fig_mean and fig_std (over the completed runs of each combination, from study.csv) of
+    num_fig / den_fig into the summary rows: a ratio per run, not a ratio of the means."""
+    path = os.path.join(root, name, "study.csv")
+    if not os.path.exists(path):
+        return
+    per = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            a, b = num(r, num_fig), num(r, den_fig)
+            if r.get("status") == "completed" and not math.isnan(a) and b > 0:
+                per.setdefault(r["label"].split("_seed=")[0], []).append(a / b)
+    for row in rows:
+        v = per.get(row.get("combination", ""), [])
+        if v:
+            m, sd = mean_sd(v)
+            row[fig + "_mean"], row[fig + "_std"] = str(m), str(sd)
 
 
 def own_ucs_trends(lines, prefix, tag, root=CELL_STUDIES):
@@ -388,7 +410,10 @@ def own_ucs_trends(lines, prefix, tag, root=CELL_STUDIES):
             continue
         lines.append(f"Ours: {command(study)}: before each SFUT its own specimen loaded uniaxially "
                      "(`sfut_reference = \"own_ucs\"`), the SFUT released at 80 % of that run's peak.\n")
-        trend_table(lines, rows, key, label, fig, expect, OWN_UCS_FIGS + FIGS)
+        add_per_run_ratio(root, name, rows, PER_JOULE[0], "max_ejected_kinetic_energy_J_per_m",
+                          "release_strain_energy_J_per_m")
+        trend_table(lines, rows, key, label, fig, expect, OWN_UCS_FIGS + FIGS + [PER_JOULE])
+        lines.append("Per joule stored: " + verdict(rows, key, PER_JOULE[0], expect) + ".\n")
         reading(lines, os.path.join(root, name))
 
 

@@ -51,4 +51,17 @@ check(pc.band_angle(170.0) == -10.0 and pc.band_angle(90.0) == 90.0 and pc.band_
 check(pc.band_inclination(125.0) == 55.0 and pc.band_inclination(62.0) == 62.0, "band_inclination")
 m, sd = pc.mean_sd([1.0, 2.0, 3.0])
 check(m == 2.0 and sd == 1.0 and math.isnan(pc.mean_sd([4.0])[1]), "mean_sd")
-print("paper_comparison verdicts: 9 checks passed")
+# the burst per joule stored: a ratio per run from study.csv (completed runs), then mean ± SD per
+# combination; runs 2/4 and 6/2 give 0.5 and 3 (mean 1.75, SD 1.768), not the ratio of means 8/6
+import tempfile
+with tempfile.TemporaryDirectory() as d:
+    os.makedirs(os.path.join(d, "s"))
+    with open(os.path.join(d, "s", "study.csv"), "w") as f:
+        f.write("label,grains.direction,seed,status,a,b\n"
+                "vertical_seed=1,vertical,1,completed,2,4\nvertical_seed=2,vertical,2,completed,6,2\n"
+                "vertical_seed=3,vertical,3,failed,,\nhorizontal_seed=1,horizontal,1,completed,1,0\n")
+    rows = [{"combination": "vertical"}, {"combination": "horizontal"}]
+    pc.add_per_run_ratio(d, "s", rows, "r", "a", "b")
+    check(float(rows[0]["r_mean"]) == 1.75 and abs(float(rows[0]["r_std"]) - 2.5 / math.sqrt(2)) < 1e-12, rows[0])
+    check("r_mean" not in rows[1], rows[1])  # no stored energy: no ratio
+print("paper_comparison verdicts: 11 checks passed")
