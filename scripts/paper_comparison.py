@@ -4,12 +4,15 @@ cases/paper/studies/ (out/study/<name>/study_summary.csv, hoek_brown.json).
 
 Usage: scripts/paper_comparison.py [STUDY_ROOT] [OUTPUT_MD]
        (defaults: out/study and docs/paper-comparison.md)
+The calibrated granites' studies are read from the tables kept in bench/results/paper_studies/, the
+closing section from its where_ours_differs.md. Where OUTPUT_MD exists, a study whose outputs are
+not at hand keeps the section that page had (scripts/page_sections.py), and the header names them;
+so `scripts/paper_comparison.py bench/results/paper_studies` regenerates the page from the repository.
 A study that has not been run is listed with the command that runs it. Nothing here is tuned:
 the numbers are what the runs computed.
 """
 import csv
 import glob
-import json
 import json
 import math
 import os
@@ -17,6 +20,9 @@ import platform
 import subprocess
 import sys
 from datetime import date
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import page_sections  # noqa: E402  (beside this script)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -66,6 +72,8 @@ def mesh_of(root, name):
 
 def mesh_line(root, name):
     algs, _ = mesh_of(root, name)
+    if not algs:
+        return "Mesh: not in these tables (it is read from the runs' summary.json, not at hand here)."
     if algs == {"delaunay"}:
         return "Mesh: Delaunay (the default, no preferred bond direction)."
     return ("Mesh: **gmsh's frontal-Delaunay lattice** (these runs are from before the Delaunay default; on the "
@@ -638,129 +646,52 @@ def m_i_levers(lines):
               "σ1 190 / 218 / 248 / 295 MPa (seeds 1–3), m_i 3.8.", ""]
 
 
+DIFFERS = os.path.join(CELL_STUDIES, "where_ours_differs.md")
+
+
 def differs(at, lattice_studies):
-    """The closing bullets: where ours differs from the paper, and the measured causes."""
-    lines = []
+    """The closing section: where ours differs from the paper and the measured causes, our reading
+    written by hand in bench/results/paper_studies/where_ours_differs.md, with the lines computed
+    here put in for its RESOLUTION_BULLET, MESH_BULLET and LEVERS_TABLE lines."""
     res = ""
     if "1" in at and "0.25" in at:
         res = (f" On the 40 × 20 mm specimen the mean UCS at 0.2 m/s is {at['1']:.0f} MPa at 1 mm and {at['0.25']:.0f} "
                f"MPa at the paper's 0.25 mm ({100 * (at['1'] / at['0.25'] - 1):+.0f} %), rising with every halving of "
                "the mesh: the interface cells (every cell a grain boundary cuts) are the weak phase, and their share "
                "of the specimen goes with the mesh size over the grain size.")
-    lines += [
-        "## Where ours differs, and what we think causes it", "",
-        "- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s." + res + " The quick "
-        "figures are not the model's answer at the paper's 0.25 mm; compare strengths with that in mind.",
-        "- **Loading rate.** At 0.2 m/s the UCS is not yet static: the second calibration's, seed 1, 1 mm, is "
-        "186.8 / 174.9 / 167.9 / 170.2 MPa at 0.2 / 0.1 / 0.05 / 0.025 m/s (+10 % at the cases' speed over 0.05 m/s; "
-        "the tension strength holds at its cases' 0.05 m/s). The first three calibrations met the UCS at 0.2 m/s; "
-        "the fourth (`cases/paper/calibrated_qs/`) loads every test at 0.05 m/s (\"Fourth calibration\").",
-        "- **Crack onsets and the tension crack: a crack's self-shielding (ours).** The nonlocal average over every neighbour (third calibration) counts the cracked cells, whose stress their cracks have relieved, so a crack lowers the average around its own tip and grows only as the load rises: thousands of boundary cracks before the tension peak and the first at 0.76 of σ_t. Left out of the average (`grain_boundary.nonlocal_average = \"intact\"`), the crack runs once it starts: the fifth calibration (`cases/paper/calibrated_intact/`, every test at 0.05 m/s) meets E, σ_t, the UCS, the two-point Hoek–Brown σc and m_i and all three onsets at 1 mm (first tension crack at 0.89 of σ_t, inter-granular UCS cracks from 0.62 of the UCS), breaks in tension along one crack and holds σ_t at 0.5 mm (−1.4 %). Its compression failure stays diffuse (no through-going shear band) and its four-point Hoek–Brown σc falls below the UCS (\"Fifth calibration\").",
-        '- **The rock burst on the fifth calibration (ours; two of the four trends run, five seeds a value).** Its SFUT fails in diffuse inter-granular shear: tensile/shear 0.28–0.37 at every H/T (the opposite of the paper\'s tensile-shear transition by 3.7 standard errors; only the strongest band\'s lean from vertical follows it, 7.5° → 44.6°), and the weakly heterogeneous specimens, stronger after the release (192.9 against 154.6 MPa), burst harder (the opposite of the paper by 2.7 standard errors). Two causes measured: every specimen is released at one stress (80 % of the default granite\'s UCS), not at a fraction of its own strength, so the stronger specimens store more before they fail; and one specimen\'s burst figures are chaotic (a 1e-8 change of its state before the failure moves its flying kinetic energy by a factor 2, docs/model.md "Loading"), as is its UCS at several per cent, so only the means over seeds carry a trend. No V crater: the damage spreads over 0.37–0.57 of the specimen.',
-        "- **Mesh.** " + ("Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose orientation alone "
-                          "moved the UCS by a factor of two between mesh sizes (the table above); they are to be "
-                          "rerun on the Delaunay mesh." if lattice_studies else
-                          "Every study above ran on the Delaunay mesh. The old frontal-Delaunay lattice, whose "
-                          "orientation alone moved the UCS by a factor of two between mesh sizes (the table above), "
-                          "gave stronger specimens and the ejections reported before this page was regenerated."),
-        "- **Readings.** The lab tests and the confined series above run on today's defaults (the tributary A_c, "
-        "the boundary layer, a 0.2 ms platen ramp; docs/model.md has the measurements); the SFUT trend tables "
-        "are of the readings before them (A_c as the boundary length in the cell over N_cra, E_gb over whole "
-        "interface bonds, no ramp) and are to be rerun (`gbdvib study cases/paper/studies/sfut_*.toml`). Both use "
-        "the paper's parameters as printed; the calibrated granite (first section) reads the continuum elasticity.",
-        "- **What the calibration could not reach, and why (measured).** The calibrated granite (first section) "
-        "meets E, σ_t and the Hoek–Brown σc, and its UCS is 3.0 % high (the edge of its 3 % tolerance); not m_i (3.8 against 23.2) nor the onsets of "
-        "the first cracks. Its confined strength rises only 2.6 MPa per MPa of σ3 (σ1 190 / 218 / 248 / 295 MPa "
-        "at σ3 0 / 10 / 20 / 40, seeds 1–3), where the experiments' fit needs about 7.5 at 40 MPa. At every σ3 the "
-        "most numerous cracks are inter-granular tensile ones (3,200–5,500 a run) and the intra-granular ones are "
-        "angle ruptures: the contact tensile criterion σ_n > σ̄_n and the angle criterion |θ − θ0| > ε_θ do not "
-        "depend on the pressure; only the interface shear criterion c − σ_n tan φ does. Raising φ from 28° to 55° "
-        "(seed 1, `bench/readings/phi_*.plan`) moved σ1 to 206 / 320 MPa at σ3 0 / 40 (m_i about 4.4): the "
-        "friction angle cannot supply the pressure sensitivity. The same tensile interface cracks come first in "
-        "compression, at 0.30 of the UCS (the paper: about 0.6): the stiffness contrast of the minerals (quartz "
-        "73 against biotite 26 GPa calibrated) puts local tension on boundaries under axial compression. In "
-        "tension the first crack comes at 0.74 of σ_t (the paper: 0.85), a single bond of about 10,000 interface "
-        "bonds; the count rises steeply only near the peak. A pressure-dependent intra-granular (angle) criterion "
-        "or a compressive cap on the interface tensile failure would be the model changes to try; none is in the "
-        "paper. The levers the paper's laws do have were tried one at a time (the table below, "
-        "`bench/readings/m_i_levers.plan`): what raises m_i is taking the angle rupture out (ε_θ = 0.5 rad: no "
-        "angle ruptures before the peak), and it raises the UCS with it (352 → 626 MPa at σ3 0 / 40, m_i about 15, "
-        "measured the session before); the paper's Poisson ratios bring the UCS back to 157 MPa but m_i to 9; a "
-        "crack-face shear stiffness k_s near the bonds' own (10 GPa/mm, where the printed 1 kPa/mm leaves the faces' "
-        "friction idle) with them gives σ1 187 / 235 / 293 / 410 MPa (Hoek–Brown σc 170 MPa, m_i 15.3): the best "
-        "reached, 34 % below 23.2, with σ_t 8.35 MPa before σ̄_n is refitted and the first inter-granular cracks "
-        "at 0.07 of the UCS. No lever moved both m_i and the crack onsets toward the paper; reading the interface "
-        "stress as the traction of the bond's bar (`grain_boundary.contact_stress = \"traction\"`, docs/model.md) "
-        "raises σ_t and the UCS by 9 and 11 % and leaves the onsets where they were (0.70 in tension, 0.30 in the UCS). "
-        "`cases/paper/calibration/calibrate_granite_triaxial.toml` starts the calibration from that best pair, with "
-        "the paper's triaxial stage (φ and μ against the Hoek–Brown σc and m_i). Its triaxial stage, run on its own "
-        "over seed 1 (`calibrate_granite_triaxial_stage.toml`, docs/calibration.md, 5 evaluations), kept m_i between "
-        "12.8 and 15.0 over φ 25–31° and μ × 0.84–1 with σc 162–194 MPa: the best, φ 31°, gives σ1 191 / 240 / 297 / "
-        "413 MPa at σ3 0 / 10 / 20 / 40 (σc 175 MPa, m_i 15.0), 35 % below the experiments' m_i.",
-        "- **The boundary's stress read from its cell (ours).** `grain_boundary.contact_stress = \"cell\"` "
-        "(docs/model.md, \"Contact stress\", which has the table) fails an interface bond by the traction of its "
-        "cell's stress, the continuum's for a homogeneous field, instead of the bond's own force, which also carries "
-        "the lattice's Poisson stretch. Seed 1, 1 mm: with σ̄_n 16.9 MPa the calibrated granite's σ_t is 10.12 MPa "
-        "and its first tension crack comes at 0.86 of it (the paper: 0.85; the force reading 0.76); the UCS's first "
-        "inter-granular crack moves to 0.24 of the UCS (force 0.33) and the best pair's to 0.17 (force 0.07), and "
-        "m_i falls (10.9 against 15.3). Without the minerals' stiffness contrast (every mineral and the boundary at "
-        "feldspar's E and μ) the first UCS crack comes at 0.44 in both readings: the contrast, not the reading, puts "
-        "the early tension on boundaries. In the SFUT's loading, where both side faces are held, the cell reading sees "
-        "the real lateral compression: 33 bonds ruptured at the release (152 MPa), against 1,745 with the force "
-        "reading (`bench/results/cell_stress/`), the first at 69 MPa. The granite calibrated with it "
-        "(`cases/paper/calibrated_cell/`, docs/calibration.md: E 35.35 GPa, σ_t 10.13 MPa, UCS 182.3 MPa over seeds "
-        "1–3, first tension cracks at 0.74 of σ_t, first inter-granular UCS cracks at 0.32) keeps that: its SFUT "
-        "(seed 1, 1 mm, `bench/results/calibration_cell/`) has 32 ruptures at the release (145.8 MPa, 0.8 × 182.3), "
-        "the first at 69 MPa. But the release itself fails it: the peak is the release stress (146.4 MPa), "
-        "inter-granular tensile cracks then run through 46 % of the specimen (20,558 of 25,301 ruptures), and "
-        "one fragment is ejected (6.4 g/m at 20.7 m/s) with 202 pieces of debris, no V-shaped crater (picture "
-        "below). So the cell reading gives the paper's intact loading stage, and not yet its burst. What we think "
-        "limits it (not measured yet): the damage spreads as boundary tensile cracks through the whole specimen "
-        "rather than localizing, the same diffuse pattern as the UCS failure without a through-going shear band. "
-        "Its confined series (seed 1, `bench/readings/calibrated_cell_confined.plan`): σ1 179.8 / 226.3 / 256.0 / "
-        "298.9 MPa at σ3 0 / 10 / 20 / 40, Hoek–Brown σc 189 MPa and m_i 4.4 (the force reading's calibration: 3.8).",
-        "",
-        "<img src=\"images/calibrated_cell_sfut_end.png\" width=\"48%\">",
-        "",
-        "",
-        "LEVERS_TABLE",
-        "- **Modulus.** With the paper's formulas as printed the measured plane-strain modulus is 1.5–1.9 × "
-        "E/(1−μ²) (docs/model.md, the rotation average derived there): the printed E are bond parameters, and "
-        "the paper's 33.75 GPa from minerals averaging 11.7 GPa (2.9 ×) comes from no reading of them. The "
-        "calibrated granite reads E as the continuum's: 3.6 × the printed minerals' E gives 35.3 GPa.",
-        "- **Early inter-granular cracks** (the paper's A/N_cra read literally): a boundary grazing a cell corner "
-        "gives a tiny A_c and a bond that fails at 0.5–2 % of σ_t; the tributary A_c (now the default) has no "
-        "such tail (99th percentile of σ_n per unit applied stress 3.3 against 34, `tests/model/test_elasticity.cpp`).",
-        "- **The burst at the quick mesh.** On the Delaunay mesh the SFUT fails at the release itself (its peak is "
-        "the release stress, 80 % of the quick UCS) and damage spreads through 70–90 % of the specimen before "
-        "anything flies: few pieces detach and almost none moves out of the free face faster than 1 m/s. On the "
-        "lattice, whose bonds along the load made the specimen much stronger than the release stress, the same "
-        "studies ejected fragments. A burst needs stored energy beyond what the failure dissipates; at the quick "
-        "mesh, where the interface cells are 65 % of the specimen, there is little to spare. The paper's 0.25 mm "
-        "SFUT (about 380,000 cells) is the run to make next, on a GPU. The calibrated granite, stronger and "
-        "stiffer, does burst at the quick mesh (first section: 7 fragments ejected, up to 12 m/s), but with "
-        "bonds broken before the release and damage through most of the specimen.",
-        "- **The trends.** The verdicts above compare two microstructures per value against the seed spread. "
-        "Where one comes out in the paper's direction it is on burst figures of a few J/m at most, from one or no "
-        "ejected fragment a run; weak heterogeneity (seeds near a grid) gives the stronger specimen here, and "
-        "the H/T study's tensile/shear ratio moves against the paper's direction. The quick 1 mm mesh gives grains "
-        "of only a few cells and the studies use two seeds: the paper's 0.25 mm and more seeds are the next runs "
-        "to make before reading more into the trends.",
-        "",
-    ]
-    table = []
-    m_i_levers(table)
-    k = lines.index("LEVERS_TABLE")
-    lines[k:k + 1] = table
-    return lines
+    computed = {
+        "RESOLUTION_BULLET": ["- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s." + res +
+                              " The quick figures are not the model's answer at the paper's 0.25 mm; compare "
+                              "strengths with that in mind."],
+        "MESH_BULLET": ["- **Mesh.** " + ("Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose "
+                                          "orientation alone moved the UCS by a factor of two between mesh sizes (the "
+                                          "table above); they are to be rerun on the Delaunay mesh." if lattice_studies
+                                          else "Every study above ran on the Delaunay mesh. The old frontal-Delaunay "
+                                          "lattice, whose orientation alone moved the UCS by a factor of two between "
+                                          "mesh sizes (the table above), gave stronger specimens and the ejections "
+                                          "reported before this page was regenerated.")],
+        "LEVERS_TABLE": [],
+    }
+    m_i_levers(computed["LEVERS_TABLE"])
+    while computed["LEVERS_TABLE"] and computed["LEVERS_TABLE"][-1] == "":
+        computed["LEVERS_TABLE"].pop()
+    with open(DIFFERS) as f:
+        text = f.read()
+    text = text[text.index("-->") + 3:].strip("\n") if text.startswith("<!--") else text.strip("\n")
+    lines = ["## Where ours differs, and what we think causes it", ""]
+    for line in text.split("\n"):
+        lines += computed.get(line, [line])
+    return lines + [""]
 
 
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
+    shown_root = os.path.relpath(os.path.abspath(root), ROOT)
     lines = ["# The paper's figures beside ours", "",
-             "Written by `scripts/paper_comparison.py` from the study outputs in `out/study/` "
-             f"({date.today().isoformat()}, {machine()}). Each of our figures names the command that produced it; "
+             f"Written by `scripts/paper_comparison.py` from the study outputs in `{shown_root}/`"
+             + ("" if shown_root == os.path.relpath(CELL_STUDIES, ROOT) else " and `bench/results/paper_studies/`")
+             + f" ({date.today().isoformat()}, {machine()}). Each of our figures names the command that produced it; "
              "the spread is the sample standard deviation over the seeds. Where ours disagrees with the paper, "
              "the table shows it: no parameter was tuned toward the paper's figures.", ""]
     calibration(lines)
@@ -776,6 +707,16 @@ def main():
     names = ["paper_lab_tests", "paper_confined_series"] + [t[1] for t in TRENDS]
     lattice_studies = [n for n in names if mesh_of(root, n)[0] and mesh_of(root, n)[0] != {"delaunay"}]
     lines += differs(at, lattice_studies)
+    if os.path.exists(out):
+        with open(out) as f:
+            lines, kept = page_sections.keep_from(f.read().split("\n"), "\n".join(lines).split("\n"))
+        if kept:
+            lines[2] += (" The sections of studies whose outputs were not at hand keep the text the page had, "
+                         "written from them before: " + page_sections.kept_text(kept) + ".")
+            print(f"paper_comparison: kept {len(kept)} sections from the page as it was: "
+                  + page_sections.kept_text(kept))
+    while lines and lines[-1] == "":
+        lines.pop()
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"paper_comparison: wrote {out}")

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """scripts/paper_comparison.py's trend verdict on made-up study summaries, against values worked
 by hand: the difference of the end values' means over its standard error sqrt(s1²/n1 + s2²/n2),
-reproduced only beyond 2 standard errors in the paper's direction.
+reproduced only beyond 2 standard errors in the paper's direction; and scripts/page_sections.py's merge of a
+page written anew with the page it replaces.
 
 Usage: tests/test_paper_comparison.py SOURCE_DIR
 """
@@ -65,3 +66,16 @@ with tempfile.TemporaryDirectory() as d:
     check(float(rows[0]["r_mean"]) == 1.75 and abs(float(rows[0]["r_std"]) - 2.5 / math.sqrt(2)) < 1e-12, rows[0])
     check("r_mean" not in rows[1], rows[1])  # no stored energy: no ratio
 print("paper_comparison verdicts: 11 checks passed")
+# a page written anew keeps the old page's section where the new one has no outputs ("Not run
+# yet"), matched by its heading under the same "## " part, and nothing else
+ps = pc.page_sections
+old = ["# P", "", "## A", "", "### x", "", "Ours: 1", "", "### y", "", "Ours: 2", "",
+       "## B", "", "### x", "", "Ours: 3", "", "### z", "", "Not run yet: old"]
+new = ["# P", "", "## A", "", "### x", "", "Not run yet: a", "", "### y", "", "Ours: 5", "",
+       "## B", "", "### x", "", "Ours: 6", "", "### z", "", "Not run yet: new"]
+merged, kept = ps.keep_from(old, new)
+check(merged == ["# P", "", "## A", "", "### x", "", "Ours: 1", "", "### y", "", "Ours: 5", "",
+                 "## B", "", "### x", "", "Ours: 6", "", "### z", "", "Not run yet: new"], str(merged))
+check(kept == [("A", "x")] and ps.kept_text(kept) == "“A”: x", str(kept))
+print("paper_comparison page sections: 2 checks passed")
+
