@@ -43,8 +43,14 @@ def num(row, key):
         return math.nan
 
 
+def n_of(row, fig):
+    """The runs a figure's mean is over: its own count where it has one (a per-run ratio leaves out
+    the runs it cannot be taken of), else the combination's completed runs."""
+    return num(row, fig + "_n") if fig + "_n" in row else num(row, "n")
+
+
 def pm(row, fig, scale=1.0, digits=3):
-    m, s, n = num(row, fig + "_mean") * scale, num(row, fig + "_std") * scale, num(row, "n")
+    m, s, n = num(row, fig + "_mean") * scale, num(row, fig + "_std") * scale, n_of(row, fig)
     if math.isnan(m):
         return "–"
     if math.isnan(s):
@@ -70,8 +76,23 @@ def mesh_of(root, name):
     return algs, ucs
 
 
+def cases_set_mesh_algorithm():
+    """Whether a case or study file under cases/paper/ sets mesh.algorithm (else every run of them
+    meshed with the default, Delaunay)."""
+    for path in glob.glob(os.path.join(ROOT, "cases", "paper", "**", "*.toml"), recursive=True):
+        with open(path) as f:
+            for line in f:
+                code = line.split("#", 1)[0]
+                if "mesh.algorithm" in code or code.strip().startswith("algorithm"):
+                    return True
+    return False
+
+
 def mesh_line(root, name):
     algs, _ = mesh_of(root, name)
+    if not algs and not cases_set_mesh_algorithm():
+        return ("Mesh: Delaunay, the default (these tables do not record it, and no case or study in cases/paper/ "
+                "sets mesh.algorithm).")
     if not algs:
         return "Mesh: not in these tables (it is read from the runs' summary.json, not at hand here)."
     if algs == {"delaunay"}:
@@ -175,8 +196,8 @@ def verdict(rows, key, fig, expect):
     holds by more than 2 standard errors end to end (issue 12's criterion)."""
     pts = []
     for r in rows:
-        if num(r, "n") > 0:
-            pts.append((r.get(key, "").strip('"'), num(r, fig + "_mean"), num(r, fig + "_std"), num(r, "n")))
+        if n_of(r, fig) > 0:
+            pts.append((r.get(key, "").strip('"'), num(r, fig + "_mean"), num(r, fig + "_std"), n_of(r, fig)))
     if len(pts) < 2 or any(math.isnan(p[1]) for p in pts):
         return f"too few finished runs to say ({len(pts)} values)"
     try:
@@ -398,6 +419,7 @@ def add_per_run_ratio(root, name, rows, fig, num_fig, den_fig):
                 per.setdefault(r["label"].split("_seed=")[0], []).append(a / b)
     for row in rows:
         v = per.get(row.get("combination", ""), [])
+        row[fig + "_n"] = str(len(v))
         if v:
             m, sd = mean_sd(v)
             row[fig + "_mean"], row[fig + "_std"] = str(m), str(sd)
@@ -678,8 +700,13 @@ def differs(at, lattice_studies):
     with open(DIFFERS) as f:
         text = f.read()
     text = text[text.index("-->") + 3:].strip("\n") if text.startswith("<!--") else text.strip("\n")
+    body = text.split("\n")
+    for token in computed:
+        if body.count(token) != 1:
+            sys.exit(f"paper_comparison: {DIFFERS}: the line {token} must stand alone once (found {body.count(token)} "
+                     "times); it is where the computed lines go")
     lines = ["## Where ours differs, and what we think causes it", ""]
-    for line in text.split("\n"):
+    for line in body:
         lines += computed.get(line, [line])
     return lines + [""]
 

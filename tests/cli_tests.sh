@@ -145,6 +145,17 @@ rc=$?
 [ $? = 2 ] && grep -q "must be K/N" shard_bad.txt && [ ! -e shard_bad ] && ok "study --shard 3/2: exit 2, nothing written" ||
   { bad "study --shard 3/2"; cat shard_bad.txt; }
 
+# gbdvib study --tables: runs nothing (no run folder, no Kokkos) and writes the tables of what has
+# finished so far, here none; with --dry-run or --shard it is refused (exit 2).
+"$exe" study "$src/cases/paper/studies/lab_tests.toml" --tables --out tables_only >tables_only.txt 2>&1
+rc=$?
+[ $rc = 0 ] && [ "$(wc -l <tables_only/study.csv)" = 1 ] && [ -z "$(ls tables_only/runs)" ] &&
+  grep -q "tables only (nothing ran): of its 6 runs, 0 are finished, 0 failed and 6 not yet" tables_only.txt &&
+  ok "study --tables: exit 0, the tables' header only, nothing run" || { bad "study --tables (rc $rc)"; cat tables_only.txt; }
+"$exe" study "$src/cases/paper/studies/lab_tests.toml" --tables --shard 1/2 --out tables_bad >tables_bad.txt 2>&1
+[ $? = 2 ] && [ ! -e tables_bad ] && ok "study --tables --shard: exit 2, nothing written" ||
+  { bad "study --tables --shard"; cat tables_bad.txt; }
+
 # gbdvib calibrate (docs/calibration.md): a bad file stops with exit 2 before any run, naming the
 # file, key, value and what is allowed; the paper's file dry-runs; SIGTERM stops a calibration,
 # its run leaves a checkpoint, and the same command continues it to the bits of a calibration

@@ -60,22 +60,29 @@ with tempfile.TemporaryDirectory() as d:
     with open(os.path.join(d, "s", "study.csv"), "w") as f:
         f.write("label,grains.direction,seed,status,a,b\n"
                 "vertical_seed=1,vertical,1,completed,2,4\nvertical_seed=2,vertical,2,completed,6,2\n"
-                "vertical_seed=3,vertical,3,failed,,\nhorizontal_seed=1,horizontal,1,completed,1,0\n")
-    rows = [{"combination": "vertical"}, {"combination": "horizontal"}]
+                "vertical_seed=3,vertical,3,failed,,\nvertical_seed=4,vertical,4,completed,3,0\n"
+                "horizontal_seed=1,horizontal,1,completed,1,0\n")
+    rows = [{"combination": "vertical", "n": "3"}, {"combination": "horizontal", "n": "1"}]
     pc.add_per_run_ratio(d, "s", rows, "r", "a", "b")
     check(float(rows[0]["r_mean"]) == 1.75 and abs(float(rows[0]["r_std"]) - 2.5 / math.sqrt(2)) < 1e-12, rows[0])
     check("r_mean" not in rows[1], rows[1])  # no stored energy: no ratio
-print("paper_comparison verdicts: 11 checks passed")
-# a page written anew keeps the old page's section where the new one has no outputs ("Not run
-# yet"), matched by its heading under the same "## " part, and nothing else
+    # its mean is over the 2 runs it has, not the combination's 3 completed ones
+    check(rows[0]["r_n"] == "2" and pc.pm(rows[0], "r").endswith("(n = 2)"), pc.pm(rows[0], "r"))
+print("paper_comparison verdicts: 12 checks passed")
+# a page written anew keeps the old page's section where the new one has no outputs (the script's
+# "Not run yet" sentence), matched by its heading under the same "## " part, its subsections with
+# it, and nothing else
 ps = pc.page_sections
+nr = "Not run yet: `build/gbdvib study x.toml`"
 old = ["# P", "", "## A", "", "### x", "", "Ours: 1", "", "### y", "", "Ours: 2", "",
-       "## B", "", "### x", "", "Ours: 3", "", "### z", "", "Not run yet: old"]
-new = ["# P", "", "## A", "", "### x", "", "Not run yet: a", "", "### y", "", "Ours: 5", "",
-       "## B", "", "### x", "", "Ours: 6", "", "### z", "", "Not run yet: new"]
+       "## B", "", "### x", "", "Ours: 3", "", "### z", "", nr + " old", "",
+       "## C", "", "Ours: 7", "", "### w", "", "Ours: 8"]
+new = ["# P", "", "## A", "", "### x", "", nr, "", "### y", "", "Ours: 5", "",
+       "## B", "", "### x", "", "Ours: 6", "Not run yet, said in a reading", "", "### z", "", nr, "",
+       "## C", "", nr, "", "### w", "", nr]
 merged, kept = ps.keep_from(old, new)
 check(merged == ["# P", "", "## A", "", "### x", "", "Ours: 1", "", "### y", "", "Ours: 5", "",
-                 "## B", "", "### x", "", "Ours: 6", "", "### z", "", "Not run yet: new"], str(merged))
-check(kept == [("A", "x")] and ps.kept_text(kept) == "“A”: x", str(kept))
+                 "## B", "", "### x", "", "Ours: 6", "Not run yet, said in a reading", "", "### z", "", nr, "",
+                 "## C", "", "Ours: 7", "", "### w", "", "Ours: 8"], str(merged))
+check(kept == [("A", "x"), ("C", "C")] and ps.kept_text(kept) == "“A”: x; “C”: C", str(kept))
 print("paper_comparison page sections: 2 checks passed")
-

@@ -41,8 +41,13 @@ int print_plan(const StudyPlan& plan, const std::string& out) {
       const std::string udir = reference_run_dir(out, run);
       StudyRow urow;
       const bool ucs_done = read_finished_row(udir, run.ucs_digest, urow);
+      StudyRow ufailed;
       own = std::string(" (its own UCS run: ") +
-            (ucs_done ? "finished" : std::filesystem::exists(udir + "/row.toml", ec) ? "changed" : "to run") + ")";
+            (ucs_done                                          ? "finished"
+             : read_failed_row(udir, run.ucs_digest, ufailed)  ? "failed"
+             : std::filesystem::exists(udir + "/row.toml", ec) ? "changed"
+                                                               : "to run") +
+            ")";
     }
     std::printf("  %-9s %s%s:%s\n", state, run.label.c_str(), own.c_str(), sets.c_str());
     if (!done && !failed.message.empty()) std::printf("            it failed last time: %s\n", failed.message.c_str());
@@ -68,9 +73,12 @@ int cmd_study(const std::string& study_path, const std::string& out_dir, bool dr
   opt.out_dir = out_dir;
   opt.handle_signals = true;
   if (dry_run) return print_plan(plan, study_out_dir(plan, opt));
-  KernelScope kernels;
   opt.tables_only = tables_only;
-  return run_study(plan, opt).exit_code();  // with --tables, 0: no run of this call failed
+  // --tables runs nothing on the device: it reads rows and writes tables, so it starts no Kokkos (no
+  // device context beside the shards running on it, none needed on a login node without a GPU).
+  if (tables_only) return run_study(plan, opt).exit_code();  // 0: no run of this call failed
+  KernelScope kernels;
+  return run_study(plan, opt).exit_code();
 }
 
 }  // namespace gbdvib

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   study->add_flag("--dry-run", dry_run, "validate every run and print the plan; run nothing");
   std::string shard;
   auto* shard_opt = study->add_option("--shard", shard, "K/N: run only the runs K, K+N, ... (several processes or a job "
-                                                       "array run a study together; the tables hold every finished run)");
+                                                       "array run a study together; the tables hold every finished or failed run)");
   bool tables_only = false;
   study->add_flag("--tables", tables_only, "run nothing: write the tables from the runs finished (or failed) so far")
       ->excludes(shard_opt)

@@ -29,8 +29,8 @@ void write_row(const std::string& dir, const StudyPlan& plan, const StudyRun& ru
                const StudyRow& row, double wall_s) {
   RowRecord rec;
   rec.header = row.status == "failed"
-                   ? "# One run of study " + plan.name + " (gbdvib study): it failed (message); the study's tables hold it\n"
-                     "# as failed, and the next call runs it again.\n"
+                   ? "# One run of study " + plan.name + " (gbdvib study): it failed (message); the study's tables (an\n"
+                     "# SFUT's, not reference_ucs.csv) hold it as failed, and the next call runs it again.\n"
                    : "# One run of study " + plan.name + " (gbdvib study): written after the run; the study skips the run\n"
                      "# while this file holds the digest of its case.\n";
   rec.digest = digest;
@@ -187,10 +187,29 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
   const std::size_t total = plan.runs.size();
   // A signal between two runs is seen here; one during a run's set-up, by its time loop.
   if (opt.handle_signals) install_interrupt_handlers();
+  // A run this call does not run enters the tables by what its folders hold: its finished or failed
+  // row (in the tables as in those of the shard that ran it) and its own UCS's finished row.
+  enum class Held { finished, failed, pending };
+  const auto read_held = [&](const StudyRun& run, bool with_reference) {
+    StudyRow row, urow;
+    if (own_ucs && with_reference && read_finished_row(reference_run_dir(out.out_dir, run), run.ucs_digest, urow))
+      out.reference_rows.push_back(std::move(urow));
+    const std::string dir = run_dir(out.out_dir, run);
+    Held held = Held::pending;
+    if (read_finished_row(dir, run.digest, row)) held = Held::finished;
+    else if (read_failed_row(dir, run.digest, row)) held = Held::failed;
+    if (held != Held::pending) out.rows.push_back(std::move(row));
+    return held;
+  };
+  // Where a signal stopped this call: the runs from there on still enter the tables by what their
+  // folders hold, so an interrupted shard, often the last to write, leaves the others' rows in them.
+  std::size_t stopped_at = total;
+  bool stopped_after_reference = false;  // its own UCS row already in reference_rows
   for (std::size_t i = 0; i < total; ++i) {
     const StudyRun& run = plan.runs[i];
     if (opt.handle_signals && interrupt_signal() != 0) {
       out.interrupted_by = interrupt_signal();
+      stopped_at = i;
       say(opt.log, "study %s: interrupted (signal %d) before run %zu/%zu; a later call goes on from here\n",
           plan.name.c_str(), out.interrupted_by, i + 1, total);
       break;
@@ -199,16 +218,8 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     const std::string udir = own_ucs ? reference_run_dir(out.out_dir, run) : "";
     StudyRow row, urow;
     if (opt.tables_only || int(i % std::size_t(opt.shards)) != opt.shard - 1) {  // not this call's run
-      if (own_ucs && read_finished_row(udir, run.ucs_digest, urow)) out.reference_rows.push_back(std::move(urow));
-      if (read_finished_row(dir, run.digest, row)) {
-        ++out.other_finished;
-        out.rows.push_back(std::move(row));
-      } else if (read_failed_row(dir, run.digest, row)) {  // in the tables as in those of the shard that ran it
-        ++out.other_failed;
-        out.rows.push_back(std::move(row));
-      } else {
-        ++out.other_pending;
-      }
+      const Held held = read_held(run, true);
+      ++(held == Held::finished ? out.other_finished : held == Held::failed ? out.other_failed : out.other_pending);
       continue;
     }
     const std::string head = "study " + plan.name + ": run " + std::to_string(i + 1) + "/" + std::to_string(total) +
@@ -233,6 +244,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
         Executed u = execute(plan, run, run.ucs_cs, udir, run.ucs_digest, head + " (its own UCS) ...", {}, opt, ",");
         if (u.interrupted_by) {
           out.interrupted_by = u.interrupted_by;
+          stopped_at = i;
           break;
         }
         if (!u.failure.empty()) {
@@ -277,6 +289,8 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     Executed e = execute(plan, run, *cs, dir, run.digest, head + " ...", extra, opt);
     if (e.interrupted_by) {
       out.interrupted_by = e.interrupted_by;
+      stopped_at = i;
+      stopped_after_reference = own_ucs;
       break;
     }
     if (!e.failure.empty()) {
@@ -288,6 +302,7 @@ StudyOutcome run_study(const StudyPlan& plan, const StudyOptions& opt) {
     if (e.row.status == "blow-up") ++out.blew_up;
     out.rows.push_back(std::move(e.row));
   }
+  for (std::size_t j = stopped_at; j < total; ++j) read_held(plan.runs[j], !(j == stopped_at && stopped_after_reference));
 
   if (opt.tables_only)
     say(opt.log, "study %s: tables only (nothing ran): of its %zu runs, %d are finished, %d failed and %d not yet\n",

@@ -340,6 +340,30 @@ TEST(StudyRun, InterruptedRunContinuesFromItsCheckpoint) {
   }
 }
 
+// A shard interrupted in its run still writes the other shards' rows into the tables: it is often the
+// last to write them (a job stopped at its time limit), and its tables replace theirs.
+TEST(StudyRun, AnInterruptedShardsTablesHoldTheOtherShardsRows) {
+  const std::string study = "[study]\nbase = \"base.toml\"\nset = [\"stop.steps=1500\"]\n[[study.parameter]]\n"
+                            "key = \"loading.platen_velocity_m_s\"\nvalues = [0.05, 0.1]\n";
+  StudyOptions opt;
+  opt.log = nullptr;
+  opt.out_dir = (temp_dir() / "cut_shard" / "out").string();
+  const StudyPlan plan = plan_of("cut_shard", kHomogeneous, study);
+  opt.shards = 2;
+  opt.shard = 2;  // the second run, to its end
+  ASSERT_EQ(run_study(plan, opt).ran, 1);
+  opt.shard = 1;
+  opt.interrupt_at_step = 600;  // the first run, cut by a signal
+  const StudyOutcome cut = run_study(plan, opt);
+  EXPECT_EQ(cut.interrupted_by, SIGINT);
+  ASSERT_EQ(cut.rows.size(), 1u);
+  EXPECT_EQ(cut.rows[0].label, plan.runs[1].label);
+  const Table t = csv(fs::path(opt.out_dir) / "study.csv");
+  ASSERT_EQ(t.size(), 2u);  // the header and the other shard's run
+  EXPECT_EQ(t[1][column(t, "label")], plan.runs[1].label);
+  EXPECT_EQ(t[1][column(t, "status")], "completed");
+}
+
 // ---- Hoek–Brown over the confining pressure ----
 
 TEST(StudyHoekBrown, FitsPerGroupOverTheCombinationMeans) {

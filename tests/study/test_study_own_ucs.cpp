@@ -229,7 +229,8 @@ TEST(StudyRun, AFailedRunIsInEveryShardsTablesAndRunsAgain) {
   EXPECT_EQ(w.failed, 2);
   EXPECT_EQ(read(fs::path(whole.out_dir) / "study.csv"), read(fs::path(opt.out_dir) / "study.csv"));
   EXPECT_EQ(read(fs::path(whole.out_dir) / "study_summary.csv"), read(fs::path(opt.out_dir) / "study_summary.csv"));
-  // The failed run's row.toml keeps the reason; the next call runs it (and its own UCS) again.
+  // The failed run's row.toml keeps the reason; the next call tries its SFUT again, from its own UCS
+  // run's finished row (that run ended by its step limit: finished, not failed, so not run again).
   StudyRow row;
   ASSERT_TRUE(read_failed_row(run_dir(whole.out_dir, plan.runs[0]), plan.runs[0].digest, row));
   EXPECT_NE(row.message.find("not past its peak"), std::string::npos) << row.message;
@@ -237,6 +238,7 @@ TEST(StudyRun, AFailedRunIsInEveryShardsTablesAndRunsAgain) {
   const StudyOutcome again = run_study(plan, whole);
   EXPECT_EQ(again.skipped, 0);
   EXPECT_EQ(again.failed, 2);
+  EXPECT_EQ(again.references_ran, 0);
 }
 
 TEST(StudyRun, OwnUcsThatPutsTheApproachAboveTheReleaseFailsThatRun) {
