@@ -22,7 +22,9 @@ import sys
 from datetime import date
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import page_sections  # noqa: E402  (beside this script)
+import page_differs  # noqa: E402  (beside this script)
+import page_sections  # noqa: E402
+from study_mesh import mesh_line, mesh_of  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -56,50 +58,6 @@ def pm(row, fig, scale=1.0, digits=3):
     if math.isnan(s):
         return f"{m:.{digits}g} (n = {int(n)})"
     return f"{m:.{digits}g} ± {s:.2g} (n = {int(n)})"
-
-
-def mesh_of(root, name):
-    """The mesh algorithm a study's runs used, from their summary.json (runs from before the key
-    existed were all on gmsh's frontal-Delaunay lattice)."""
-    algs = set()
-    ucs = set()
-    for path in glob.glob(os.path.join(root, name, "runs", "*", "summary.json")):
-        try:
-            with open(path) as f:
-                d = json.load(f)
-        except (OSError, ValueError):
-            continue
-        algs.add(d.get("mesh_algorithm", "frontal"))
-        v = (d.get("resolved_case") or {}).get("sfut", {}).get("reference_ucs_MPa")
-        if isinstance(v, (int, float)):
-            ucs.add(float(v))
-    return algs, ucs
-
-
-def cases_set_mesh_algorithm():
-    """Whether a case or study file under cases/paper/ sets mesh.algorithm (else every run of them
-    meshed with the default, Delaunay)."""
-    for path in glob.glob(os.path.join(ROOT, "cases", "paper", "**", "*.toml"), recursive=True):
-        with open(path) as f:
-            for line in f:
-                code = line.split("#", 1)[0]
-                if "mesh.algorithm" in code or code.strip().startswith("algorithm"):
-                    return True
-    return False
-
-
-def mesh_line(root, name):
-    algs, _ = mesh_of(root, name)
-    if not algs and not cases_set_mesh_algorithm():
-        return ("Mesh: Delaunay, the default (these tables do not record it, and no case or study in cases/paper/ "
-                "sets mesh.algorithm).")
-    if not algs:
-        return "Mesh: not in these tables (it is read from the runs' summary.json, not at hand here)."
-    if algs == {"delaunay"}:
-        return "Mesh: Delaunay (the default, no preferred bond direction)."
-    return ("Mesh: **gmsh's frontal-Delaunay lattice** (these runs are from before the Delaunay default; on the "
-            "lattice the strengths follow its orientation by up to a factor 2, docs/performance.md): rerun this "
-            "study before reading its figures.")
 
 
 def command(study):
@@ -668,49 +626,6 @@ def m_i_levers(lines):
               "σ1 190 / 218 / 248 / 295 MPa (seeds 1–3), m_i 3.8.", ""]
 
 
-DIFFERS = os.path.join(CELL_STUDIES, "where_ours_differs.md")
-
-
-def differs(at, lattice_studies):
-    """The closing section: where ours differs from the paper and the measured causes, our reading
-    written by hand in bench/results/paper_studies/where_ours_differs.md, with the lines computed
-    here put in for its RESOLUTION_BULLET, MESH_BULLET and LEVERS_TABLE lines."""
-    res = ""
-    if "1" in at and "0.25" in at:
-        res = (f" On the 40 × 20 mm specimen the mean UCS at 0.2 m/s is {at['1']:.0f} MPa at 1 mm and {at['0.25']:.0f} "
-               f"MPa at the paper's 0.25 mm ({100 * (at['1'] / at['0.25'] - 1):+.0f} %), rising with every halving of "
-               "the mesh: the interface cells (every cell a grain boundary cuts) are the weak phase, and their share "
-               "of the specimen goes with the mesh size over the grain size.")
-    computed = {
-        "RESOLUTION_BULLET": ["- **Resolution.** Every study above runs at the quick 1 mm mesh and 0.2 m/s." + res +
-                              " The quick figures are not the model's answer at the paper's 0.25 mm; compare "
-                              "strengths with that in mind."],
-        "MESH_BULLET": ["- **Mesh.** " + ("Studies marked 'frontal-Delaunay lattice' ran on the old mesh, whose "
-                                          "orientation alone moved the UCS by a factor of two between mesh sizes (the "
-                                          "table above); they are to be rerun on the Delaunay mesh." if lattice_studies
-                                          else "Every study above ran on the Delaunay mesh. The old frontal-Delaunay "
-                                          "lattice, whose orientation alone moved the UCS by a factor of two between "
-                                          "mesh sizes (the table above), gave stronger specimens and the ejections "
-                                          "reported before this page was regenerated.")],
-        "LEVERS_TABLE": [],
-    }
-    m_i_levers(computed["LEVERS_TABLE"])
-    while computed["LEVERS_TABLE"] and computed["LEVERS_TABLE"][-1] == "":
-        computed["LEVERS_TABLE"].pop()
-    with open(DIFFERS) as f:
-        text = f.read()
-    text = text[text.index("-->") + 3:].strip("\n") if text.startswith("<!--") else text.strip("\n")
-    body = text.split("\n")
-    for token in computed:
-        if body.count(token) != 1:
-            sys.exit(f"paper_comparison: {DIFFERS}: the line {token} must stand alone once (found {body.count(token)} "
-                     "times); it is where the computed lines go")
-    lines = ["## Where ours differs, and what we think causes it", ""]
-    for line in body:
-        lines += computed.get(line, [line])
-    return lines + [""]
-
-
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "out", "study")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "paper-comparison.md")
@@ -733,7 +648,9 @@ def main():
     at = mesh_dependence(lines) or {}
     names = ["paper_lab_tests", "paper_confined_series"] + [t[1] for t in TRENDS]
     lattice_studies = [n for n in names if mesh_of(root, n)[0] and mesh_of(root, n)[0] != {"delaunay"}]
-    lines += differs(at, lattice_studies)
+    levers = []
+    m_i_levers(levers)
+    lines += page_differs.differs(at, lattice_studies, levers)
     if os.path.exists(out):
         with open(out) as f:
             lines, kept = page_sections.keep_from(f.read().split("\n"), "\n".join(lines).split("\n"))

@@ -300,14 +300,16 @@ TEST(StudyRun, BlowUpIsRecordedAndTheStudyGoesOn) {
   EXPECT_EQ(s[2][column(s, "n")], "1");
 }
 
+// Two runs of 1,500 steps, at two platen speeds: a study to interrupt.
+const std::string kTwoSpeeds = "[study]\nbase = \"base.toml\"\nset = [\"stop.steps=1500\"]\n[[study.parameter]]\n"
+                               "key = \"loading.platen_velocity_m_s\"\nvalues = [0.05, 0.1]\n";
+
 TEST(StudyRun, InterruptedRunContinuesFromItsCheckpoint) {
-  const std::string study = "[study]\nbase = \"base.toml\"\nset = [\"stop.steps=1500\"]\n[[study.parameter]]\n"
-                            "key = \"loading.platen_velocity_m_s\"\nvalues = [0.05, 0.1]\n";
   StudyOptions opt;
   opt.log = nullptr;
   opt.out_dir = (temp_dir() / "resume" / "out").string();
   opt.interrupt_at_step = 600;  // as if Ctrl-C came during the first run
-  const StudyPlan plan = plan_of("resume", kHomogeneous, study);
+  const StudyPlan plan = plan_of("resume", kHomogeneous, kTwoSpeeds);
   const StudyOutcome cut = run_study(plan, opt);
   EXPECT_EQ(cut.interrupted_by, SIGINT);
   EXPECT_EQ(cut.exit_code(), 128 + SIGINT);
@@ -343,12 +345,10 @@ TEST(StudyRun, InterruptedRunContinuesFromItsCheckpoint) {
 // A shard interrupted in its run still writes the other shards' rows into the tables: it is often the
 // last to write them (a job stopped at its time limit), and its tables replace theirs.
 TEST(StudyRun, AnInterruptedShardsTablesHoldTheOtherShardsRows) {
-  const std::string study = "[study]\nbase = \"base.toml\"\nset = [\"stop.steps=1500\"]\n[[study.parameter]]\n"
-                            "key = \"loading.platen_velocity_m_s\"\nvalues = [0.05, 0.1]\n";
   StudyOptions opt;
   opt.log = nullptr;
   opt.out_dir = (temp_dir() / "cut_shard" / "out").string();
-  const StudyPlan plan = plan_of("cut_shard", kHomogeneous, study);
+  const StudyPlan plan = plan_of("cut_shard", kHomogeneous, kTwoSpeeds);
   opt.shards = 2;
   opt.shard = 2;  // the second run, to its end
   ASSERT_EQ(run_study(plan, opt).ran, 1);
