@@ -46,6 +46,8 @@ struct RuptureStrains {
   double eps_r = 0;      // critical bond strain ε_r
   double eps_theta = 0;  // critical bond-angle strain ε_θ (rad)
   double angle_friction = 0;  // growth of ε_θ per unit compressive bond strain (ours; 0: the paper's)
+  double angle_confinement = 0;  // growth of ε_θ per unit of the cell's confinement −σ_III/(2G) (ours)
+  double mu = 0;                 // the material's Poisson ratio (the confinement's σ from ε)
 };
 
 struct ModelArrays {

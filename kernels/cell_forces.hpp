@@ -17,6 +17,7 @@
 #include "device_state.hpp"
 #include "laws/angle.hpp"
 #include "laws/bond.hpp"
+#include "laws/cell_confinement.hpp"
 #include "laws/crack_face.hpp"
 #include "laws/grain_boundary.hpp"
 #include "nonlocal_stress.hpp"
@@ -220,6 +221,7 @@ struct CellForces {
                                      double& rupture_energy, double& energy) const {
     constexpr std::uint32_t all_bonds = rupture_mask::bond_bits(NB);
     for (int b = 0; b < NB; ++b) G[b] = Real(0);
+    CellStrain strain;  // fitted at the first angle whose material has an angle confinement
     for (int a = 0; a < NA; ++a) {
       const std::uint32_t abit = rupture_mask::angle_bit(NB, a);
       if (old_mask & abit) continue;  // ruptured by ε_θ earlier
@@ -238,7 +240,7 @@ struct CellForces {
         continue;
       }
       const int am = cb.angle_mat(c, a);
-      if (!VirialOnly && ((bond_mask & lifeline) || angle_ruptures(d, rupture_strain(c, am, stretch, b1, b2)))) {
+      if (!VirialOnly && ((bond_mask & lifeline) || angle_ruptures(d, rupture_strain(c, am, stretch, b1, b2, strain)))) {
         // dies with a bond ruptured this step, or ruptures itself: its energy is released
         if (!(bond_mask & lifeline)) newly_angles |= abit;
         rupture_energy += half_l_d2;
@@ -250,12 +252,38 @@ struct CellForces {
     }
   }
 
+  // A cell's strain fitted to its bonds' strains (cell_confinement.hpp), formed once per pass 2 and
+  // only for an angle confinement; ok false where the bonds do not fix it (no confinement read).
+  struct CellStrain {
+    bool formed = false, ok = false;
+    Real exx = 0, eyy = 0, exy = 0;
+  };
+
   // The rupture strain of an angle of material am on bonds b1, b2: ε_θ, grown by their compression
-  // where the material has an angle friction (their strains s/l0 formed only then).
-  KOKKOS_INLINE_FUNCTION Real rupture_strain(int c, int am, const Real* stretch, int b1, int b2) const {
+  // where the material has an angle friction (their strains s/l0 formed only then), and by the
+  // cell's confinement where it has an angle confinement.
+  KOKKOS_INLINE_FUNCTION Real rupture_strain(int c, int am, const Real* stretch, int b1, int b2,
+                                             CellStrain& strain) const {
     const Real beta = mat.angle_friction(am);
-    if (beta == Real(0)) return mat.eps_theta(am);
-    return angle_rupture_strain(mat.eps_theta(am), beta, stretch[b1] / cb.l0(c, b1), stretch[b2] / cb.l0(c, b2));
+    const Real eps = beta == Real(0) ? mat.eps_theta(am)
+                                     : angle_rupture_strain(mat.eps_theta(am), beta, stretch[b1] / cb.l0(c, b1),
+                                                            stretch[b2] / cb.l0(c, b2));
+    if (!mat.confined) return eps;
+    const Real beta_c = mat.angle_confinement(am);
+    if (beta_c == Real(0)) return eps;
+    if (!strain.formed) {
+      Real e[NB], ex[NB], ey[NB];
+      for (int b = 0; b < NB; ++b) {
+        e[b] = stretch[b] / cb.l0(c, b);
+        ex[b] = cb.e0x(c, b);
+        ey[b] = cb.e0y(c, b);
+      }
+      strain.formed = true;
+      strain.ok = cell_strain_from_bonds<Real, NB>(e, ex, ey, strain.exx, strain.eyy, strain.exy);
+    }
+    if (!strain.ok) return eps;
+    return angle_rupture_strain_confined(
+        eps, beta_c, cell_confinement(strain.exx, strain.eyy, strain.exy, mat.confinement_weight(am)));
   }
 
   // The virial S = Σ_b v_b ⊗ q_b of the cell's pair forces (q_b as pass 3 applies it, on the

@@ -72,6 +72,10 @@ template <class Real>
 struct MaterialTable {
   View1<Real> eps_r, eps_theta;
   View1<Real> angle_friction;  // β of angle_rupture_strain (0: the paper's fixed ε_θ)
+  // β_c of angle_rupture_strain_confined and w = μ/(1 − 2μ) of cell_confinement, per material;
+  // confined: whether any β_c > 0 (only then is a cell's strain fitted; the Views may be empty)
+  View1<Real> angle_confinement, confinement_weight;
+  bool confined = false;
 };
 
 struct NodeState {

@@ -28,8 +28,8 @@ const std::vector<Section> kSchema = {
     {"case", {"name"}},
     {"geometry", {"height_mm", "thickness_mm"}},
     {"mesh", {"size_mm", "element", "algorithm", "file", "file_unit_m"}},
-    {"material", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta", "angle_friction"}},
-    {"minerals", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta", "angle_friction", "fraction"}, true},
+    {"material", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta", "angle_friction", "angle_confinement"}},
+    {"minerals", {"name", "E_GPa", "mu", "density_kg_m3", "eps_r", "eps_theta", "angle_friction", "angle_confinement", "fraction"}, true},
     {"grains", {"mean_size_mm", "seed", "heterogeneity", "aspect", "direction"}},
     {"grain_boundary",
      {"E_GPa", "mu", "tensile_strength_MPa", "cohesion_MPa", "friction_deg", "kn_MPa_per_mm",
@@ -113,6 +113,7 @@ Material read_material(Reader& r, bool required) {
   m.eps_theta = r.number("eps_theta", def(3.06e-3), kStrain, "rad");
   // ours, not the paper's: 0 unless asked for, in a mineral of a required section too
   m.angle_friction = r.number("angle_friction", 0.0, {0, 100, false, true}, "");
+  m.angle_confinement = r.number("angle_confinement", 0.0, {0, 100, false, true}, "");
   return m;
 }
 

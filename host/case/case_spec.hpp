@@ -18,6 +18,7 @@ struct Material {
   double eps_r = 3.6e-3;      // critical bond strain ε_r
   double eps_theta = 3.06e-3; // critical bond-angle strain ε_θ (rad)
   double angle_friction = 0;  // β: ε_θ + β × the compressive strain of the angle's bonds (ours; 0: the paper's)
+  double angle_confinement = 0;  // β_c: ε_θ + β_c × the cell's confinement −σ_III/(2G) (ours; 0: none)
 };
 
 // The grain boundary (docs/model.md, "Grains and grain boundaries"; the paper's eq. 2.3–2.4) and the

@@ -208,7 +208,7 @@ HostModel build(const Mesh& mesh, const std::vector<Material>& minerals, const s
   m.x = mesh.x;
   m.y = mesh.y;
   m.materials = minerals;
-  for (const Material& mat : minerals) m.rupture.push_back({mat.eps_r, mat.eps_theta, mat.angle_friction});
+  for (const Material& mat : minerals) m.rupture.push_back({mat.eps_r, mat.eps_theta, mat.angle_friction, mat.angle_confinement, mat.mu});
   m.node_grain = node_grain;
   m.grain_mineral = grain_mineral;
   m.mass.assign(mesh.num_nodes(), 0.0);

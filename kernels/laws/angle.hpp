@@ -85,6 +85,16 @@ KOKKOS_INLINE_FUNCTION Real angle_rupture_strain(Real eps_theta, Real beta, Real
   return compression > Real(0) ? km::fma(beta, compression, eps_theta) : eps_theta;
 }
 
+// The angle's rupture strain grown by its cell's confinement (ours; docs/model.md "Angle
+// confinement"): ε + β_c χ, with ε the rupture strain so far (ε_θ, or the angle friction's) and
+// χ = ⟨−σ_III/(2G)⟩ of its cell (cell_confinement.hpp). Read as the largest angle change against
+// the principal stress difference, (σ1 − σ3)/(2G), it is σ1 = σ_c + (1 + β_c) σ3: Mohr–Coulomb's
+// k = (1 + sin φ)/(1 − sin φ) = 1 + β_c for the intra-granular shear cracks. β_c = 0 returns ε.
+template <class Real>
+KOKKOS_INLINE_FUNCTION Real angle_rupture_strain_confined(Real eps, Real beta_c, Real chi) {
+  return beta_c == Real(0) ? eps : km::fma(beta_c, chi, eps);
+}
+
 // The bonds whose rupture ends the angle (a rupture-mask subset): its own two. A negative λ
 // (μ > 0.25) only softens a cell that all its bonds hold together; in a cell that has lost a
 // bond, its two bonds and the angle are a hinge of negative stiffness, which snaps (energy out

@@ -295,12 +295,13 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 65u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 66u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_EQ(t["grain_boundary"]["nonlocal_length_mm"].value<double>(), 0.0);  // each cell's own stress unless asked
   EXPECT_EQ(t["grain_boundary"]["nonlocal_criteria"].value<std::string>(), "both");
   EXPECT_EQ(t["grain_boundary"]["shear_tension_cutoff"].value<bool>(), false);
   EXPECT_EQ(t["grain_boundary"]["nonlocal_average"].value<std::string>(), "all");
   EXPECT_EQ(t["material"]["angle_friction"].value<double>(), 0.0);  // the paper's fixed ε_θ unless asked
+  EXPECT_EQ(t["material"]["angle_confinement"].value<double>(), 0.0);  // nor grown by the confinement
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping
   EXPECT_EQ(t["loading"]["approach_velocity_m_s"].value<double>(), 0.0);     // the loading speed throughout

@@ -13,7 +13,7 @@ foreach(backend Serial OpenMP Cuda)
   endif()
 endforeach()
 
-set(gbdvib_kernel_test_headers test_bond.hpp test_angle.hpp test_grain_boundary.hpp test_crack_face.hpp
+set(gbdvib_kernel_test_headers test_bond.hpp test_angle.hpp test_cell_confinement.hpp test_grain_boundary.hpp test_crack_face.hpp
   test_cell.hpp test_cell_pack.hpp test_det_sum.hpp test_node_update.hpp test_step_tiles.hpp
   test_nonlocal_average.hpp test_nonlocal_screen.hpp)
 foreach(backend ${gbdvib_kernel_backends})

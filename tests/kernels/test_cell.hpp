@@ -56,7 +56,8 @@ std::vector<T> host_of(const CellView<T>& d) {
 // material of ε_r, ε_θ; its nodes at x, y. λ = 0 unless given.
 struct OneTriangle {
   std::vector<double> rx{0.0, 1e-3, 0.3e-3}, ry{0.0, 0.0, 0.9e-3};
-  double A = 5e9, lambda = 0.0, eps_r = 3.6e-3, eps_theta = 3.06e-3, angle_friction = 0.0;
+  double A = 5e9, lambda = 0.0, eps_r = 3.6e-3, eps_theta = 3.06e-3, angle_friction = 0.0, angle_confinement = 0.0,
+         mu = 0.2;
   std::uint32_t iface = 0;
   std::vector<double> c_n{0, 0, 0}, c_s{0, 0, 0};
   ContactParams<double> cp = {};
@@ -101,6 +102,9 @@ struct OneTriangle {
     mat.eps_r = view_of<double>({eps_r});
     mat.eps_theta = view_of<double>({eps_theta});
     mat.angle_friction = view_of<double>({angle_friction});
+    mat.angle_confinement = view_of<double>({angle_confinement});
+    mat.confinement_weight = view_of<double>({confinement_trace_weight(mu)});
+    mat.confined = angle_confinement > 0;
     x = view_of(px);
     y = view_of(py);
     vx = view_of<double>({0, 0, 0});
@@ -307,13 +311,19 @@ TEST(CellKernel, AnIntactCellGivesTheSameBitsWithTheFaceTermsSkipped) {
   }
 }
 
-// The cell reading of the grain-boundary stress (ContactParams::cell_stress): an interface bond
-// fails by the traction n·σ·n (or s·σ·n) of the cell's stress σ = S/V, where S, the virial of
-// the cell's forces, is the slope of its stored energy under a homogeneous strain δ of its
-// current positions, S = ∂E/∂δ (x → (I + δ) x). S is taken here by central differences of the
-// kernel's EnergyOnly pass, and σ̄_n (then c) set 1e-4 below and above the traction it gives:
-// the two interface bonds of node 0 (in its own grain) fail together, in the mode asked, or not
-// at all. With angles (λ ~ A l0²/10), so their share of S is in it.
+// The change θ − θ0 of angle a of triangle t placed at (px, py), from atan2 of its two edge vectors
+// (independent of the kernel's bond rotations).
+inline double triangle_angle_change(const OneTriangle& t, const std::vector<double>& px, const std::vector<double>& py,
+                                    int a) {
+  using Topo = CellTopology<3>;
+  const int c0 = Topo::ac(a), i = Topo::ai(a), k = Topo::ak(a);
+  const auto angle = [&](const std::vector<double>& X, const std::vector<double>& Y) {
+    const double ux = X[i] - X[c0], uy = Y[i] - Y[c0], wx = X[k] - X[c0], wy = Y[k] - Y[c0];
+    return std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
+  };
+  return angle(px, py) - angle(t.rx, t.ry);
+}
+
 // The angle friction in the cell: a triangle compressed by 2e-3 and sheared by γ, whose
 // angles change by up to about γ. Which angles rupture is worked out here from the positions
 // alone (each angle's change from atan2 of its two edge vectors, each bond's strain from its
@@ -343,11 +353,7 @@ TEST(CellKernel, AngleFrictionLiftsTheAnglesThresholdByItsBondsCompression) {
     };
     for (int a = 0; a < Topo::NA; ++a) {
       const int c0 = Topo::ac(a), i = Topo::ai(a), k = Topo::ak(a);
-      const auto angle = [&](const std::vector<double>& X, const std::vector<double>& Y) {
-        const double ux = X[i] - X[c0], uy = Y[i] - Y[c0], wx = X[k] - X[c0], wy = Y[k] - Y[c0];
-        return std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
-      };
-      const double d = angle(px, py) - angle(t.rx, t.ry);
+      const double d = triangle_angle_change(t, px, py, a);
       const double comp = -0.5 * (strain_of(Topo::bond_of(c0, i)) + strain_of(Topo::bond_of(c0, k)));
       const double threshold = t.eps_theta + beta * std::max(0.0, comp);
       EXPECT_GT(comp, 1e-3) << a;                                   // the bonds are compressed
@@ -367,6 +373,65 @@ TEST(CellKernel, AngleFrictionLiftsTheAnglesThresholdByItsBondsCompression) {
   }
 }
 
+// The angle confinement in the cell: a triangle strained by x' = x + εxx x + γ y, y' = (1 + εyy) y,
+// a homogeneous strain (εxx, εyy, γ/2). Which angles rupture is worked out from the positions
+// (each angle's change from atan2 of its edge vectors) against ε_θ + β_c χ, χ the confinement of
+// the strain imposed (not of the kernel's fit to the bond lengths). Compressed both ways (χ 2.0e-3):
+// β_c = 0 and 0.3 let the most sheared angle rupture, β_c = 1 lifts its threshold past its change.
+// Compressed along y with a lateral expansion (χ = 0): two angles rupture, and β_c = 50 changes nothing.
+TEST(CellKernel, AngleConfinementLiftsTheAnglesThresholdByTheCellsConfinement) {
+  GBDVIB_NEEDS_CELLS();
+  using Topo = CellTopology<3>;
+  const double gamma = 4.2e-3, w = confinement_trace_weight(0.2);
+  struct Case {
+    double exx, eyy, beta_c;
+    int ruptured;
+  };
+  for (const Case& k : {Case{-2e-3, -3e-3, 0.0, 1}, Case{-2e-3, -3e-3, 0.3, 1}, Case{-2e-3, -3e-3, 1.0, 0},
+                        Case{1e-3, -3e-3, 0.0, 2}, Case{1e-3, -3e-3, 50.0, 2}}) {
+    OneTriangle t;
+    t.lambda = 0.1 * t.A * 1e-6;
+    t.eps_r = 1e-2;  // no bond ruptures: the angles alone
+    t.angle_confinement = k.beta_c;
+    t.mu = 0.2;
+    std::vector<double> px(3), py(3);
+    for (int n = 0; n < 3; ++n) {
+      px[n] = t.rx[n] + k.exx * t.rx[n] + gamma * t.ry[n];
+      py[n] = (1 + k.eyy) * t.ry[n];
+    }
+    t.place(px, py);
+    t.run<true, false>();
+    const double half = 0.5 * (k.exx - k.eyy), exy = 0.5 * gamma;
+    const double s_max = w * (k.exx + k.eyy) + 0.5 * (k.exx + k.eyy) + std::sqrt(half * half + exy * exy);
+    const double chi = std::max(0.0, -s_max);
+    std::uint32_t expected = 0;
+    int ruptured = 0;
+    for (int a = 0; a < Topo::NA; ++a) {
+      const double d = triangle_angle_change(t, px, py, a);
+      const double threshold = t.eps_theta + k.beta_c * chi;
+      EXPECT_GT(std::abs(std::abs(d) - threshold), 1e-4) << a;  // no angle near the edge
+      if (std::abs(d) > threshold) {
+        expected |= rupture_mask::angle_bit(Topo::NB, a);
+        ++ruptured;
+      }
+    }
+    EXPECT_EQ(host_of(t.cb.rupture_mask)[0], expected) << "beta_c " << k.beta_c << ", exx " << k.exx;
+    EXPECT_EQ(ruptured, k.ruptured) << "beta_c " << k.beta_c << ", exx " << k.exx;
+    if (k.exx < 0) {
+      EXPECT_NEAR(chi, 2.008e-3, 1e-6);
+    } else {
+      EXPECT_EQ(chi, 0.0);
+    }
+  }
+}
+
+// The cell reading of the grain-boundary stress (ContactParams::cell_stress): an interface bond
+// fails by the traction n·σ·n (or s·σ·n) of the cell's stress σ = S/V, where S, the virial of
+// the cell's forces, is the slope of its stored energy under a homogeneous strain δ of its
+// current positions, S = ∂E/∂δ (x → (I + δ) x). S is taken here by central differences of the
+// kernel's EnergyOnly pass, and σ̄_n (then c) set 1e-4 below and above the traction it gives:
+// the two interface bonds of node 0 (in its own grain) fail together, in the mode asked, or not
+// at all. With angles (λ ~ A l0²/10), so their share of S is in it.
 TEST(CellKernel, CellReadingFailsTheBoundaryByItsCellsTraction) {
   GBDVIB_NEEDS_CELLS();
   const double lambda = 0.1 * 5e9 * 1e-6;

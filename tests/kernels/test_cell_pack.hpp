@@ -84,6 +84,8 @@ struct PackOfTriangles {
     k.mat.eps_r = view_of<double>({ref.eps_r});
     k.mat.eps_theta = view_of<double>({ref.eps_theta});
     k.mat.angle_friction = view_of<double>({0.0});
+    k.mat.angle_confinement = view_of<double>({0.0});
+    k.mat.confinement_weight = view_of<double>({0.25});
     k.x = view_of(px);
     k.y = view_of(py);
     k.vx = view_of(zeros);
