@@ -221,6 +221,7 @@ def friction_calibration(lines):
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_nonlocal"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_quasistatic"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_intact"))
+    reading(lines, os.path.join(ROOT, "bench", "results", "calibration_paper_angles"))
     failure_bands(lines)
 
 
@@ -417,6 +418,20 @@ def intact_trends(lines, root=CELL_STUDIES):
                  "standard error. Tables from bench/results/paper_studies/<study>/.\n")
     calibrated_trends(lines, "calibrated_intact_", "fifth calibration", root)
     own_ucs_trends(lines, "calibrated_intact_", "fifth calibration", root)
+
+
+def paper_angles_trends(lines, root=CELL_STUDIES):
+    """The rock burst on the sixth calibration: the fifth with the paper's angle law (β 0)."""
+    if not os.path.exists(os.path.join(ROOT, "cases", "paper", "calibrated_paper_angles", "sfut.toml")):
+        return
+    lines.append("## The rock burst on the sixth calibration: the paper's angle law (section 4)\n")
+    lines.append("The SFUT of cases/paper/calibrated_paper_angles/sfut.toml (the fifth calibration with every "
+                 "mineral's angle friction at 0 and the boundary's cohesion refitted to the UCS: grains that do not "
+                 "strengthen with the load they carry; \"Sixth calibration\" above), H 150 mm, T 60 mm, 1 mm mesh, "
+                 "approached at 0.2 m/s up to 90 MPa, then loaded at 0.05 m/s to 80 % of each specimen's own UCS, "
+                 "the right face unloaded by a wall retreating at 0.2 m/s. Verdicts: the difference of the end "
+                 "values' means against its standard error. Tables from bench/results/paper_studies/<study>/.\n")
+    own_ucs_trends(lines, "calibrated_paper_angles_", "sixth calibration", root)
 
 
 def trends(root, lines):
@@ -642,6 +657,7 @@ def main():
     friction_calibration(lines)
     trends(root, lines)
     intact_trends(lines)
+    paper_angles_trends(lines)
     cell_trends(lines)
     mc_trends(lines)
     mc2_trends(lines)
