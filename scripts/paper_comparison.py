@@ -426,8 +426,8 @@ def paper_angles_trends(lines, root=CELL_STUDIES):
         return
     lines.append("## The rock burst on the sixth calibration: the paper's angle law (section 4)\n")
     lines.append("The SFUT of cases/paper/calibrated_paper_angles/sfut.toml (the fifth calibration with every "
-                 "mineral's angle friction at 0 and the boundary's cohesion refitted to the UCS: grains that do not "
-                 "strengthen with the load they carry; \"Sixth calibration\" above), H 150 mm, T 60 mm, 1 mm mesh, "
+                 "mineral's angle friction at 0, the boundary's cohesion and the angles' ε_θ refitted to the UCS: grains "
+                 "that do not strengthen with the load they carry; \"Sixth calibration\" above), H 150 mm, T 60 mm, 1 mm mesh, "
                  "approached at 0.2 m/s up to 90 MPa, then loaded at 0.05 m/s to 80 % of each specimen's own UCS, "
                  "the right face unloaded by a wall retreating at 0.2 m/s. Verdicts: the difference of the end "
                  "values' means against its standard error. Tables from bench/results/paper_studies/<study>/.\n")
