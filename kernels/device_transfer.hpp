@@ -8,6 +8,7 @@
 #include "common/cell_layout.hpp"
 #include "common/model_arrays.hpp"
 #include "device_state.hpp"
+#include "laws/cell_confinement.hpp"
 
 namespace gbdvib::device_transfer {
 
@@ -104,6 +105,28 @@ CellBlock<Real> upload_block(const CellBlockArrays& h, const ModelArrays& m) {
   b.rupture_energy = View1<double>("cell_rupture_energy", h.ncell);
   b.energy = View1<double>("cell_energy", h.ncell);
   return b;
+}
+
+// The rupture thresholds by material index (MaterialTable): ε_r, ε_θ, the angle friction and
+// confinement, and the confinement's trace weight μ/(1 − 2μ); confined when any β_c > 0.
+template <class Real>
+MaterialTable<Real> upload_materials(const std::vector<RuptureStrains>& rupture) {
+  MaterialTable<Real> t;
+  std::vector<double> er, et, af, ac, cw;
+  for (const RuptureStrains& r : rupture) {
+    er.push_back(r.eps_r);
+    et.push_back(r.eps_theta);
+    af.push_back(r.angle_friction);
+    ac.push_back(r.angle_confinement);
+    cw.push_back(confinement_trace_weight(r.mu));
+    t.confined = t.confined || r.angle_confinement > 0;
+  }
+  t.eps_r = upload<Real>("eps_r", er);
+  t.eps_theta = upload<Real>("eps_theta", et);
+  t.angle_friction = upload<Real>("angle_friction", af);
+  t.angle_confinement = upload<Real>("angle_confinement", ac);
+  t.confinement_weight = upload<Real>("confinement_weight", cw);
+  return t;
 }
 
 }  // namespace gbdvib::device_transfer

@@ -20,7 +20,7 @@
 namespace gbdvib {
 namespace {
 
-using namespace device_transfer;  // upload, download, copy_in, clone, upload_block
+using namespace device_transfer;  // upload, download, copy_in, clone, upload_block, upload_materials
 
 template <class Real>
 class KokkosEngine final : public Engine {
@@ -63,20 +63,7 @@ class KokkosEngine final : public Engine {
       }
       if (gb.nonlocal_tensile_only && opt.nonlocal_refresh_steps > 0) plan_screen(np);
     }
-    std::vector<double> er, et, af, ac, cw;
-    for (const RuptureStrains& r : m.rupture) {
-      er.push_back(r.eps_r);
-      et.push_back(r.eps_theta);
-      af.push_back(r.angle_friction);
-      ac.push_back(r.angle_confinement);
-      cw.push_back(confinement_trace_weight(r.mu));
-      mat_.confined = mat_.confined || r.angle_confinement > 0;
-    }
-    mat_.eps_r = upload<Real>("eps_r", er);
-    mat_.eps_theta = upload<Real>("eps_theta", et);
-    mat_.angle_friction = upload<Real>("angle_friction", af);
-    mat_.angle_confinement = upload<Real>("angle_confinement", ac);
-    mat_.confinement_weight = upload<Real>("confinement_weight", cw);
+    mat_ = upload_materials<Real>(m.rupture);
 
     ns_.nnode = int(m.num_nodes());
     ns_.x = upload<double>("x", m.x);
