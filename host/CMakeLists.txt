@@ -47,6 +47,7 @@ gbdvib_layer(model LAYERS case grains SOURCES
 # Fragments and their energy, crack classes, the Hoek–Brown fit, the modulus.
 gbdvib_layer(analysis LAYERS model SOURCES
   analysis/fragments.cpp
+  analysis/crater.cpp
   analysis/fragment_energy.cpp
   analysis/failure_band.cpp
   analysis/hoek_brown.cpp

@@ -34,7 +34,8 @@ FRAGMENTS = ["count", "main_body_mass_kg_per_m", "detached", "ejected", "ejected
              "max_ejection_speed_m_s", "mean_ejection_speed_m_s", "ejected_kinetic_energy_J_per_m",
              "ejection_speed_threshold_m_s", "failure_area_mm2", "failure_area_fraction", "tensile_cracks",
              "shear_cracks", "tensile_shear_ratio", "components", "debris", "debris_mass_kg_per_m",
-             "flying_mass_kg_per_m", "flying_kinetic_energy_J_per_m", "crater_area_mm2", "crater_depth_mm"]
+             "flying_mass_kg_per_m", "flying_kinetic_energy_J_per_m", "crater_area_mm2", "crater_depth_mm",
+             "crater_height_mm", "crater_cell_depth_mm", "crater_fill", "crater_apex_fraction"]
 ENERGY = ["external_work", "strain", "kinetic", "damping", "rupture"]
 
 failures = []

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/cell_layout.hpp"
+#include "host/analysis/crater.hpp"
 
 namespace gbdvib {
 namespace {
@@ -265,28 +266,21 @@ FragmentStats analyse_fragments(const HostModel& m, const StateSnapshot& st, con
   if (mass_large > 0) s.mean_speed_large = speed_large / mass_large;
   if (s.ejected_debris_mass > 0) s.mean_speed_debris = speed_debris / s.ejected_debris_mass;
 
-  // Crater: material now past the original face. A node is past it when its current x·n
-  // exceeds face + tolerance; the area is that of the cells all of whose nodes are past it,
-  // the depth face − the smallest reference x·n of a node past it.
+  // Crater: material now past the original face (host/analysis/crater.hpp).
   double face = o.face;
   if (std::isnan(face)) {
     face = -std::numeric_limits<double>::infinity();
     for (std::size_t n = 0; n < nn; ++n) face = std::max(face, m.x[n] * nx + m.y[n] * ny);
   }
-  const double tol = !std::isnan(o.face_tolerance) ? o.face_tolerance
-                     : ncell > 0                   ? 0.5 * std::sqrt(total / double(ncell))
-                                                   : 0.0;
-  std::vector<char> past(nn, 0);
-  for (std::size_t n = 0; n < nn; ++n) {
-    if (!(m.mass[n] > 0) || !(st.x[n] * nx + st.y[n] * ny > face + tol)) continue;
-    past[n] = 1;
-    s.crater_depth = std::max(s.crater_depth, face - (m.x[n] * nx + m.y[n] * ny));
-  }
-  for_each_cell(m, st.rupture_mask, [&](const CellBlockHost& b, std::size_t c, std::uint32_t, const int* nd) {
-    for (int a = 0; a < b.N; ++a)
-      if (!past[nd[a]]) return;
-    s.crater_area += b.volume[c];
-  });
+  const double cell_size = ncell > 0 ? std::sqrt(total / double(ncell)) : 0.0;
+  const double tol = !std::isnan(o.face_tolerance) ? o.face_tolerance : 0.5 * cell_size;
+  const Crater crater = measure_crater(m, st, nx, ny, face, tol, cell_size);
+  s.crater_area = crater.area;
+  s.crater_depth = crater.depth;
+  s.crater_height = crater.height;
+  s.crater_cell_depth = crater.cell_depth;
+  s.crater_fill = crater.fill;
+  s.crater_apex_fraction = crater.apex_fraction;
 
   s.cracks = count_cracks(m, st.rupture_mask);
   s.tensile_cracks = s.cracks.intra_tensile + s.cracks.inter_tensile;

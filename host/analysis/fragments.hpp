@@ -67,6 +67,10 @@ struct FragmentStats {
   // Crater: cells all of whose nodes are now past the original face (area, m²); depth (m):
   // face − the smallest reference x·n of a node now past it (0 when none).
   double crater_area = 0, crater_depth = 0;
+  // Its shape over its cells (host/analysis/crater.hpp): extent along the face and depth of its
+  // cells (m), area over their depth × extent (1/2 a triangle, 1 a rectangle), where their
+  // deepest part lies along the face (0 … 1).
+  double crater_height = 0, crater_cell_depth = 0, crater_fill = 0, crater_apex_fraction = 0;
   // The heaviest ejected fragment (zeros when none): mass, nodes, area (m²), speed.
   double largest_ejected_mass = 0, largest_ejected_area = 0, largest_ejected_speed = 0;
   int largest_ejected_nodes = 0;

@@ -95,6 +95,10 @@ std::vector<HeadlineFigure> run_figures(const CaseSpec& cs, const RunResult& r, 
     f.push_back({"flying_kinetic_energy_ratio", of_release_U(b.flying_kinetic_energy)});
     f.push_back({"crater_area_mm2", b.crater_area * 1e6});
     f.push_back({"crater_depth_mm", b.crater_depth * 1e3});
+    f.push_back({"crater_height_mm", b.crater_height * 1e3});
+    f.push_back({"crater_cell_depth_mm", b.crater_cell_depth * 1e3});
+    f.push_back({"crater_fill", b.crater_fill});
+    f.push_back({"crater_apex_fraction", b.crater_apex_fraction});
     f.push_back({"largest_ejected_fragment_mass_kg_per_m", b.largest_ejected_mass});
     f.push_back({"largest_ejected_fragment_nodes", double(b.largest_ejected_nodes)});
     f.push_back({"largest_ejected_fragment_area_mm2", b.largest_ejected_area * 1e6});

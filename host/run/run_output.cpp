@@ -85,14 +85,17 @@ void write_summary(const std::string& path, const CaseSpec& cs, const RunResult&
                   "\"tensile_cracks\": %lld, \"shear_cracks\": %lld, \"tensile_shear_ratio\": %s, "
                   "\"components\": %d, \"debris\": %d, \"debris_mass_kg_per_m\": %s, "
                   "\"flying_mass_kg_per_m\": %s, \"flying_kinetic_energy_J_per_m\": %s, "
-                  "\"crater_area_mm2\": %s, \"crater_depth_mm\": %s},\n",
+                  "\"crater_area_mm2\": %s, \"crater_depth_mm\": %s, \"crater_height_mm\": %s, "
+                  "\"crater_cell_depth_mm\": %s, \"crater_fill\": %s, \"crater_apex_fraction\": %s},\n",
                b.fragments, num(b.main_body_mass).c_str(), b.detached, b.ejected, num(b.ejected_mass).c_str(),
                num(b.max_ejection_speed).c_str(), num(b.mean_ejection_speed).c_str(),
                num(b.ejected_kinetic_energy).c_str(), num(cs.sfut.ejection_speed).c_str(),
                num(b.failure_area * 1e6).c_str(), num(b.failure_area_fraction).c_str(), b.tensile_cracks,
                b.shear_cracks, num(b.tensile_shear_ratio).c_str(), b.components, b.debris, num(b.debris_mass).c_str(),
                num(b.flying_mass).c_str(), num(b.flying_kinetic_energy).c_str(), num(b.crater_area * 1e6).c_str(),
-               num(b.crater_depth * 1e3).c_str());
+               num(b.crater_depth * 1e3).c_str(), num(b.crater_height * 1e3).c_str(),
+               num(b.crater_cell_depth * 1e3).c_str(), num(b.crater_fill).c_str(),
+               num(b.crater_apex_fraction).c_str());
   std::fprintf(f, "  \"figures\": {");
   for (std::size_t k = 0; k < r.figures.size(); ++k)
     std::fprintf(f, "%s\"%s\": %s", k ? ", " : "", r.figures[k].name.c_str(), num(r.figures[k].value).c_str());

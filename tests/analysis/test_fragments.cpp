@@ -351,6 +351,12 @@ TEST(Fragments, CraterOfABlockMovedPastTheFace) {
   const FragmentStats f = analyse_fragments(m, s, FragmentOptions{});
   expect_rel(f.crater_area, 1e-6);
   expect_rel(f.crater_depth, 1e-3);
+  // Its shape: nodes 4-7 span y 0-1 mm, so a 1 x 1 mm rectangle filled whole; its deepest nodes
+  // (4, 5 at depth 1 mm; 6, 7 at 0 lie beyond one mean cell size, 0.77 mm) sit at y 0 and 1 mm.
+  expect_rel(f.crater_height, 1e-3);
+  expect_rel(f.crater_cell_depth, 1e-3);
+  expect_rel(f.crater_fill, 1.0);
+  expect_rel(f.crater_apex_fraction, 0.5);
   // Within the tolerance (half the mean cell size, √(3 mm² / 5) / 2 ≈ 0.39 mm) nothing is past.
   StateSnapshot t = state_of(m, cut_masks());
   for (int n : {4, 5, 6, 7}) t.x[n] += 0.3e-3;
@@ -365,6 +371,54 @@ TEST(Fragments, CraterOfABlockMovedPastTheFace) {
   const FragmentStats k = analyse_fragments(m, v, FragmentOptions{});
   expect_rel(k.crater_area, 3e-6);
   expect_rel(k.crater_depth, 3e-3);
+}
+
+// The crater of a region of the SFUT-shaped mesh moved 20 mm out of the face (past it by far more
+// than the tolerance), the region given by the nodes for which inside(x, y) holds (mm).
+template <class F>
+FragmentStats crater_of(const WedgeCase& w, F&& inside) {
+  StateSnapshot s = state_of(w.m, std::vector<std::uint32_t>(w.m.num_cells(), 0u));
+  for (std::size_t n = 0; n < w.m.num_nodes(); ++n)
+    if (inside(w.m.x[n] * 1e3, w.m.y[n] * 1e3)) s.x[n] += 0.020;
+  return analyse_fragments(w.m, s, FragmentOptions{});
+}
+
+TEST(Fragments, CraterShapeTellsAVFromAOneSidedWedgeAndASlab) {
+  // On the 2 mm mesh a region's cells follow its outline to within a cell: the tolerances are
+  // a cell (2 mm) on the 30 mm height and the ratios' share of it. T = 30 mm is the face.
+  const WedgeCase w;
+  // The V: 12 mm deep at y = 30 mm, to nothing at y = 15 and 45 mm (area 1/2 · 12 · 30 mm²).
+  const FragmentStats v = crater_of(w, [](double x, double y) { return x > 30.0 - 12.0 * (1.0 - std::abs(y - 30.0) / 15.0) + 1e-6; });
+  EXPECT_NEAR(v.crater_height, 0.030, 0.004);
+  EXPECT_NEAR(v.crater_depth, 0.012, 0.002);
+  EXPECT_NEAR(v.crater_cell_depth, 0.012, 0.002);
+  EXPECT_NEAR(v.crater_area, 0.5 * 0.012 * 0.030, 0.3 * 0.5 * 0.012 * 0.030);
+  EXPECT_NEAR(v.crater_fill, 0.5, 0.1);
+  EXPECT_NEAR(v.crater_apex_fraction, 0.5, 0.07);
+  // A wedge cut by one inclined crack: 12 mm deep at its top (y = 45 mm), nothing at y = 15 mm.
+  const FragmentStats one = crater_of(w, [](double x, double y) {
+    return y > 15.0 - 1e-6 && y < 45.0 + 1e-6 && x > 30.0 - 12.0 * (y - 15.0) / 30.0 + 1e-6;
+  });
+  EXPECT_NEAR(one.crater_fill, 0.5, 0.1);
+  EXPECT_GT(one.crater_apex_fraction, 0.85);
+  // Mirrored (deepest at its bottom): the apex moves to the other end.
+  const FragmentStats down = crater_of(w, [](double x, double y) {
+    return y > 15.0 - 1e-6 && y < 45.0 + 1e-6 && x > 30.0 - 12.0 * (45.0 - y) / 30.0 + 1e-6;
+  });
+  EXPECT_LT(down.crater_apex_fraction, 0.15);
+  // A slab 10 mm deep over y 15-45 mm: full, its deepest nodes all along it. Its cells' outline
+  // is ragged by up to a cell on three sides while the extents are its extreme nodes', so its
+  // fill reads low by up to about h (1/10 + 2/30) = 0.17 (0.88 on this mesh): far above the V's.
+  const FragmentStats slab = crater_of(w, [](double x, double y) { return y > 15.0 - 1e-6 && y < 45.0 + 1e-6 && x > 20.0 - 1e-6; });
+  EXPECT_GT(slab.crater_fill, 0.83);
+  EXPECT_LE(slab.crater_fill, 1.0);
+  EXPECT_NEAR(slab.crater_apex_fraction, 0.5, 0.07);
+  // Nothing moved: no crater, no shape.
+  const FragmentStats none = crater_of(w, [](double, double) { return false; });
+  EXPECT_EQ(none.crater_height, 0.0);
+  EXPECT_EQ(none.crater_cell_depth, 0.0);
+  EXPECT_EQ(none.crater_fill, 0.0);
+  EXPECT_EQ(none.crater_apex_fraction, 0.0);
 }
 
 TEST(Fragments, MismatchedStateThrows) {

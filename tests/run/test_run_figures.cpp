@@ -174,6 +174,10 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   b.flying_kinetic_energy = 10.0;
   b.crater_area = 3e-6;
   b.crater_depth = 4e-3;
+  b.crater_height = 7e-3;
+  b.crater_cell_depth = 2e-3;
+  b.crater_fill = 0.5;
+  b.crater_apex_fraction = 0.25;
   b.grain_area = 2.5e-6;
   auto v = by_name(run_figures(cs, r, b));
   EXPECT_DOUBLE_EQ(v.at("release_stress_MPa"), 32.0);
@@ -186,6 +190,10 @@ TEST(RunFigures, SfutReleaseBurstAndFlyingAccount) {
   EXPECT_DOUBLE_EQ(v.at("flying_kinetic_energy_ratio"), 10.0 / 40.0);
   EXPECT_DOUBLE_EQ(v.at("crater_area_mm2"), 3.0);
   EXPECT_DOUBLE_EQ(v.at("crater_depth_mm"), 4.0);
+  EXPECT_DOUBLE_EQ(v.at("crater_height_mm"), 7.0);
+  EXPECT_DOUBLE_EQ(v.at("crater_cell_depth_mm"), 2.0);
+  EXPECT_EQ(v.at("crater_fill"), 0.5);
+  EXPECT_EQ(v.at("crater_apex_fraction"), 0.25);
   EXPECT_DOUBLE_EQ(v.at("size_class_grain_area_mm2"), 2.5);
   EXPECT_EQ(v.count("flying_pieces"), 0u);  // no account: no release seen, or a blow-up
 
