@@ -22,7 +22,8 @@ import sys
 from datetime import date
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import page_differs  # noqa: E402  (beside this script)
+import page_bounded  # noqa: E402  (beside this script)
+import page_differs  # noqa: E402
 import page_sections  # noqa: E402
 from study_mesh import mesh_line, mesh_of  # noqa: E402
 
@@ -222,6 +223,8 @@ def friction_calibration(lines):
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_quasistatic"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_intact"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_paper_angles"))
+    reading(lines, os.path.join(ROOT, "bench", "results", "calibration_bounded"))
+    page_bounded.bounded_screen(lines, ROOT, readings_rows, hoek_brown)
     failure_bands(lines)
 
 

@@ -1,0 +1,33 @@
+"""The screen behind the seventh calibration (docs/paper-comparison.md, "Seventh calibration"): which
+angle friction beta and grain-boundary friction angle phi give the experiments' m_i while the grains
+stay breakable, from the rows of bench/readings/bounded_friction_probe*.plan in readings.tsv (40 x 20 mm,
+1 mm, seed 1). Labels: q_<combo>_ucs and q_<combo>_s40 (lab specimens, 0.05 m/s), hv_<combo>_horizontal
+and hv_<combo>_vertical (elongated grains, D_g 3 mm, aspect 2, 0.2 m/s)."""
+import os
+
+COMBOS = [  # (label, beta, phi in deg, eps_theta factor)
+    ("b0", 0, 50.8, 1.0), ("b0f60", 0, 60, 1.0), ("b2", 2, 50.8, 1.0), ("b1f60", 1, 60, 1.0), ("b1f70", 1, 70, 1.0),
+    ("b15f60", 1.5, 60, 1.0), ("b2f60", 2, 60, 1.0), ("b2f60e6", 2, 60, 0.6)]
+PLANS = ["bounded_friction_probe.plan", "bounded_friction_probe_b.plan", "bounded_friction_probe_c.plan"]
+
+
+def bounded_screen(lines, root, readings_rows, hoek_brown):
+    got = {}
+    for plan in PLANS:
+        path = os.path.join(root, "bench", "readings", plan)
+        if os.path.exists(path):
+            got.update({k: float(v["peak_stress_MPa"]) for k, v in readings_rows(path) if "peak_stress_MPa" in v})
+    if not got:
+        return
+    lines += ["| β (all minerals) | boundary φ | ε_θ | UCS (MPa) | σ1 at σ3 40 MPa | m_i (two-point) | "
+              "horizontal / vertical grains' UCS (MPa) |", "|---|---|---|---|---|---|---|"]
+    for label, beta, phi, eps in COMBOS:
+        u, s = got.get(f"q_{label}_ucs"), got.get(f"q_{label}_s40")
+        fit = hoek_brown([0.0, 40.0], [u, s]) if u and s else None
+        h, v = got.get(f"hv_{label}_horizontal"), got.get(f"hv_{label}_vertical")
+        hv = f"{h:.0f} / {v:.0f} ({h / v:.2f}×)" if h and v else (f"{h:.0f} / –" if h else "–")
+        lines.append(f"| {beta:g} | {phi:g}° | × {eps:g} | {u:.1f} | {s:.1f} | {fit[1]:.1f} | {hv} |" if fit else
+                     f"| {beta:g} | {phi:g}° | × {eps:g} | – | – | – | {hv} |")
+    lines += ["", "40 × 20 mm, 1 mm, seed 1, from the sixth calibration (`bench/readings/bounded_friction_probe*.plan`, "
+              "rows in `bench/results/readings.tsv`, 2026-12-25, dev VM, one thread a run beside 1–2 others). "
+              "m_i from σ3 0 and 40 MPa as `bench/readings/two_point_m_i.py` fits it.", ""]
