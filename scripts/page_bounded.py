@@ -5,10 +5,12 @@ stay breakable, from the rows of bench/readings/bounded_friction_probe*.plan in 
 and hv_<combo>_vertical (elongated grains, D_g 3 mm, aspect 2, 0.2 m/s)."""
 import os
 
-COMBOS = [  # (label, beta, phi in deg, eps_theta factor)
-    ("b0", 0, 50.8, 1.0), ("b0f60", 0, 60, 1.0), ("b2", 2, 50.8, 1.0), ("b1f60", 1, 60, 1.0), ("b1f70", 1, 70, 1.0),
-    ("b15f60", 1.5, 60, 1.0), ("b2f60", 2, 60, 1.0), ("b2f60e6", 2, 60, 0.6)]
-PLANS = ["bounded_friction_probe.plan", "bounded_friction_probe_b.plan", "bounded_friction_probe_c.plan"]
+COMBOS = [  # (label, beta, phi in deg, eps_theta factor, cohesion c in MPa)
+    ("b0", 0, 50.8, 1.0, 89.8), ("b0f60", 0, 60, 1.0, 89.8), ("b2", 2, 50.8, 1.0, 89.8), ("b1f60", 1, 60, 1.0, 89.8),
+    ("b1f70", 1, 70, 1.0, 89.8), ("b15f60", 1.5, 60, 1.0, 89.8), ("b2f60", 2, 60, 1.0, 89.8),
+    ("b2f60e6", 2, 60, 0.6, 89.8), ("b2f60e6c834", 2, 60, 0.6, 83.4)]
+PLANS = ["bounded_friction_probe.plan", "bounded_friction_probe_b.plan", "bounded_friction_probe_c.plan",
+         "bounded_friction_probe_d.plan"]
 
 
 def bounded_screen(lines, root, readings_rows, hoek_brown):
@@ -19,15 +21,15 @@ def bounded_screen(lines, root, readings_rows, hoek_brown):
             got.update({k: float(v["peak_stress_MPa"]) for k, v in readings_rows(path) if "peak_stress_MPa" in v})
     if not got:
         return
-    lines += ["| β (all minerals) | boundary φ | ε_θ | UCS (MPa) | σ1 at σ3 40 MPa | m_i (two-point) | "
-              "horizontal / vertical grains' UCS (MPa) |", "|---|---|---|---|---|---|---|"]
-    for label, beta, phi, eps in COMBOS:
+    lines += ["| β (all minerals) | boundary φ | ε_θ | boundary c (MPa) | UCS (MPa) | σ1 at σ3 40 MPa | m_i (two-point) | "
+              "horizontal / vertical grains' UCS (MPa) |", "|---|---|---|---|---|---|---|---|"]
+    for label, beta, phi, eps, c in COMBOS:
         u, s = got.get(f"q_{label}_ucs"), got.get(f"q_{label}_s40")
         fit = hoek_brown([0.0, 40.0], [u, s]) if u and s else None
         h, v = got.get(f"hv_{label}_horizontal"), got.get(f"hv_{label}_vertical")
         hv = f"{h:.0f} / {v:.0f} ({h / v:.2f}×)" if h and v else (f"{h:.0f} / –" if h else "–")
-        lines.append(f"| {beta:g} | {phi:g}° | × {eps:g} | {u:.1f} | {s:.1f} | {fit[1]:.1f} | {hv} |" if fit else
-                     f"| {beta:g} | {phi:g}° | × {eps:g} | – | – | – | {hv} |")
+        lines.append(f"| {beta:g} | {phi:g}° | × {eps:g} | {c:g} | {u:.1f} | {s:.1f} | {fit[1]:.1f} | {hv} |" if fit else
+                     f"| {beta:g} | {phi:g}° | × {eps:g} | {c:g} | – | – | – | {hv} |")
     lines += ["", "40 × 20 mm, 1 mm, seed 1, from the sixth calibration (`bench/readings/bounded_friction_probe*.plan`, "
               "rows in `bench/results/readings.tsv`, 2026-12-25, dev VM, one thread a run beside 1–2 others). "
               "m_i from σ3 0 and 40 MPa as `bench/readings/two_point_m_i.py` fits it.", ""]

@@ -22,7 +22,7 @@ struct CaseError : std::runtime_error {
 
 // Reads the file at `path` and its includes (`include = "granite.toml"` at the top level: that
 // file, relative to the including file's folder, is read first and the including file's keys
-// are merged over it, key by key; at most 8 deep), applies the overrides
+// are merged over it, key by key; at most kMaxIncludeDepth, 16, deep), applies the overrides
 // (`--set minerals.quartz.E_GPa=21` selects a [[minerals]] entry by name), validates, resolves
 // defaults and converts to SI. Throws CaseError listing every problem found (not only the
 // first), before any work.

@@ -74,10 +74,12 @@ struct Document {
 
 // ---- files (case_include.cpp) ----
 
-// A calibration's result includes the material it started from, which may itself be a calibration's
-// (cases/paper/calibrated_mc2/ -> calibrated_mc/ -> calibrated_cell/ -> granite_continuum -> granite:
-// 5 deep from a test case).
-constexpr int kMaxIncludeDepth = 8;
+// A calibration's result includes the material it started from, which may itself be a calibration's:
+// cases/paper/calibrated_bounded/ucs.toml -> granite_bounded -> calibrated_paper_angles ->
+// calibrated_intact -> calibrated_nl -> calibrated_mc2 -> calibrated_mc -> calibrated_cell ->
+// granite_continuum -> granite is 9 deep. The bound is there to name a runaway chain, not to
+// limit calibrating on from a calibration.
+constexpr int kMaxIncludeDepth = 16;
 
 // The file's bytes, or false with `why` (strerror text).
 bool read_text(const std::string& path, std::string& text, std::string& why);

@@ -47,6 +47,16 @@ struct Bad {
   std::vector<std::pair<std::string, std::string>> files = {};  // written to temp_dir() first
 };
 
+// deep1.toml includes deep2.toml … up to deep<n>.toml, which sets a key: a chain n files long
+// below the case that includes deep1.toml.
+std::vector<std::pair<std::string, std::string>> deep_chain(int n) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (int k = 1; k < n; ++k)
+    files.push_back({"deep" + std::to_string(k) + ".toml", "include = \"deep" + std::to_string(k + 1) + ".toml\"\n"});
+  files.push_back({"deep" + std::to_string(n) + ".toml", "[mesh]\nsize_mm = 1\n"});
+  return files;
+}
+
 std::vector<Bad> bad_rows() {
   const std::string f = kFile + ": ";
   const std::string missing = ": missing: required in every [[minerals]] entry; must be ";
@@ -195,14 +205,10 @@ std::vector<Bad> bad_rows() {
        {{"cyc_a.toml", "include = \"cyc_b.toml\"\n"},
         {"cyc_b.toml", "include = \"cyc_a.toml\"\n"}}},
       {"IncludeTooDeep", "include = \"deep1.toml\"\n",
-       {in_temp("deep8.toml") + ": include = \"deep9.toml\": includes nest at most 8 deep: " +
+       {in_temp("deep16.toml") + ": include = \"deep17.toml\": includes nest at most 16 deep: " +
         kFile + " -> " + in_temp("deep1.toml") + " -> "},
        {},
-       {{"deep1.toml", "include = \"deep2.toml\"\n"}, {"deep2.toml", "include = \"deep3.toml\"\n"},
-        {"deep3.toml", "include = \"deep4.toml\"\n"}, {"deep4.toml", "include = \"deep5.toml\"\n"},
-        {"deep5.toml", "include = \"deep6.toml\"\n"}, {"deep6.toml", "include = \"deep7.toml\"\n"},
-        {"deep7.toml", "include = \"deep8.toml\"\n"}, {"deep8.toml", "include = \"deep9.toml\"\n"},
-        {"deep9.toml", "[mesh]\nsize_mm = 1\n"}}},
+       deep_chain(17)},
       {"IncludedValueNamesTheIncludedFile", "include = \"inc_value.toml\"\n",
        {in_temp("inc_value.toml") + ": mesh.size_mm = 0: must be > 0 (mm)"},
        {},
