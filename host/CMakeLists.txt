@@ -103,6 +103,7 @@ gbdvib_layer(calibrate LAYERS study SOURCES
   calibrate/calibrate_file.cpp
   calibrate/calibrate_output.cpp
   calibrate/calibrate_runner.cpp
+  calibrate/linear_step.cpp
 )
 # The commands (main.cpp, the gbdvib executable, is built in the top CMakeLists.txt).
 gbdvib_layer(cli LAYERS calibrate SOURCES

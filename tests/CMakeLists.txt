@@ -82,6 +82,7 @@ add_dependencies(test_cell_layout gbdvib)
 gbdvib_test(study/test_study)
 gbdvib_test(study/test_study_own_ucs)
 # gbdvib calibrate: its runs are child processes of the gbdvib binary.
+gbdvib_test(calibrate/test_linear_step)
 gbdvib_test(calibrate/test_calibrate)
 target_compile_definitions(test_calibrate PRIVATE GBDVIB_EXE="$<TARGET_FILE:gbdvib>")
 add_dependencies(test_calibrate gbdvib)

@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "host/calibrate/calibrate.hpp"
+#include "host/calibrate/linear_step.hpp"
 #include "host/case/case_file.hpp"
 #include "host/analysis/hoek_brown.hpp"
 #include "host/run/interrupt.hpp"
@@ -491,28 +492,27 @@ class Calibration {
         join(fs, ", ").c_str(), e.objective, failed.c_str(), e.runs, e.runs == 1 ? "" : "s", e.new_runs, wall);
   }
 
-  // figure ∝ parameter: evaluate, scale the parameter by value / figure, evaluate to confirm.
+  // Evaluate, step (proportional from one point, a secant from two: linear_step.hpp), evaluate
+  // again, while the target is missed and the figure follows the parameter.
   void linear(std::size_t s, std::vector<double> x) {
     const CalibrationStage& st = plan_.stages[s];
     const std::size_t pi = st.parameters[0], ti = st.targets[0];
     const CalibrationParameter& p = plan_.parameters[pi];
     const double want = *plan_.targets[ti].value;
+    std::vector<LinearPoint> history;
     for (int k = 0; k < st.max_evaluations; ++k) {
       const CalibrationEvaluation& e = evaluate(s, x, st.targets);
       if (e.all_met() || e.status != "ok") return;
-      const double f = e.figures[ti].mean;
-      if (!(f * want > 0)) {
-        say(opt_.log, "calibrate %s: stage %s: %s is %g, of another sign than %g: no factor scales one into the other\n",
-            plan_.name.c_str(), st.name.c_str(), plan_.targets[ti].figure.c_str(), f, want);
+      const TargetFigure& f = e.figures[ti];
+      history.push_back({x[pi], f.mean, f.sd, f.n});
+      if (k + 1 == st.max_evaluations) return;
+      const LinearStep next = linear_step(history, want, p.lower, p.upper);
+      if (!next.x) {
+        say(opt_.log, "calibrate %s: stage %s: %s by %s: %s; the stage stops\n", plan_.name.c_str(), st.name.c_str(),
+            plan_.targets[ti].figure.c_str(), p.name.c_str(), next.why.c_str());
         return;
       }
-      const double nx = std::clamp(x[pi] * want / f, p.lower, p.upper);
-      if (nx == x[pi]) {
-        say(opt_.log, "calibrate %s: stage %s: %s would leave its bounds [%g, %g]; the stage stops at the bound\n",
-            plan_.name.c_str(), st.name.c_str(), p.name.c_str(), p.lower, p.upper);
-        return;
-      }
-      x[pi] = nx;
+      x[pi] = *next.x;
     }
   }
 
