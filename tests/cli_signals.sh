@@ -15,9 +15,11 @@ small=(--set geometry.height_mm=30 --set geometry.thickness_mm=15 --set mesh.siz
 
 "$exe" run "$case_file" "${small[@]}" --out ref >ref.txt 2>&1 || { bad "reference run"; cat ref.txt; }
 
-# Waits until the run in out dir $1 has written $2 rows of its time series.
+# Waits until the run in out dir $1 (process $3) has written $2 rows of its time series; fails
+# when the run ends first. No fixed deadline while it runs: on a machine busy with other work the
+# rows come late, not never (ctest's own timeout bounds a run that hangs).
 wait_rows() {
-  for _ in $(seq 1 600); do
+  while kill -0 "$3" 2>/dev/null; do
     [ -f "$1/timeseries.csv" ] && [ "$(wc -l <"$1/timeseries.csv")" -gt "$2" ] && return 0
     sleep 0.05
   done
@@ -31,7 +33,7 @@ for sig in INT TERM; do
   want=$([ $sig = INT ] && echo 130 || echo 143)
   "$exe" run "$case_file" "${small[@]}" "${quoted[@]}" --out "s$sig" >"s$sig.txt" 2>&1 &
   pid=$!
-  wait_rows "s$sig" 15 || bad "SIG$sig: the run wrote no rows"
+  wait_rows "s$sig" 15 $pid || bad "SIG$sig: the run ended before its 15th row"
   kill -$sig $pid
   wait $pid
   rc=$?
@@ -80,7 +82,7 @@ for i in $(seq 1 $tries); do
   rm -rf kill
   "$exe" run "$case_file" "${small[@]}" --set output.checkpoint_every_steps=50 --out kill >kill.txt 2>&1 &
   pid=$!
-  wait_rows kill 10 || true
+  wait_rows kill 10 $pid || true
   sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
   kill -KILL $pid
   wait $pid 2>/dev/null
