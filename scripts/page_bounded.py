@@ -33,3 +33,17 @@ def bounded_screen(lines, root, readings_rows, hoek_brown):
     lines += ["", "40 × 20 mm, 1 mm, seed 1, from the sixth calibration (`bench/readings/bounded_friction_probe*.plan`, "
               "rows in `bench/results/readings.tsv`, 2026-12-25, dev VM, one thread a run beside 1–2 others). "
               "m_i from σ3 0 and 40 MPa as `bench/readings/two_point_m_i.py` fits it.", ""]
+
+
+def bounded_trends(lines, root, own_ucs_trends, studies_root):
+    """The rock burst on the seventh calibration (cases/paper/calibrated_bounded/): its own-UCS trends."""
+    if not os.path.exists(os.path.join(root, "cases", "paper", "calibrated_bounded", "sfut.toml")):
+        return
+    lines.append("## The rock burst on the seventh calibration: bounded angle friction (section 4)\n")
+    lines.append("The SFUT of cases/paper/calibrated_bounded/sfut.toml (the sixth calibration with every mineral's angle "
+                 "friction β 2, under its right-angle limit so the grains can still break, the boundary's friction angle "
+                 "60°, ε_θ and the cohesion refitted to the UCS: m_i 13.6; \"Seventh calibration\" above), H 150 mm, "
+                 "T 60 mm, 1 mm mesh, approached at 0.2 m/s up to 90 MPa, then loaded at 0.05 m/s to 80 % of each "
+                 "specimen's own UCS, the right face unloaded by a wall retreating at 0.2 m/s. Verdicts: the difference "
+                 "of the end values' means against its standard error. Tables from bench/results/paper_studies/<study>/.\n")
+    own_ucs_trends(lines, "calibrated_bounded_", "seventh calibration", studies_root)

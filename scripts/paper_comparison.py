@@ -661,6 +661,7 @@ def main():
     trends(root, lines)
     intact_trends(lines)
     paper_angles_trends(lines)
+    page_bounded.bounded_trends(lines, ROOT, own_ucs_trends, CELL_STUDIES)
     cell_trends(lines)
     mc_trends(lines)
     mc2_trends(lines)
