@@ -40,7 +40,7 @@ const std::vector<Section> kSchema = {
      {"test", "platen_velocity_m_s", "ramp_time_s", "approach_velocity_m_s", "approach_stress_MPa", "platens",
       "damping", "damping_reference",
       "confining_pressure_MPa",
-      "confining_ramp_time_s", "confining_hold_time_s"}},
+      "confining_ramp_time_s", "confining_hold_time_s", "confining_stage"}},
     {"sfut",
      {"release_fraction", "reference_ucs_MPa", "reference_summary", "damping_after_release",
       "release_speed_m_s", "after_failure_time_s", "ejection_speed_m_s"}},
@@ -400,6 +400,11 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
            std::string(test_name(c.test)) + "\")");
   c.confining_ramp_time = r.number("confining_ramp_time_s", 1e-3, above(0), "s");
   c.confining_hold_time = r.number("confining_hold_time_s", 5e-4, at_least(0), "s");
+  // How the pressure is reached (docs/model.md, "Loading"): "hydrostatic", the lab's (the top face
+  // loaded with it too, free of the platen, until the platen starts), or "lateral" (the platen holds
+  // the top face meanwhile).
+  c.confining_stage =
+      r.choice("confining_stage", {"hydrostatic", "lateral"}, 1) == 0 ? ConfiningStage::hydrostatic : ConfiningStage::lateral;
 
   read_sfut(r, c);
   // The approach ends before the SFUT's release: the face is released, and cracks, at the loading speed.

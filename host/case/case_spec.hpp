@@ -107,6 +107,8 @@ enum class Platens { rough, smooth };  // rough: platen nodes held in x too; smo
 // rest: F_d = −α|F| sign(v); platens: sign(v − v_ref) with v_ref the y velocity of the platens'
 // homogeneous stretch (docs/model.md, "Damping").
 enum class DampingReference { rest, platens };
+// How confined compression reaches its confining pressure (loading.confining_stage).
+enum class ConfiningStage { hydrostatic, lateral };
 struct CaseSpec {
   std::string source_file;  // the case file as given
   std::string name;         // case name, used for out/<name>/
@@ -149,7 +151,11 @@ struct CaseSpec {
   DampingReference damping_reference = DampingReference::rest;
   // confined_compression: σ3 on the left and right faces, ramped linearly over
   // confining_ramp_time with the platens at rest, then held for confining_hold_time before
-  // the top platen starts to move.
+  // the top platen starts to move. ConfiningStage::hydrostatic (the lab's triaxial procedure)
+  // puts σ3 on the top face too, which the top platen then leaves free in y, so the specimen
+  // reaches σ1 = σ3 before the platen loads it; lateral: the platen holds the top face during
+  // the stage (the axial stress then only Poisson's share of σ3, the lateral faces loaded past it).
+  ConfiningStage confining_stage = ConfiningStage::lateral;
   double confining_pressure = 0.0;     // Pa
   double confining_ramp_time = 1e-3;   // s
   double confining_hold_time = 5e-4;   // s

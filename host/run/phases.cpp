@@ -37,9 +37,17 @@ double Phases::begin_step() {
   // (the masks, with the nodes that have left the wall, are).
   if (retreating_wall_ && ls_.release.done && !wall_moving_) set_wall_speed();
   if (confined_) engine_.set_load_scale(std::min(1.0, tm / cs_.confining_ramp_time));
+  // A hydrostatic stage frees the top face of the platen in y until the platen starts (the masks
+  // are the same at every step of the stage, so a restart inside it sets them again).
+  const bool hydrostatic = !bc_.confining_mask.empty();
+  if (hydrostatic && ls_.phase == Phase::confining && !confining_masks_set_) {
+    engine_.set_held_masks(bc_.confining_mask);
+    confining_masks_set_ = true;
+  }
   if (ls_.phase == Phase::confining && ls_.t >= confining_end_) {
     ls_.phase = Phase::loading;
     ls_.t_load0 = ls_.t;
+    if (hydrostatic) engine_.set_held_masks(bc_.mask);
   }
   return ls_.phase == Phase::confining ? 0.0 : ramp_scale(cs_, tm - ls_.t_load0) * approach_scale(tm);
 }

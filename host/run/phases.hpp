@@ -61,6 +61,7 @@ class Phases {
   const double release_target_, confining_end_;
   std::vector<std::uint8_t> wall_;  // the held masks with the face as a retreating wall
   bool wall_moving_ = false;        // its speed is on the engine
+  bool confining_masks_set_ = false;  // a hydrostatic stage's masks are on the engine
 };
 
 }  // namespace gbdvib

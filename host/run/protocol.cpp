@@ -16,12 +16,13 @@
 namespace gbdvib {
 namespace {
 
-// Tributary length of each node of a straight face (nodes sorted along it): half of each
-// neighbouring boundary edge. The face's lengths sum to its length exactly.
-std::vector<double> tributary(const Mesh& mesh, const std::vector<int>& face) {
+// Tributary length of each node of a straight face (nodes sorted along it, `along` their
+// coordinate along the face): half of each neighbouring boundary edge. The face's lengths sum to
+// its length exactly.
+std::vector<double> tributary(const std::vector<double>& along, const std::vector<int>& face) {
   std::vector<double> w(face.size(), 0.0);
   for (std::size_t k = 0; k + 1 < face.size(); ++k) {
-    const double d = std::abs(mesh.y[face[k + 1]] - mesh.y[face[k]]);
+    const double d = std::abs(along[face[k + 1]] - along[face[k]]);
     w[k] += 0.5 * d;
     w[k + 1] += 0.5 * d;
   }
@@ -94,7 +95,7 @@ Constraints make_platens(const Mesh& mesh, const CaseSpec& cs) {
   }
 
   if (cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0) {
-    const std::vector<double> wl = tributary(mesh, bc.left), wr = tributary(mesh, bc.right);
+    const std::vector<double> wl = tributary(mesh.y, bc.left), wr = tributary(mesh.y, bc.right);
     for (std::size_t k = 0; k < bc.left.size(); ++k) {
       bc.load_nodes.push_back(bc.left[k]);
       bc.load_fx.push_back(cs.confining_pressure * wl[k]);
@@ -104,6 +105,23 @@ Constraints make_platens(const Mesh& mesh, const CaseSpec& cs) {
       bc.load_nodes.push_back(bc.right[k]);
       bc.load_fx.push_back(-cs.confining_pressure * wr[k]);
       bc.load_fy.push_back(0.0);
+    }
+    if (cs.confining_stage == ConfiningStage::hydrostatic) {
+      // The top face under the same pressure, pointing down, and free of the platen in y while
+      // the pressure is ramped and held; the bottom platen's reaction carries it. Once the platen
+      // starts it holds the top face where the pressure left it (the load is then the platen's).
+      std::vector<int> top = bc.top;
+      std::sort(top.begin(), top.end(), [&](int a, int b) { return mesh.x[a] < mesh.x[b] || (mesh.x[a] == mesh.x[b] && a < b); });
+      const std::vector<double> wt = tributary(mesh.x, top);
+      for (std::size_t k = 0; k < top.size(); ++k) {
+        bc.load_nodes.push_back(top[k]);
+        bc.load_fx.push_back(0.0);
+        bc.load_fy.push_back(-cs.confining_pressure * wt[k]);
+      }
+      const std::set<int> on_top(top.begin(), top.end());
+      bc.confining_mask = bc.mask;
+      for (std::size_t k = 0; k < bc.held.size(); ++k)
+        if (on_top.count(bc.held[k])) bc.confining_mask[k] = std::uint8_t(bc.mask[k] & ~held_bits::y);
     }
   }
   return bc;

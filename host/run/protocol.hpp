@@ -21,6 +21,9 @@ struct Constraints : BoundaryArrays {
   // Per held node: what the platens alone hold. The SFUT's release sets the right face's
   // nodes to this (a corner node of a rough platen stays held in x by the platen).
   std::vector<std::uint8_t> platen_mask;
+  // Confined compression with loading.confining_stage = "hydrostatic": the held masks during the
+  // confining stage, the top face free in y under the pressure (empty otherwise: bc.mask).
+  std::vector<std::uint8_t> confining_mask;
 };
 
 Constraints make_platens(const Mesh& mesh, const CaseSpec& cs);

@@ -27,16 +27,20 @@ void finish_run(const CaseSpec& cs, const Mesh& mesh, const HostModel& model, co
     res.approach.broken_bonds = ls.series.back().broken_bonds + ls.series.back().broken_angles;
   {
     // The modulus of the loading phase before any release (the SFUT's is laterally held).
+    const bool confined = cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0;
+    // After a hydrostatic stage the platen starts from σ1 = σ3: the fit is of the deviator σ1 − σ3
+    // (its 10-50 % of the deviator's peak), as the lab's triaxial modulus.
+    const bool deviator = confined && cs.confining_stage == ConfiningStage::hydrostatic;
     std::vector<double> strains, stresses;
     for (const SeriesRow& r : ls.series)
       if (r.phase == Phase::loading) {
         strains.push_back(r.strain);
-        stresses.push_back(r.stress);
+        stresses.push_back(r.stress - (deviator ? cs.confining_pressure : 0.0));
       }
     const ModulusFit fit = fit_modulus(strains, stresses);
-    const bool confined = cs.test == TestKind::confined_compression && cs.confining_pressure > 0.0;
     res.youngs_modulus = fit.E;
     res.modulus_method = fit.method + (sfut ? "; loading phase with both lateral faces held in x (a constrained modulus)"
+                                            : deviator ? "; loading phase after a hydrostatic stage, of σ1 − σ3"
                                             : confined ? "; loading phase under the confining pressure" : "");
   }
   if (!ls.series.empty()) {

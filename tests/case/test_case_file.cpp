@@ -168,6 +168,8 @@ TEST(CaseFileBad, Platens) {
              {kFile + ": loading.platens = \"sticky\": must be one of \"rough\", \"smooth\""});
   expect_one("[loading]\ndamping_reference = \"ground\"\n",
              {kFile + ": loading.damping_reference = \"ground\": must be one of \"rest\", \"platens\""});
+  expect_one("[loading]\nconfining_stage = \"isotropic\"\n",
+             {kFile + ": loading.confining_stage = \"isotropic\": must be one of \"hydrostatic\", \"lateral\""});
 }
 TEST(CaseFileBad, NonlocalLength) {
   expect_one("[grain_boundary]\nnonlocal_length_mm = 2.0\n",
@@ -276,6 +278,7 @@ TEST(CaseFile, DefaultsAreTheCaseSpecDefaultsInSI) {
   EXPECT_EQ(c.platens, d.platens);
   EXPECT_DOUBLE_EQ(c.damping, d.damping);
   EXPECT_EQ(c.damping_reference, d.damping_reference);
+  EXPECT_EQ(c.confining_stage, d.confining_stage);
   EXPECT_DOUBLE_EQ(c.stop_post_peak_fraction, d.stop_post_peak_fraction);
   EXPECT_DOUBLE_EQ(c.stop_strain, d.stop_strain);
   EXPECT_DOUBLE_EQ(c.stop_time, d.stop_time);
@@ -295,7 +298,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   const toml::table t = toml::parse(c.resolved_toml);
   std::size_t n = 0;
   for (auto&& [section, keys] : t) n += keys.as_table()->size();
-  EXPECT_EQ(n, 66u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
+  EXPECT_EQ(n, 67u) << c.resolved_toml;  // [grain_boundary] and [sfut] too; no [grains] (homogeneous)
   EXPECT_EQ(t["grain_boundary"]["nonlocal_length_mm"].value<double>(), 0.0);  // each cell's own stress unless asked
   EXPECT_EQ(t["grain_boundary"]["nonlocal_criteria"].value<std::string>(), "both");
   EXPECT_EQ(t["grain_boundary"]["shear_tension_cutoff"].value<bool>(), false);
@@ -305,6 +308,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping
   EXPECT_EQ(t["loading"]["approach_velocity_m_s"].value<double>(), 0.0);     // the loading speed throughout
+  EXPECT_EQ(t["loading"]["confining_stage"].value<std::string>(), "lateral");  // the platen holds the top face
   EXPECT_FALSE(t.contains("grains"));
   EXPECT_FALSE(t.contains("minerals"));
   EXPECT_EQ(t["grain_boundary"]["mu"].value<std::string>(), "mean");
@@ -372,7 +376,7 @@ TEST(CaseFile, ResolvedTomlRoundTrips) {
       "[mesh]\nsize_mm = 0.3\nelement = \"quad\"\nfile = \"quads.msh\"\nfile_unit_m = 1\n"
       "[material]\nname = \"biotite \\\"dark\\\"\"\nE_GPa = 1e-1\nmu = 0.3\neps_theta = 0.1\n"
       "[loading]\ntest = \"direct_tension\"\nplatens = \"smooth\"\nramp_time_s = 1e-4\n"
-      "damping_reference = \"platens\"\n"
+      "damping_reference = \"platens\"\nconfining_stage = \"hydrostatic\"\n"
       "[stop]\nsteps = 12345\n[solver]\ndt_s = 3.3e-9\nprecision = \"float\"\n"
       "[output]\nprogress = false\nsample_every = 7\n");
   EXPECT_EQ(a.mesh_file, (temp_dir() / "quads.msh").string());

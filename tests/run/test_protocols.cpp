@@ -53,6 +53,69 @@ TEST(Protocols, ConfiningLoadsSumToPressureTimesHeight) {
   EXPECT_EQ(bc.load_nodes.size(), bc.left.size() + bc.right.size());
 }
 
+TEST(Protocols, HydrostaticStageLoadsTheTopFaceAndFreesItOfThePlaten) {
+  CaseSpec cs = homogeneous(TestKind::confined_compression);
+  cs.confining_pressure = 12e6;
+  cs.confining_stage = ConfiningStage::hydrostatic;
+  cs.platens = Platens::rough;
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
+  const Constraints bc = make_platens(mesh, cs);
+  const std::set<int> top(bc.top.begin(), bc.top.end());
+  double fx = 0, fy = 0;
+  for (std::size_t k = 0; k < bc.load_nodes.size(); ++k) {
+    fx += bc.load_fx[k];
+    fy += bc.load_fy[k];
+    if (bc.load_fy[k] != 0.0) {
+      EXPECT_TRUE(top.count(bc.load_nodes[k])) << "a y load off the top face, node " << bc.load_nodes[k];
+    }
+  }
+  // p · T on the top face, pointing down (N per m); the lateral faces' loads cancel.
+  EXPECT_NEAR(fy, -12e6 * 0.020, 1e-9 * 12e6 * 0.020);
+  EXPECT_NEAR(fx, 0.0, 1e-9 * 12e6 * 0.040);
+  EXPECT_EQ(bc.load_nodes.size(), bc.left.size() + bc.right.size() + bc.top.size());
+  // During the stage the top face is free in y and keeps its rough x hold; the rest as the platens.
+  ASSERT_EQ(bc.confining_mask.size(), bc.mask.size());
+  for (std::size_t k = 0; k < bc.held.size(); ++k) {
+    if (top.count(bc.held[k])) {
+      EXPECT_EQ(bc.confining_mask[k], 1u) << "top node " << bc.held[k];
+      EXPECT_EQ(bc.mask[k], 3u) << "top node " << bc.held[k];
+    } else {
+      EXPECT_EQ(bc.confining_mask[k], bc.mask[k]) << "node " << bc.held[k];
+    }
+  }
+  cs.confining_stage = ConfiningStage::lateral;
+  EXPECT_TRUE(make_platens(mesh, cs).confining_mask.empty());
+}
+
+// The stress the platen starts from (the axial stress at the stage's end): after a hydrostatic stage the specimen is at σ1 = σ3 (a
+// homogeneous specimen with smooth platens under a uniform pressure on all four faces: the
+// stress is σ3 everywhere); after a lateral stage the held top face takes only the plane-strain
+// Poisson share of σ3, ν' σ3 with ν' the specimen's in-plane Poisson ratio (below 1/2).
+TEST(Protocols, HydrostaticStageStartsTheLoadingAtSigma1EqualsSigma3) {
+  for (ConfiningStage stage : {ConfiningStage::hydrostatic, ConfiningStage::lateral}) {
+    CaseSpec cs = homogeneous(TestKind::confined_compression);
+    cs.confining_pressure = 20e6;  // the default ramp (1 ms) and hold (0.5 ms): the stage ends at rest
+    cs.confining_stage = stage;
+    cs.stop_strain = 1e-4;
+    const RunResult r = run_case(cs, RunOptions{});
+    ASSERT_FALSE(r.blew_up) << r.diagnosis;
+    // The last sample of the stage (the platen's own start sends a wave of ρ c v, about 1 MPa here).
+    const auto loading = std::find_if(r.series.begin(), r.series.end(), [](const SeriesRow& s) { return s.phase == Phase::loading; });
+    ASSERT_NE(loading, r.series.end());
+    ASSERT_NE(loading, r.series.begin());
+    const auto first = std::prev(loading);
+    ASSERT_EQ(first->phase, Phase::confining);
+    if (stage == ConfiningStage::hydrostatic) {
+      EXPECT_NEAR(first->stress / 20e6, 1.0, 0.02) << first->stress * 1e-6 << " MPa";
+    } else {
+      EXPECT_GT(first->stress / 20e6, 0.05) << first->stress * 1e-6 << " MPa";
+      EXPECT_LT(first->stress / 20e6, 0.5) << first->stress * 1e-6 << " MPa";
+    }
+    EXPECT_LT(r.balance_error, 0.02);  // the top face's load works while it moves, and is booked
+    EXPECT_EQ(r.series.back().broken_bonds + r.series.back().broken_angles, 0);  // elastic throughout
+  }
+}
+
 TEST(Protocols, SfutHoldsBothFacesAndReleasesTheRightOne) {
   CaseSpec cs = homogeneous(TestKind::sfut);
   cs.platens = Platens::rough;
