@@ -47,3 +47,40 @@ def bounded_trends(lines, root, own_ucs_trends, studies_root):
                  "specimen's own UCS, the right face unloaded by a wall retreating at 0.2 m/s. Verdicts: the difference "
                  "of the end values' means against its standard error. Tables from bench/results/paper_studies/<study>/.\n")
     own_ucs_trends(lines, "calibrated_bounded_", "seventh calibration", studies_root)
+
+
+NEXT = [  # (label, granite, specimen, platen m/s, confining stage) of bench/readings/bounded_eps1_probe.plan, sigma_3 40 MPa
+    ("b2f60e1_s40_40x20_v0.02", "β 2, φ 60°, ε_θ × 1, c 89.8", "40 × 20", 0.02, "lateral"),
+    ("b2f60e1_s40_60x30_v0.03", "β 2, φ 60°, ε_θ × 1, c 89.8", "60 × 30", 0.03, "lateral"),
+    ("b2f60e1_s40_80x40_v0.04", "β 2, φ 60°, ε_θ × 1, c 89.8", "80 × 40", 0.04, "lateral"),
+    ("b2f60e1_s40_seed1", "β 2, φ 60°, ε_θ × 1, c 89.8", "100 × 50", 0.05, "lateral"),
+    ("b2f60e1_s40_100x50_v0.125", "β 2, φ 60°, ε_θ × 1, c 89.8", "100 × 50", 0.125, "lateral"),
+    ("b2f60e1_s40_hydrostatic_seed1", "β 2, φ 60°, ε_θ × 1, c 89.8", "100 × 50", 0.05, "hydrostatic"),
+    ("bounded_s40_hydrostatic_seed1", "the seventh (ε_θ × 0.6, c 83.4)", "100 × 50", 0.05, "hydrostatic")]
+
+
+def bounded_next(lines, root, readings_rows, hoek_brown):
+    """The trial after the seventh calibration: eps_theta x 1 on the lab specimen, the size and rate of the
+    confined runs, the confining stage (bench/readings/bounded_eps1_probe.plan, seed 1, sigma_3 40 MPa)."""
+    path = os.path.join(root, "bench", "readings", "bounded_eps1_probe.plan")
+    if not os.path.exists(path):
+        return
+    got = {k: v for k, v in readings_rows(path)}
+    if "b2f60e1_s40_seed1" not in got:
+        return
+    ucs = float(got["b2f60e1_ucs_seed1"]["peak_stress_MPa"]) if "b2f60e1_ucs_seed1" in got else None
+    lines += ["| granite (seed 1) | specimen (mm) | platen (m/s) | strain rate (1/s) | confining stage | σ1 at σ3 40 MPa "
+              "| angle ruptures | inter-granular shear cracks |", "|---|---|---|---|---|---|---|---|"]
+    for label, granite, size, v, stage in NEXT:
+        r = got.get(label)
+        h = float(size.split()[0])
+        fig = (lambda k: r[k] if r and k in r else "–")
+        peak = f"{float(r['peak_stress_MPa']):.1f}" if r else "not run"
+        lines.append(f"| {granite} | {size} | {v:g} | {v / h * 1e3:.2f} | {stage} | {peak} | {fig('broken_angles')} | "
+                     f"{fig('inter_granular_shear')} |")
+    if ucs:
+        s40 = float(got["b2f60e1_s40_seed1"]["peak_stress_MPa"])
+        lines += ["", f"With ε_θ × 1 the lab specimen's UCS is {ucs:.1f} MPa (seed 1, 0.05 m/s): two-point m_i "
+                  f"{hoek_brown([0.0, 40.0], [ucs, s40])[1]:.1f} from it and the 100 × 50 mm lateral-stage row."]
+    lines += ["", "Rows in `bench/results/readings.tsv` (`bench/readings/bounded_eps1_probe.plan`, 2026-12-25, dev VM, "
+              "one thread a run beside 1–2 others).", ""]

@@ -225,6 +225,7 @@ def friction_calibration(lines):
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_paper_angles"))
     reading(lines, os.path.join(ROOT, "bench", "results", "calibration_bounded"))
     page_bounded.bounded_screen(lines, ROOT, readings_rows, hoek_brown)
+    page_bounded.bounded_next(lines, ROOT, readings_rows, hoek_brown)
     failure_bands(lines)
 
 

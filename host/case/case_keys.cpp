@@ -402,9 +402,9 @@ CaseSpec resolve(Reader& r, const std::string& source_name) {
   c.confining_hold_time = r.number("confining_hold_time_s", 5e-4, at_least(0), "s");
   // How the pressure is reached (docs/model.md, "Loading"): "hydrostatic", the lab's (the top face
   // loaded with it too, free of the platen, until the platen starts), or "lateral" (the platen holds
-  // the top face meanwhile).
+  // the top face meanwhile; the default before stop 34, every earlier confined figure's).
   c.confining_stage =
-      r.choice("confining_stage", {"hydrostatic", "lateral"}, 1) == 0 ? ConfiningStage::hydrostatic : ConfiningStage::lateral;
+      r.choice("confining_stage", {"hydrostatic", "lateral"}, 0) == 0 ? ConfiningStage::hydrostatic : ConfiningStage::lateral;
 
   read_sfut(r, c);
   // The approach ends before the SFUT's release: the face is released, and cracks, at the loading speed.

@@ -155,7 +155,7 @@ struct CaseSpec {
   // puts σ3 on the top face too, which the top platen then leaves free in y, so the specimen
   // reaches σ1 = σ3 before the platen loads it; lateral: the platen holds the top face during
   // the stage (the axial stress then only Poisson's share of σ3, the lateral faces loaded past it).
-  ConfiningStage confining_stage = ConfiningStage::lateral;
+  ConfiningStage confining_stage = ConfiningStage::hydrostatic;
   double confining_pressure = 0.0;     // Pa
   double confining_ramp_time = 1e-3;   // s
   double confining_hold_time = 5e-4;   // s

@@ -308,7 +308,7 @@ TEST(CaseFile, ResolvedHasEveryKey) {
   EXPECT_EQ(t["sfut"]["release_speed_m_s"].value<double>(), 0.0);    // the paper's sudden release
   EXPECT_EQ(t["loading"]["damping_reference"].value<std::string>(), "rest");  // the paper's local damping
   EXPECT_EQ(t["loading"]["approach_velocity_m_s"].value<double>(), 0.0);     // the loading speed throughout
-  EXPECT_EQ(t["loading"]["confining_stage"].value<std::string>(), "lateral");  // the platen holds the top face
+  EXPECT_EQ(t["loading"]["confining_stage"].value<std::string>(), "hydrostatic");  // the lab's triaxial stage
   EXPECT_FALSE(t.contains("grains"));
   EXPECT_FALSE(t.contains("minerals"));
   EXPECT_EQ(t["grain_boundary"]["mu"].value<std::string>(), "mean");
@@ -376,7 +376,7 @@ TEST(CaseFile, ResolvedTomlRoundTrips) {
       "[mesh]\nsize_mm = 0.3\nelement = \"quad\"\nfile = \"quads.msh\"\nfile_unit_m = 1\n"
       "[material]\nname = \"biotite \\\"dark\\\"\"\nE_GPa = 1e-1\nmu = 0.3\neps_theta = 0.1\n"
       "[loading]\ntest = \"direct_tension\"\nplatens = \"smooth\"\nramp_time_s = 1e-4\n"
-      "damping_reference = \"platens\"\nconfining_stage = \"hydrostatic\"\n"
+      "damping_reference = \"platens\"\nconfining_stage = \"lateral\"\n"
       "[stop]\nsteps = 12345\n[solver]\ndt_s = 3.3e-9\nprecision = \"float\"\n"
       "[output]\nprogress = false\nsample_every = 7\n");
   EXPECT_EQ(a.mesh_file, (temp_dir() / "quads.msh").string());

@@ -38,6 +38,7 @@ CaseSpec homogeneous(TestKind test) {
 TEST(Protocols, ConfiningLoadsSumToPressureTimesHeight) {
   CaseSpec cs = homogeneous(TestKind::confined_compression);
   cs.confining_pressure = 12e6;
+  cs.confining_stage = ConfiningStage::lateral;  // the lateral faces' loads alone
   const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
   const Constraints bc = make_platens(mesh, cs);
   double left = 0, right = 0, fy = 0;
