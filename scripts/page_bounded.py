@@ -49,14 +49,18 @@ def bounded_trends(lines, root, own_ucs_trends, studies_root):
     own_ucs_trends(lines, "calibrated_bounded_", "seventh calibration", studies_root)
 
 
-NEXT = [  # (label, granite, specimen, platen m/s, confining stage) of bench/readings/bounded_eps1_probe.plan, sigma_3 40 MPa
-    ("b2f60e1_s40_40x20_v0.02", "β 2, φ 60°, ε_θ × 1, c 89.8", "40 × 20", 0.02, "lateral"),
-    ("b2f60e1_s40_60x30_v0.03", "β 2, φ 60°, ε_θ × 1, c 89.8", "60 × 30", 0.03, "lateral"),
-    ("b2f60e1_s40_80x40_v0.04", "β 2, φ 60°, ε_θ × 1, c 89.8", "80 × 40", 0.04, "lateral"),
-    ("b2f60e1_s40_seed1", "β 2, φ 60°, ε_θ × 1, c 89.8", "100 × 50", 0.05, "lateral"),
-    ("b2f60e1_s40_100x50_v0.125", "β 2, φ 60°, ε_θ × 1, c 89.8", "100 × 50", 0.125, "lateral"),
-    ("b2f60e1_s40_hydrostatic_seed1", "β 2, φ 60°, ε_θ × 1, c 89.8", "100 × 50", 0.05, "hydrostatic"),
-    ("bounded_s40_hydrostatic_seed1", "the seventh (ε_θ × 0.6, c 83.4)", "100 × 50", 0.05, "hydrostatic")]
+E1 = "β 2, φ 60°, ε_θ × 1, c 89.8"
+NEXT = [  # (label, granite, specimen, platen m/s, confining stage, its UCS row) of bench/readings/bounded_eps1_probe.plan,
+          # seed 1, sigma_3 40 MPa; the UCS row (100 x 50 mm, 0.05 m/s) gives the two-point m_i
+    ("b2f60e1_s40_40x20_v0.02", E1, "40 × 20", 0.02, "lateral", None),
+    ("b2f60e1_s40_60x30_v0.03", E1, "60 × 30", 0.03, "lateral", None),
+    ("b2f60e1_s40_80x40_v0.04", E1, "80 × 40", 0.04, "lateral", None),
+    ("b2f60e1_s40_seed1", E1, "100 × 50", 0.05, "lateral", "b2f60e1_ucs_seed1"),
+    ("b2f60e1_s40_100x50_v0.125", E1, "100 × 50", 0.125, "lateral", None),
+    ("b2f60e1_s40_hydrostatic_seed1", E1, "100 × 50", 0.05, "hydrostatic", "b2f60e1_ucs_seed1"),
+    ("b2f60e1c732_s40_hydrostatic_seed1", "β 2, φ 60°, ε_θ × 1, c 73.2", "100 × 50", 0.05, "hydrostatic",
+     "b2f60e1c732_ucs_seed1"),
+    ("bounded_s40_hydrostatic_seed1", "the seventh (ε_θ × 0.6, c 83.4)", "100 × 50", 0.05, "hydrostatic", None)]
 
 
 def bounded_next(lines, root, readings_rows, hoek_brown):
@@ -68,19 +72,18 @@ def bounded_next(lines, root, readings_rows, hoek_brown):
     got = {k: v for k, v in readings_rows(path)}
     if "b2f60e1_s40_seed1" not in got:
         return
-    ucs = float(got["b2f60e1_ucs_seed1"]["peak_stress_MPa"]) if "b2f60e1_ucs_seed1" in got else None
+    peak = (lambda k: float(got[k]["peak_stress_MPa"]) if k in got and "peak_stress_MPa" in got[k] else None)
     lines += ["| granite (seed 1) | specimen (mm) | platen (m/s) | strain rate (1/s) | confining stage | σ1 at σ3 40 MPa "
-              "| angle ruptures | inter-granular shear cracks |", "|---|---|---|---|---|---|---|---|"]
-    for label, granite, size, v, stage in NEXT:
-        r = got.get(label)
+              "| its UCS (MPa) | two-point m_i | angle ruptures at the end | inter-granular shear cracks at the end |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    for label, granite, size, v, stage, ucs_label in NEXT:
+        r, s40, ucs = got.get(label), peak(label), peak(ucs_label) if ucs_label else None
         h = float(size.split()[0])
         fig = (lambda k: r[k] if r and k in r else "–")
-        peak = f"{float(r['peak_stress_MPa']):.1f}" if r else "not run"
-        lines.append(f"| {granite} | {size} | {v:g} | {v / h * 1e3:.2f} | {stage} | {peak} | {fig('broken_angles')} | "
-                     f"{fig('inter_granular_shear')} |")
-    if ucs:
-        s40 = float(got["b2f60e1_s40_seed1"]["peak_stress_MPa"])
-        lines += ["", f"With ε_θ × 1 the lab specimen's UCS is {ucs:.1f} MPa (seed 1, 0.05 m/s): two-point m_i "
-                  f"{hoek_brown([0.0, 40.0], [ucs, s40])[1]:.1f} from it and the 100 × 50 mm lateral-stage row."]
+        m_i = f"{hoek_brown([0.0, 40.0], [ucs, s40])[1]:.1f}" if ucs and s40 else "–"
+        lines.append(f"| {granite} | {size} | {v:g} | {v / h * 1e3:.2f} | {stage} | "
+                     f"{f'{s40:.1f}' if s40 else 'not run'} | {f'{ucs:.1f}' if ucs else '–'} | {m_i} | "
+                     f"{fig('broken_angles')} | {fig('inter_granular_shear')} |")
     lines += ["", "Rows in `bench/results/readings.tsv` (`bench/readings/bounded_eps1_probe.plan`, 2026-12-25, dev VM, "
-              "one thread a run beside 1–2 others).", ""]
+              "one thread a run beside 1–2 others); the seventh's lateral-stage σ1 at σ3 40 MPa of seed 1 is its "
+              "calibration's run, 425.3 MPa (bench/results/calibration_bounded/).", ""]
