@@ -16,14 +16,17 @@ small=(--set geometry.height_mm=30 --set geometry.thickness_mm=15 --set mesh.siz
 "$exe" run "$case_file" "${small[@]}" --out ref >ref.txt 2>&1 || { bad "reference run"; cat ref.txt; }
 
 # Waits until the run in out dir $1 (process $3) has written $2 rows of its time series; fails
-# when the run ends first. No fixed deadline while it runs: on a machine busy with other work the
-# rows come late, not never (ctest's own timeout bounds a run that hangs).
+# when the run ends first. The deadline is generous (300 s while the run lives): on a machine busy
+# with other work the rows come late, not never.
 wait_rows() {
-  while kill -0 "$3" 2>/dev/null; do
+  local i=0
+  while kill -0 "$3" 2>/dev/null && [ $i -lt 6000 ]; do
     [ -f "$1/timeseries.csv" ] && [ "$(wc -l <"$1/timeseries.csv")" -gt "$2" ] && return 0
     sleep 0.05
+    i=$((i + 1))
   done
-  return 1
+  # The rows may have come between the last look and the run's end.
+  [ -f "$1/timeseries.csv" ] && [ "$(wc -l <"$1/timeseries.csv")" -gt "$2" ]
 }
 
 # The interrupted runs carry --set words a shell must have quoted (a space, double quotes): the

@@ -26,6 +26,8 @@ LinearStep linear_step(const std::vector<LinearPoint>& history, double want, dou
   if (!(b.f * want > 0))
     return {std::nullopt, "the figure is " + num(b.f) + ", of another sign than " + num(want) +
                               ": no factor scales one into the other"};
+  if (b.x == 0 && history.size() == 1)
+    return {std::nullopt, "the parameter is 0: no factor scales it (start it off 0, or use bobyqa)"};
   double nx = b.x * want / b.f;
   // The latest point at another parameter value than this one: the secant's other end.
   const LinearPoint* a = nullptr;

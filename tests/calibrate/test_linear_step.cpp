@@ -53,6 +53,12 @@ TEST(LinearStep, AFigureOfTheOtherSignStops) {
   EXPECT_NE(s.why.find("another sign"), std::string::npos) << s.why;
 }
 
+TEST(LinearStep, AParameterAtZeroCannotBeScaled) {
+  const LinearStep s = linear_step({{0.0, 3.0, 0.0, 1}}, 5.0, -1.0, 10.0);
+  EXPECT_FALSE(s.x);
+  EXPECT_NE(s.why.find("is 0"), std::string::npos) << s.why;
+}
+
 TEST(LinearStep, TheStepIsClampedAndStopsAtTheBound) {
   const LinearStep s = linear_step({{2.0, 10.0, 0.0, 1}}, 40.0, 0.0, 5.0);
   ASSERT_TRUE(s.x);

@@ -117,6 +117,35 @@ TEST(Protocols, HydrostaticStageStartsTheLoadingAtSigma1EqualsSigma3) {
   }
 }
 
+// The state the hydrostatic stage ends in, from the nodes: a homogeneous specimen under one
+// pressure on all four faces with smooth platens is strained evenly, ε_xx = ε_yy < 0 (a top load
+// alone would widen it, the lateral loads alone with the top held would leave ε_yy = 0).
+TEST(Protocols, HydrostaticStageStrainsTheSpecimenEvenly) {
+  CaseSpec cs = homogeneous(TestKind::confined_compression);
+  cs.confining_pressure = 20e6;
+  cs.confining_stage = ConfiningStage::hydrostatic;
+  cs.stop_time = cs.confining_ramp_time + cs.confining_hold_time;  // the run ends with the stage
+  const std::string dir = ::testing::TempDir() + "gbdvib_hydrostatic_strain";
+  RunOptions opt;
+  opt.out_dir = dir;
+  const RunResult r = run_case(cs, opt);
+  ASSERT_FALSE(r.blew_up) << r.diagnosis;
+  const Mesh mesh = mesh_rectangle(cs.thickness, cs.height, cs.mesh_size, cs.shape);
+  const Constraints bc = make_platens(mesh, cs);
+  const StateSnapshot st = read_state(dir + "/final_state.h5");
+  auto mean_dx = [&](const std::vector<int>& face) {
+    double s = 0;
+    for (int n : face) s += st.x[n] - mesh.x[n];
+    return s / double(face.size());
+  };
+  double dy = 0;
+  for (int n : bc.top) dy += st.y[n] - mesh.y[n];
+  dy /= double(bc.top.size());
+  const double exx = (mean_dx(bc.right) - mean_dx(bc.left)) / cs.thickness, eyy = dy / cs.height;
+  EXPECT_LT(eyy, 0.0);
+  EXPECT_NEAR(exx / eyy, 1.0, 0.05) << "eps_xx " << exx << ", eps_yy " << eyy;
+}
+
 TEST(Protocols, SfutHoldsBothFacesAndReleasesTheRightOne) {
   CaseSpec cs = homogeneous(TestKind::sfut);
   cs.platens = Platens::rough;

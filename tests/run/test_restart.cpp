@@ -212,3 +212,30 @@ TEST(RestartApproach, BitwiseBeforeAndWhileThePlatenSlows) {
     EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
   }
 }
+
+// Confined compression with the hydrostatic stage: a restart from inside the stage (the top face
+// free in y, its masks in the checkpoint) and from after it (the platen's masks back) ends in
+// the same bits as the run never stopped.
+TEST(RestartConfined, BitwiseInsideAndAfterTheHydrostaticStage) {
+  const CaseSpec cs = small_granite({"loading.test=\"confined_compression\"", "loading.confining_pressure_MPa=20",
+                                     "loading.confining_ramp_time_s=2e-4", "loading.confining_hold_time_s=1e-4",
+                                     "loading.confining_stage=\"hydrostatic\"", "stop.strain=0.004"});
+  RunOptions ref;
+  ref.out_dir = dir("confined_reference");
+  const RunResult r = run_case(cs, ref);
+  ASSERT_FALSE(r.blew_up) << r.diagnosis;
+  const long long stage_end = (long long)(3e-4 / r.dt);
+  ASSERT_GT(r.steps, stage_end + 1000);
+  for (const long long k : {stage_end / 2 + 7, stage_end + 501}) {
+    RunOptions a;
+    a.out_dir = dir("confined_" + std::to_string(k));
+    a.interrupt_at_step = k;
+    ASSERT_NE(run_case(cs, a).interrupted_by, 0);
+    RunOptions b;
+    b.out_dir = a.out_dir;
+    b.restart = a.out_dir + "/checkpoint.h5";
+    const RunResult c = run_case(cs, b);
+    EXPECT_EQ(c.state_digest, r.state_digest) << "restart after step " << k;
+    EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
+  }
+}
