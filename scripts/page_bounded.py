@@ -73,6 +73,10 @@ def bounded_next(lines, root, readings_rows, hoek_brown):
     if "b2f60e1_s40_seed1" not in got:
         return
     peak = (lambda k: float(got[k]["peak_stress_MPa"]) if k in got and "peak_stress_MPa" in got[k] else None)
+    text = os.path.join(root, "bench", "results", "calibration_bounded", "after_the_seventh.md")
+    if os.path.exists(text):
+        with open(text) as f:
+            lines.append(f.read().strip() + "\n")
     lines += ["| granite (seed 1) | specimen (mm) | platen (m/s) | strain rate (1/s) | confining stage | σ1 at σ3 40 MPa "
               "| its UCS (MPa) | two-point m_i | angle ruptures at the end | inter-granular shear cracks at the end |",
               "|---|---|---|---|---|---|---|---|---|---|"]
