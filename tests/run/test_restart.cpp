@@ -45,6 +45,21 @@ std::string dir(const std::string& name) {
   return d;
 }
 
+// Interrupts a run of cs after step k and continues it from its checkpoint: the continued run's
+// result, its time series' bytes in *series.
+RunResult interrupted_and_continued(const CaseSpec& cs, long long k, const std::string& name, std::string* series) {
+  RunOptions a;
+  a.out_dir = dir(name);
+  a.interrupt_at_step = k;
+  EXPECT_NE(run_case(cs, a).interrupted_by, 0) << "not interrupted after step " << k;
+  RunOptions b;
+  b.out_dir = a.out_dir;
+  b.restart = a.out_dir + "/checkpoint.h5";
+  const RunResult c = run_case(cs, b);
+  *series = slurp(b.out_dir + "/timeseries.csv");
+  return c;
+}
+
 }  // namespace
 
 class Restart : public ::testing::Test {
@@ -199,17 +214,11 @@ TEST(RestartApproach, BitwiseBeforeAndWhileThePlatenSlows) {
   const long long slowing = r.approach.step + (long long)(1e-5 / r.dt) + 13;  // halfway down the ramp
   ASSERT_GT(r.steps, slowing + 1000);
   for (const long long k : {r.approach.step / 2 + 7, slowing}) {
-    RunOptions a;
-    a.out_dir = dir("approach_" + std::to_string(k));
-    a.interrupt_at_step = k;
-    ASSERT_NE(run_case(cs, a).interrupted_by, 0);
-    RunOptions b;
-    b.out_dir = a.out_dir;
-    b.restart = a.out_dir + "/checkpoint.h5";
-    const RunResult c = run_case(cs, b);
+    std::string series;
+    const RunResult c = interrupted_and_continued(cs, k, "approach_" + std::to_string(k), &series);
     EXPECT_EQ(c.state_digest, r.state_digest) << "restart after step " << k;
     EXPECT_EQ(c.approach.step, r.approach.step);
-    EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
+    EXPECT_TRUE(series == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
   }
 }
 
@@ -227,15 +236,9 @@ TEST(RestartConfined, BitwiseInsideAndAfterTheHydrostaticStage) {
   const long long stage_end = (long long)(3e-4 / r.dt);
   ASSERT_GT(r.steps, stage_end + 1000);
   for (const long long k : {stage_end / 2 + 7, stage_end + 501}) {
-    RunOptions a;
-    a.out_dir = dir("confined_" + std::to_string(k));
-    a.interrupt_at_step = k;
-    ASSERT_NE(run_case(cs, a).interrupted_by, 0);
-    RunOptions b;
-    b.out_dir = a.out_dir;
-    b.restart = a.out_dir + "/checkpoint.h5";
-    const RunResult c = run_case(cs, b);
+    std::string series;
+    const RunResult c = interrupted_and_continued(cs, k, "confined_" + std::to_string(k), &series);
     EXPECT_EQ(c.state_digest, r.state_digest) << "restart after step " << k;
-    EXPECT_TRUE(slurp(b.out_dir + "/timeseries.csv") == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
+    EXPECT_TRUE(series == slurp(ref.out_dir + "/timeseries.csv")) << "time series differ";
   }
 }
